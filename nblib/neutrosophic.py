@@ -23,6 +23,7 @@ import numpy as np
 
 from . import _checks
 from ._checks import MEMBERSHIP_NAMES, NetIndexError
+from ._frozen import Frozen
 
 __all__ = [
     "MEMBERSHIP_NAMES",
@@ -124,7 +125,8 @@ def _as_real_array(values, name, shape=None):
     return _checks.reals(values, name, ndim=2, shape=shape, finite=False)
 
 
-class ControlNet:
+@dataclass(frozen=True, eq=False, repr=False)
+class ControlNet(Frozen):
     """The neutrosophic control net relation (NCNR): a grid of neutrosophic points.
 
     Five arrays of one shape ``(n+1, m+1)``; index ``i`` runs along u and
@@ -164,16 +166,21 @@ class ControlNet:
     ValueError: truth[1, 0] = 1.2 is outside [0, 1]; a membership degree must satisfy 0 <= value <= 1
     """
 
-    __slots__ = ("_data", "_provenance")
+    x: np.ndarray
+    y: np.ndarray
+    truth: np.ndarray
+    indeterminacy: np.ndarray
+    falsity: np.ndarray
+    provenance: types.MappingProxyType | None = None
 
-    def __init__(self, x, y, truth, indeterminacy, falsity, provenance=None):
-        data = {"x": _as_real_array(x, "x")}
+    def __post_init__(self):
+        data = {"x": _as_real_array(self.x, "x")}
         shape = data["x"].shape
         if 0 in shape:
             raise ValueError(f"x has shape {shape}; a control net needs at least one point")
-        data["y"] = _as_real_array(y, "y", shape)
-        for name, values in zip(MEMBERSHIP_NAMES, (truth, indeterminacy, falsity)):
-            data[name] = _as_real_array(values, name, shape)
+        data["y"] = _as_real_array(self.y, "y", shape)
+        for name in MEMBERSHIP_NAMES:
+            data[name] = _as_real_array(getattr(self, name), name, shape)
         for name in FIELDS:
             arr = data[name]
             bad = np.argwhere(~np.isfinite(arr))
@@ -182,10 +189,10 @@ class ControlNet:
                 raise ValueError(f"{name}[{i}, {j}] = {float(arr[i, j])!r} is not finite")
         for name in MEMBERSHIP_NAMES:
             _checks.memberships(data[name], name)
-        for arr in data.values():
-            arr.flags.writeable = False
-        self._data = data
-        self._provenance = self._check_provenance(provenance, shape)
+        for name, arr in data.items():
+            object.__setattr__(self, name, arr)
+        object.__setattr__(self, "provenance", self._check_provenance(self.provenance, shape))
+        super().__post_init__()  # read-only arrays in immutable memory, provenance a read-only mapping
 
     @staticmethod
     def _check_provenance(provenance, shape):
@@ -208,42 +215,29 @@ class ControlNet:
                     raise ValueError(
                         f"provenance[{name!r}][{i}, {j}] = {lab!r}; expected one of {PROVENANCE_KINDS}"
                     )
-            arr.flags.writeable = False
             out[name] = arr
         missing = [f for f in FIELDS if f not in out]
         if missing:
             raise ValueError(f"provenance is missing fields {missing}; give all of {FIELDS}")
-        return types.MappingProxyType(out)
-
-    # -- access ---------------------------------------------------------
-    x = property(lambda self: self._data["x"], doc="x coordinates, shape (n+1, m+1)")
-    y = property(lambda self: self._data["y"], doc="y coordinates, shape (n+1, m+1)")
-    truth = property(lambda self: self._data["truth"], doc="truth degrees in [0, 1]")
-    indeterminacy = property(lambda self: self._data["indeterminacy"], doc="indeterminacy degrees in [0, 1]")
-    falsity = property(lambda self: self._data["falsity"], doc="falsity degrees in [0, 1]")
+        return out
 
     @property
     def shape(self):
         """``(n+1, m+1)``: points along u, points along w."""
-        return self._data["x"].shape
-
-    @property
-    def provenance(self):
-        """Read-only mapping ``{field: read-only array of labels}``, or None without provenance."""
-        return self._provenance
+        return self.x.shape
 
     def field(self, name):
         """One of the five arrays by name (``"x"``, ``"y"``, ``"truth"``, ...)."""
-        return self._data[_checks.choice(name, "field", FIELDS)]
+        return getattr(self, _checks.choice(name, "field", FIELDS))
 
     def as_dict(self):
         """The five arrays (read-only views) keyed by field name."""
-        return dict(self._data)
+        return {f: getattr(self, f) for f in FIELDS}
 
     def point(self, i, j):
         """The control point ``P_ij`` as a :class:`NeutrosophicPoint`."""
         i, j = self._index(i, j)
-        return NeutrosophicPoint(*(float(self._data[f][i, j]) for f in FIELDS))
+        return NeutrosophicPoint(*(float(getattr(self, f)[i, j]) for f in FIELDS))
 
     def _index(self, i, j):
         """``(int(i), int(j))`` of a control point; bools and floats are a TypeError naming i or j."""
@@ -272,36 +266,32 @@ class ControlNet:
             value = _checks.membership(value, f"{field}[{i}, {j}]")
         else:
             value = _checks.real(value, f"{field}[{i}, {j}]")
-        if self._provenance is not None:
+        if self.provenance is not None:
             _checks.choice(label, "label", PROVENANCE_KINDS)
-        data = {f: np.array(a) for f, a in self._data.items()}
+        data = {f: np.array(getattr(self, f)) for f in FIELDS}
         data[field][i, j] = value
         prov = None
-        if self._provenance is not None:
-            prov = {f: np.array(a) for f, a in self._provenance.items()}
+        if self.provenance is not None:
+            prov = {f: np.array(a) for f, a in self.provenance.items()}
             prov[field][i, j] = label
         return ControlNet(**data, provenance=prov)
-
-    def __reduce__(self):  # copy and pickle through the constructor (read-only arrays, checks)
-        prov = None if self._provenance is None else dict(self._provenance)
-        return (_rebuild_net, (dict(self._data), prov))
 
     def __eq__(self, other):
         if not isinstance(other, ControlNet):
             return NotImplemented
         same = all(
-            self._data[f].shape == other._data[f].shape
-            and np.array_equal(self._data[f].view(np.uint64), other._data[f].view(np.uint64))
+            getattr(self, f).shape == getattr(other, f).shape
+            and np.array_equal(getattr(self, f).view(np.uint64), getattr(other, f).view(np.uint64))
             for f in FIELDS
         )
-        if self._provenance is None or other._provenance is None:
-            return same and self._provenance is other._provenance
-        return same and all(np.array_equal(self._provenance[f], other._provenance[f]) for f in FIELDS)
+        if self.provenance is None or other.provenance is None:
+            return same and self.provenance is other.provenance
+        return same and all(np.array_equal(self.provenance[f], other.provenance[f]) for f in FIELDS)
 
     __hash__ = None
 
     def __repr__(self):
-        return f"ControlNet(shape={self.shape}, provenance={'yes' if self._provenance else 'no'})"
+        return f"ControlNet(shape={self.shape}, provenance={'yes' if self.provenance else 'no'})"
 
     # -- constructors ----------------------------------------------------
     @classmethod
@@ -420,9 +410,9 @@ class ControlNet:
             "index": "P[i][j]: i along u, j along w",
         }
         for f in FIELDS:
-            doc[f] = self._data[f].tolist()
-        if self._provenance is not None:
-            doc["provenance"] = {f: self._provenance[f].tolist() for f in FIELDS}
+            doc[f] = getattr(self, f).tolist()
+        if self.provenance is not None:
+            doc["provenance"] = {f: self.provenance[f].tolist() for f in FIELDS}
         return json.dumps(doc, indent=indent, allow_nan=False)
 
     @classmethod
@@ -469,15 +459,15 @@ class ControlNet:
         buf = io.StringIO()
         writer = csv.writer(buf, lineterminator="\n")
         header = ["i", "j", *FIELDS]
-        if self._provenance is not None:
+        if self.provenance is not None:
             header += [f"{f}_source" for f in FIELDS]
         writer.writerow(header)
         n, m = self.shape
         for i in range(n):
             for j in range(m):
-                row = [i, j] + [repr(float(self._data[f][i, j])) for f in FIELDS]
-                if self._provenance is not None:
-                    row += [self._provenance[f][i, j] for f in FIELDS]
+                row = [i, j] + [repr(float(getattr(self, f)[i, j])) for f in FIELDS]
+                if self.provenance is not None:
+                    row += [self.provenance[f][i, j] for f in FIELDS]
                 writer.writerow(row)
         return buf.getvalue()
 
@@ -530,10 +520,6 @@ class ControlNet:
                 if prov is not None:
                     prov[f][i, j] = row[f"{f}_source"]
         return cls(**cols, provenance=prov)
-
-
-def _rebuild_net(data, provenance):
-    return ControlNet(**data, provenance=provenance)
 
 
 def _input_text(text, name):

@@ -1,0 +1,135 @@
+"""The one immutability mechanism of :mod:`nblib`'s result types (private module).
+
+A result type is a frozen dataclass that inherits :class:`Frozen`::
+
+    @dataclass(frozen=True)
+    class Something(Frozen):
+        values: dict
+        t: np.ndarray
+
+When the instance is built, :meth:`Frozen.__post_init__` replaces every field
+by :func:`freeze` of it:
+
+* a numeric numpy array becomes a **read-only copy whose memory is an
+  immutable ``bytes`` object** (``owndata`` is False and the base is not an
+  array), so ``a.flags.writeable = True`` raises ``ValueError`` -- on the
+  array and on its base alike; an array that is already frozen this way is
+  shared, not copied again;
+* an object array (labels) becomes a read-only view of a private read-only
+  copy (numpy cannot put objects in a ``bytes`` buffer);
+* a mapping becomes a ``types.MappingProxyType`` over a new dict of frozen
+  values; a list becomes a tuple of frozen values;
+* anything else (numbers, strings, tuples, other immutable objects) is kept.
+
+Assigning an attribute raises ``dataclasses.FrozenInstanceError`` (an
+``AttributeError``).  ``copy.copy``, ``copy.deepcopy`` and ``pickle`` go
+through the constructor (:meth:`Frozen.__reduce__`), so a copy is checked and
+frozen like the original.  A subclass with its own ``__post_init__`` (for
+validation) calls ``super().__post_init__()`` at its end.
+
+Examples
+--------
+>>> import copy, dataclasses
+>>> import numpy as np
+>>> @dataclasses.dataclass(frozen=True, eq=False)
+... class Pair(Frozen):
+...     t: np.ndarray
+...     values: dict
+>>> p = Pair(np.array([0.0, 1.0]), {"truth": np.array([0.2, 0.4])})
+>>> p.t.flags.writeable = True
+Traceback (most recent call last):
+...
+ValueError: cannot set WRITEABLE flag to True of this array
+>>> p.values["truth"] = None
+Traceback (most recent call last):
+...
+TypeError: 'mappingproxy' object does not support item assignment
+>>> q = copy.copy(p)
+>>> q.values["truth"].tolist(), q.values["truth"].flags.writeable
+([0.2, 0.4], False)
+>>> copy.deepcopy(p).t.tolist()
+[0.0, 1.0]
+"""
+from __future__ import annotations
+
+import dataclasses
+import types
+from collections.abc import Mapping
+
+import numpy as np
+
+__all__ = ["Frozen", "freeze", "readonly", "is_frozen_array"]
+
+
+def is_frozen_array(value):
+    """Whether ``value`` is a numeric array frozen by :func:`readonly` (memory in a ``bytes`` object)."""
+    if not isinstance(value, np.ndarray) or value.flags.writeable:
+        return False
+    base = value
+    while isinstance(base, np.ndarray):
+        base = base.base
+    return isinstance(base, bytes)
+
+
+def readonly(value, dtype=None):
+    """An immutable copy of an array: ``flags.writeable = True`` raises.
+
+    Numeric arrays live in a ``bytes`` buffer (one copy; an array already
+    frozen is returned as it is).  Object arrays are a read-only view of a
+    private read-only copy.
+
+    Examples
+    --------
+    >>> a = np.arange(3.0)
+    >>> r = readonly(a)
+    >>> a[0] = 9.0                      # the original is not shared
+    >>> r.tolist(), r.flags.owndata, readonly(r) is r
+    ([0.0, 1.0, 2.0], False, True)
+    """
+    arr = np.asarray(value) if dtype is None else np.asarray(value, dtype=dtype)
+    if is_frozen_array(arr):
+        return arr
+    if arr.dtype.hasobject:
+        base = np.array(arr, copy=True)
+        base.flags.writeable = False
+        out = base.view()
+    else:
+        out = np.frombuffer(np.ascontiguousarray(arr).tobytes(), dtype=arr.dtype).reshape(arr.shape)
+    out.flags.writeable = False
+    return out
+
+
+def freeze(value):
+    """``value`` made immutable: arrays by :func:`readonly`, mappings as read-only proxies, lists as tuples."""
+    if isinstance(value, np.ndarray):
+        return readonly(value)
+    if isinstance(value, Mapping):
+        return types.MappingProxyType({k: freeze(v) for k, v in value.items()})
+    if isinstance(value, list):
+        return tuple(freeze(v) for v in value)
+    return value
+
+
+def _thaw(value):
+    """What the constructor takes again (pickle cannot store a mapping proxy)."""
+    if isinstance(value, types.MappingProxyType):
+        return dict(value)
+    return value
+
+
+def _rebuild(cls, kwargs):
+    return cls(**kwargs)
+
+
+class Frozen:
+    """Base of the frozen dataclasses: fields frozen at construction; copies go through the constructor."""
+
+    __slots__ = ()
+
+    def __post_init__(self):
+        for f in dataclasses.fields(self):
+            object.__setattr__(self, f.name, freeze(getattr(self, f.name)))
+
+    def __reduce__(self):
+        kwargs = {f.name: _thaw(getattr(self, f.name)) for f in dataclasses.fields(self) if f.init}
+        return (_rebuild, (type(self), kwargs))
