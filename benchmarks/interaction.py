@@ -46,7 +46,8 @@ import ipywidgets as ipw
 from IPython.display import display
 from matplotlib.figure import Figure
 from nblib import paper_example, widgets
-from nblib.widgets import _Controller, _message_widget, _plot_widget, _show, explorer_state, plot_explorer
+from nblib.widgets import explorer_state, plot_explorer
+from nblib.widgets._controller import _Controller, _message_widget, _plot_widget, _show
 net = paper_example()
 """
 NEW = """\

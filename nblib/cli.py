@@ -113,13 +113,8 @@ def write_figures(out, variant="printed-y", dpi=150, grid=41, formats=FORMATS):
         directory inside ``out`` and moved into place only when all of them
         are complete.
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     from .examples import EXAMPLE_ORDERS, paper_example
-    from .plot import paper_figure
+    from .plot._png import save_paper_figures
     from .surface import NBSplineSurface
 
     dpi = _checks.integer(dpi, "dpi", minimum=10, maximum=2000)
@@ -131,17 +126,9 @@ def write_figures(out, variant="printed-y", dpi=150, grid=41, formats=FORMATS):
     out, created = _prepare_out(out, names)
     net = paper_example(variant)
     surface = NBSplineSurface(net, **EXAMPLE_ORDERS)
-    metadata = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
     staging = Path(tempfile.mkdtemp(prefix=".nblib-figures-", dir=out))
     try:
-        with matplotlib.rc_context({"svg.hashsalt": "nblib-figures", "svg.fonttype": "path"}):
-            for number, name in FIGURE_NAMES.items():
-                ax = paper_figure(number, surface, n=grid)
-                try:
-                    for fmt in formats:
-                        ax.figure.savefig(staging / f"{name}.{fmt}", format=fmt, dpi=dpi, metadata=metadata[fmt])
-                finally:
-                    plt.close(ax.figure)
+        save_paper_figures(surface, FIGURE_NAMES, staging, formats, dpi=dpi, n=grid)
         for name, text in (("example-net.csv", net.to_csv()), ("example-net.json", net.to_json() + "\n")):
             (staging / name).write_text(text, encoding="utf-8", newline="\n")
         written = []

@@ -40,9 +40,8 @@ up, negative below sea level) to data that :func:`nblib.fit_surface` can fit:
    of the data is a *modelling choice*, not a property of the data; the
    scales are parameters so that it can be changed and its effect seen.
 
-3. **Maps** (:func:`plot_heights`, :func:`plot_field`, :func:`plot_rule`).
-   Matplotlib is imported on first use; every helper takes ``ax=None`` and
-   returns the axes; membership maps use the palette of :mod:`nblib.style`.
+The maps of these grids and memberships are in :mod:`nblib.plot.maps`
+(matplotlib); this module needs only numpy.
 
 :func:`load_topobathy` reads matplotlib's sample grid ``topobathy.npz``
 (heights over 126°-122° W, 48°-50° N: southern Vancouver Island, the Strait of
@@ -88,10 +87,6 @@ __all__ = [
     "load_topobathy",
     "level_memberships",
     "sea_memberships",
-    "membership_cmap",
-    "plot_heights",
-    "plot_field",
-    "plot_rule",
 ]
 
 EARTH_RADIUS_KM = 6371.0088
@@ -480,147 +475,3 @@ def sea_memberships(heights, depth_scale=200.0, height_scale=200.0, border_scale
     """
     return level_memberships(heights, level=sea_level, side="below", truth_scale=depth_scale,
                              falsity_scale=height_scale, border_scale=border_scale, relief_scale=relief_scale)
-
-
-# --------------------------------------------------------------------------- maps
-def membership_cmap(name):
-    """A sequential colormap from white (0) to the membership's colour in :data:`nblib.style.COLORS` (1).
-
-    >>> membership_cmap("truth")(1.0)[:3] == tuple(int("004488"[k:k + 2], 16) / 255 for k in (0, 2, 4))
-    True
-    """
-    from matplotlib.colors import LinearSegmentedColormap
-
-    from .style import COLORS
-
-    name = _checks.choice(name, "name", MEMBERSHIP_NAMES)
-    return LinearSegmentedColormap.from_list(f"nblib-{name}", ["#ffffff", COLORS[name]])
-
-
-def _axes(ax, figsize):
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        _, ax = plt.subplots(figsize=figsize, layout="constrained")
-    return ax
-
-
-def _km_labels(ax, grid=None):
-    if grid is not None:
-        lon0, lat0 = grid.origin
-        east = (lon0 + 180.0) % 360.0 - 180.0
-        ew = f"{-east:.4g}° W" if east < 0 else f"{east:.4g}° E"
-        ns = f"{lat0:.4g}° N" if lat0 >= 0 else f"{-lat0:.4g}° S"
-        ax.set_xlabel(f"x (km east of {ew})")
-        ax.set_ylabel(f"y (km north of {ns})")
-    else:
-        ax.set_xlabel("x (km)")
-        ax.set_ylabel("y (km)")
-    ax.set_aspect("equal", adjustable="box")
-
-
-def _height_cmap():
-    """Blues below 0 m, the land half of ``terrain`` above (as many colours each side)."""
-    import matplotlib
-    from matplotlib.colors import LinearSegmentedColormap
-
-    terrain = matplotlib.colormaps["terrain"]
-    sea = terrain(np.linspace(0.0, 0.17, 128))
-    land = terrain(np.linspace(0.25, 1.0, 128))
-    return LinearSegmentedColormap.from_list("nblib-heights", np.vstack([sea, land]))
-
-
-def plot_heights(grid, ax=None, coastline=True, colorbar=True, **options):
-    """The height map of an :class:`ElevationGrid` in km, the 0 m contour in black, with a colorbar.
-
-    Land and sea get separate colour ramps around 0 m (``TwoSlopeNorm``).
-
-    Examples
-    --------
-    >>> import matplotlib.pyplot as plt
-    >>> ax = plot_heights(elevation_grid([0.0, 0.1, 0.2], [0.0, 0.1], [[-5.0, 1.0, 9.0], [-8.0, -1.0, 4.0]]))
-    >>> ax.get_xlabel(), len(ax.figure.axes)     # the map and its colorbar
-    ('x (km east of 0° E)', 2)
-    >>> plt.close(ax.figure)
-    """
-    from matplotlib.colors import TwoSlopeNorm
-
-    ax = _axes(ax, (7, 4.6))
-    h = grid.height
-    lo, hi = float(h.min()), float(h.max())
-    norm = TwoSlopeNorm(vcenter=0.0, vmin=min(lo, -1.0), vmax=max(hi, 1.0))
-    mesh = ax.pcolormesh(grid.x, grid.y, h, **{"cmap": _height_cmap(), "norm": norm, "shading": "nearest",
-                                              "rasterized": True, **options})
-    if coastline and lo < 0 < hi:
-        ax.contour(grid.x, grid.y, h, levels=[0.0], colors="k", linewidths=0.8)
-    if colorbar:
-        ax.figure.colorbar(mesh, ax=ax, shrink=0.85, label="height (m)")
-    _km_labels(ax, grid)
-    return ax
-
-
-def plot_field(x, y, values, field=None, ax=None, coastline=None, colorbar=True, vmin=None, vmax=None,
-               title=None, label=None, **options):
-    """A map of ``values[j, i]`` at ``(x[i], y[j])`` (image orientation), with a colorbar.
-
-    ``field`` (``"truth"``, ``"indeterminacy"``, ``"falsity"``) picks the
-    membership's colormap and the range [0, 1]; otherwise ``viridis`` and the
-    data range (or ``cmap``, ``vmin``, ``vmax`` given).  ``coastline``: a
-    height array of the same shape whose 0 m contour is drawn in black.
-
-    Examples
-    --------
-    >>> import numpy as np, matplotlib.pyplot as plt
-    >>> ax = plot_field([0.0, 1.0, 2.0], [0.0, 1.0], np.full((2, 3), 0.5), field="truth")
-    >>> ax.collections[0].get_clim(), ax.get_title()
-    ((0.0, 1.0), 'truth T')
-    >>> plt.close(ax.figure)
-    """
-    from .style import LABELS
-
-    ax = _axes(ax, (6, 4.2))
-    values = np.asarray(values, dtype=float)
-    if field is not None:
-        field = _checks.choice(field, "field", MEMBERSHIP_NAMES)
-        options.setdefault("cmap", membership_cmap(field))
-        vmin = 0.0 if vmin is None else vmin
-        vmax = 1.0 if vmax is None else vmax
-    mesh = ax.pcolormesh(x, y, values, **{"cmap": "viridis", "vmin": vmin, "vmax": vmax, "shading": "nearest",
-                                         "rasterized": True, **options})
-    if coastline is not None:
-        c = np.asarray(coastline, dtype=float)
-        if c.min() < 0 < c.max():
-            ax.contour(x, y, c, levels=[0.0], colors="k", linewidths=0.7)
-    if colorbar:
-        ax.figure.colorbar(mesh, ax=ax, shrink=0.85, label=label)
-    ax.set_title(title if title is not None else (LABELS[field] if field else ""))
-    ax.set_xlabel("x (km)")
-    ax.set_ylabel("y (km)")
-    ax.set_aspect("equal", adjustable="box")
-    return ax
-
-
-def plot_rule(grid, memberships, axes=None, coastline=True):
-    """The three membership maps of a :class:`GridMemberships` over ``grid``, side by side.
-
-    ``axes``: three axes to draw on (default: a new 1 x 3 figure).  Returns the axes.
-
-    Examples
-    --------
-    >>> import matplotlib.pyplot as plt
-    >>> g = elevation_grid([0.0, 0.1, 0.2], [0.0, 0.1], [[-50.0, 1.0, 90.0], [-80.0, -1.0, 40.0]])
-    >>> axes = plot_rule(g, sea_memberships(g.height))
-    >>> [a.get_title() for a in axes]
-    ['truth T', 'indeterminacy I', 'falsity F']
-    >>> plt.close(axes[0].figure)
-    """
-    if axes is None:
-        import matplotlib.pyplot as plt
-
-        _, axes = plt.subplots(1, 3, figsize=(14, 3.9), layout="constrained")
-    if len(axes) != 3:
-        raise ValueError(f"axes has {len(axes)} entries; expected 3 (truth, indeterminacy, falsity)")
-    for ax, name in zip(axes, MEMBERSHIP_NAMES):
-        plot_field(grid.x, grid.y, memberships[name], field=name, ax=ax,
-                   coastline=grid.height if coastline else None)
-    return axes

@@ -20,6 +20,7 @@ from hypothesis.extra.numpy import arrays  # noqa: E402
 
 from conftest import FAST  # noqa: E402
 from nblib import geodata  # noqa: E402
+from nblib.plot import maps  # noqa: E402
 from nblib.geodata import (  # noqa: E402
     EARTH_RADIUS_KM,
     elevation_grid,
@@ -253,10 +254,10 @@ def test_the_sample_grid_is_read_as_stored():
 # --------------------------------------------------------------------------- maps
 def test_maps_have_colorbars_km_labels_and_membership_colours():
     g = elevation_grid([0.0, 0.1, 0.2], [0.0, 0.1], [[-50.0, 1.0, 90.0], [-80.0, -1.0, 40.0]])
-    ax = geodata.plot_heights(g)
+    ax = maps.plot_heights(g)
     assert "km" in ax.get_xlabel() and "km" in ax.get_ylabel() and len(ax.figure.axes) == 2
     plt.close(ax.figure)
-    axes = geodata.plot_rule(g, sea_memberships(g.height))
+    axes = maps.plot_rule(g, sea_memberships(g.height))
     assert len(axes[0].figure.axes) == 6                                # three maps, three colorbars
     for ax, colour in zip(axes, ("#004488", "#DDAA33", "#BB5566")):
         top = ax.collections[0].get_cmap()(1.0)
@@ -264,7 +265,7 @@ def test_maps_have_colorbars_km_labels_and_membership_colours():
         assert ax.get_xlabel() == "x (km)"
     plt.close(axes[0].figure)
     with pytest.raises(ValueError, match="field = 'truthy'"):
-        geodata.plot_field([0, 1], [0, 1], np.zeros((2, 2)), field="truthy")
+        maps.plot_field([0, 1], [0, 1], np.zeros((2, 2)), field="truthy")
 
 
 # --------------------------------------------------------------------------- the widget (kernel side)

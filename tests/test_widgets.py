@@ -124,7 +124,7 @@ def test_callbacks_never_raise(monkeypatch):
     def broken(*args, **kwargs):
         raise RuntimeError("drawing failed")
 
-    monkeypatch.setattr(widgets, "param_grid", broken)
+    monkeypatch.setattr(widgets.surface, "param_grid", broken)
     box.controls["order_u"].value = 2                            # must not raise
     assert "unexpected RuntimeError" in box.message.value
     assert box.controls["order_u"].value == 4 and box.state is good

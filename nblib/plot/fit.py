@@ -10,11 +10,10 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from . import style
+from .. import style
 
 __all__ = ["plot_section", "plot_membership_map", "plot_residual_map", "plot_gcv", "unit_band"]
 
-COLORS = style.COLORS  # kept as an alias: the one palette lives in nblib.style
 CMAPS = {"truth": "Blues", "indeterminacy": "YlOrBr", "falsity": "Reds"}
 """Sequential colour maps that run towards each membership's colour (for maps of one membership)."""
 
@@ -69,14 +68,14 @@ def plot_section(surface, field="truth", w=None, ax=None, n=201, control=True, d
     True
     >>> plt.close(ax.figure)
     """
-    from .knots import greville
+    from ..knots import greville
 
     ax = _axes(ax)
     lo, hi = surface.range_u
     w = surface.range_w[0] if w is None else float(w)
     u = np.linspace(lo, hi, n)
     values = surface.evaluate(u, [w])[field][:, 0]
-    color = options.pop("color", COLORS.get(field, "k"))
+    color = options.pop("color", style.COLORS.get(field, "k"))
     ax.plot(u, values, **{"color": color, "lw": 2, "ls": style.LINESTYLES.get(field, "-"),
                           "label": label or f"{field} at w = {w:.3g}", **options})
     if control:

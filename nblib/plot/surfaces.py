@@ -2,8 +2,8 @@
 
 Every helper takes ``ax=None`` (a new figure is made when omitted), fills in
 defaults without overriding the caller's ``**options``, never calls
-``plt.show()``, and returns the axes.  This is the only core module that
-imports matplotlib.
+``plt.show()``, and returns the axes.  Matplotlib lives in :mod:`nblib.plot`
+only; nothing in the core imports it.
 
 Colours, line styles and markers come from :mod:`nblib.style` (Paul Tol's
 high-contrast palette): each membership has its colour, control points take
@@ -21,13 +21,12 @@ from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 
-from . import style
-from .basis import basis_matrix
-from .knots import parameter_range
-from .neutrosophic import MEMBERSHIP_NAMES
+from .. import style
+from ..basis import basis_matrix
+from ..knots import parameter_range
+from ..neutrosophic import MEMBERSHIP_NAMES
 
 __all__ = [
-    "MEMBERSHIP_COLORS",
     "axes3d",
     "plot_net",
     "plot_surface",
@@ -39,8 +38,6 @@ __all__ = [
     "plot_explorer",
 ]
 
-MEMBERSHIP_COLORS = style.COLORS  # kept as an alias: the one palette lives in nblib.style
-LABELS = style.LABELS
 FIGURE_FIELDS = {1: ("truth",), 2: ("falsity",), 3: ("indeterminacy",), 4: ("truth", "falsity", "indeterminacy")}
 
 
@@ -104,7 +101,7 @@ def plot_net(net, field="truth", ax=None, points=True, polygon=True, **options):
                                s=22, depthshade=False, edgecolors="white", linewidths=0.5))
     ax.set_xlabel("x")
     ax.set_ylabel("y")
-    ax.set_zlabel(LABELS.get(field, field))
+    ax.set_zlabel(style.LABELS.get(field, field))
     return ax
 
 
@@ -166,11 +163,11 @@ def plot_surface(surface, field="truth", ax=None, n=41, grid=None, show_net=True
         plot_net(surface.net, field, ax=ax)
     ax.set_xlabel("x")
     ax.set_ylabel("y")
-    ax.set_zlabel(LABELS.get(field, field))
+    ax.set_zlabel(style.LABELS.get(field, field))
     _tidy_ticks(ax)
     if legend:
         handles = [Line2D([], [], color=color, lw=6, alpha=0.7)]
-        labels = [LABELS.get(field, field)]
+        labels = [style.LABELS.get(field, field)]
         if show_net:
             more, names = _net_handles([field])
             handles, labels = handles + more, labels + names
@@ -199,7 +196,7 @@ def plot_memberships(surface, ax=None, fields=("truth", "falsity", "indeterminac
     ax.set_zlabel("membership degree")
     if legend:
         handles = [Line2D([], [], color=style.COLORS[f], lw=6, alpha=0.7) for f in fields]
-        labels = [LABELS[f] for f in fields]
+        labels = [style.LABELS[f] for f in fields]
         if show_net:
             more, names = _net_handles(fields)
             handles, labels = handles + more, labels + names
@@ -282,9 +279,9 @@ def _segments(x, y, z):
 
 def plot_layers(layers, ax=None, elevation=25, azimuth=-60, zlabel="membership degree", zrange=(0.0, 1.0),
                 title="", net_legend=True):
-    """Draw the layers of a live view (:class:`nblib.views.Layer`) with matplotlib.
+    """Draw the layers of a live view (:class:`nblib.widgets.views.Layer`) with matplotlib.
 
-    This is the stored picture of a :class:`nblib.views.MembershipView`:
+    This is the stored picture of a :class:`nblib.widgets.views.MembershipView`:
     surfaces in their membership colour (or coloured by height with a colour
     bar when the layer has a ``cmap``), control points in their membership's
     colour and marker (:mod:`nblib.style`), polygons grey, seen from
@@ -419,7 +416,7 @@ def plot_explorer(state, ax=None, n=33, elevation=25, azimuth=-60, highlight=Tru
     the selected control point is marked with a large black star; colours
     and markers come from :mod:`nblib.style`.  This is the matplotlib
     picture of notebook 09's explorer (the live explorer draws the same
-    layers with :class:`nblib.views.MembershipView`).
+    layers with :class:`nblib.widgets.views.MembershipView`).
 
     Returns
     -------
@@ -437,7 +434,7 @@ def plot_explorer(state, ax=None, n=33, elevation=25, azimuth=-60, highlight=Tru
     """
     ax = axes3d(ax, figsize=(7.2, 5.6))
     surface = state.surface
-    from .explore import param_grid
+    from ..explore import param_grid
 
     u, w = param_grid(surface, n)
     grid = surface.evaluate(u, w)
@@ -473,10 +470,10 @@ def plot_explorer(state, ax=None, n=33, elevation=25, azimuth=-60, highlight=Tru
             ax.scatter([p.x[i, j]], [p.y[i, j]], [p.field(field)[i, j]], marker="*", s=260, color=style.HIGHLIGHT,
                        edgecolor="white", depthshade=False, zorder=6)
     ax.set_zlim(0.0, 1.0)
-    ax.set_zlabel("membership degree" if several else LABELS[state.memberships[0]])
+    ax.set_zlabel("membership degree" if several else style.LABELS[state.memberships[0]])
     ax.view_init(elev=elevation, azim=azimuth)
     if several:
-        handles = [Line2D([], [], color=style.COLORS[f], lw=6, alpha=0.7, label=LABELS[f])
+        handles = [Line2D([], [], color=style.COLORS[f], lw=6, alpha=0.7, label=style.LABELS[f])
                    for f in state.memberships]
         if highlight:
             handles.append(Line2D([], [], color=style.HIGHLIGHT, lw=1.6, label=f"influenced by P[{i}, {j}]"))

@@ -46,15 +46,15 @@ b'\\x89PNG'
 from __future__ import annotations
 
 import base64
-import io
 import math
 from dataclasses import dataclass, field
 
 import ipywidgets as widgets
 import numpy as np
 
-from . import style
-from .neutrosophic import MEMBERSHIP_NAMES
+from .. import style
+from ..neutrosophic import MEMBERSHIP_NAMES
+from ..plot._png import figure_png
 
 __all__ = ["Layer", "MembershipView", "CurveView", "TripleView", "LiveBox", "camera_angles", "camera_eye", "PLOTLY_MARKERS",
            "net_lines", "rim_lines"]
@@ -426,7 +426,7 @@ class MembershipView:
     # ---- static picture
     def static_axes(self, ax=None):
         """Draw the visible layers with matplotlib, seen from the current camera; returns the axes."""
-        from .plot import plot_layers
+        from ..plot import plot_layers
 
         elevation, azimuth = self.angles()
         shown = [layer for layer, trace in zip(self.layers, self.figure.data)
@@ -440,9 +440,7 @@ class MembershipView:
 
         fig = Figure(figsize=(7.2, 5.4))
         self.static_axes(fig.add_subplot(projection="3d"))
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
-        return buf.getvalue()
+        return figure_png(fig, dpi=dpi)
 
     def _repr_mimebundle_(self, **kwargs):
         return _with_png(self.figure._repr_mimebundle_(**kwargs), self.static_png)
@@ -627,13 +625,11 @@ class CurveView:
         """The view as a PNG (matplotlib, :func:`nblib.plot.plot_curve_state`)."""
         from matplotlib.figure import Figure
 
-        from .plot import plot_curve_state
+        from ..plot import plot_curve_state
 
         fig = Figure(figsize=(11, 4.8))
         plot_curve_state(self.state, fig=fig, selected=self.selected, memberships=self.memberships)
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
-        return buf.getvalue()
+        return figure_png(fig, dpi=dpi)
 
 
 # --------------------------------------------------------------------------- 3-D: the (T, I, F) cube
@@ -704,11 +700,9 @@ class TripleView:
         """The cube as a PNG (matplotlib, :func:`nblib.plot.plot_triple_cube`, seen from the current camera)."""
         from matplotlib.figure import Figure
 
-        from .plot import plot_triple_cube
+        from ..plot import plot_triple_cube
 
         elevation, azimuth = camera_angles(self.camera["eye"])
         fig = Figure(figsize=(5.2, 4.6))
         plot_triple_cube(self.report, ax=fig.add_subplot(projection="3d"), elev=elevation, azim=azimuth)
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
-        return buf.getvalue()
+        return figure_png(fig, dpi=dpi)

@@ -57,7 +57,7 @@ CHROMIUM_ARGS = [
     "--disable-sync",
     "--no-first-run",
     "--disable-quic",
-    # software WebGL (SwiftShader) for the live plotly views of nblib.views
+    # software WebGL (SwiftShader) for the live plotly views of nblib.widgets.views
     "--use-gl=swiftshader",
     "--enable-webgl",
     "--ignore-gpu-blocklist",

@@ -1,0 +1,46 @@
+"""One figure-to-PNG helper for every stored picture (widgets, live views, tools)."""
+from __future__ import annotations
+
+import io
+
+__all__ = ["figure_png"]
+
+
+def figure_png(fig, dpi=72):
+    """``fig`` as PNG bytes, as the inline backend makes them (``dpi``, tight bounding box).
+
+    Examples
+    --------
+    >>> from matplotlib.figure import Figure
+    >>> figure_png(Figure(figsize=(1, 1)))[:8]
+    b'\\x89PNG\\r\\n\\x1a\\n'
+    """
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
+    return buf.getvalue()
+
+
+def save_paper_figures(surface, names, directory, formats=("png",), dpi=150, n=41):
+    """Draw the paper's Figures 1–4 of ``surface`` into ``directory`` (no pyplot, no window).
+
+    ``names`` maps a figure number to a file stem; each figure is written
+    once per format, with reproducible metadata (no date, no software line).
+    Returns the paths written.
+    """
+    from pathlib import Path
+
+    import matplotlib
+    from matplotlib.figure import Figure
+
+    from .surfaces import paper_figure
+
+    metadata = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
+    written = []
+    with matplotlib.rc_context({"svg.hashsalt": "nblib-figures", "svg.fonttype": "path"}):
+        for number, stem in names.items():
+            ax = paper_figure(number, surface, ax=Figure(figsize=(6, 5)).add_subplot(projection="3d"), n=n)
+            for fmt in formats:
+                path = Path(directory) / f"{stem}.{fmt}"
+                ax.figure.savefig(path, format=fmt, dpi=dpi, metadata=metadata[fmt])
+                written.append(path)
+    return written

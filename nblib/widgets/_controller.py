@@ -1,0 +1,174 @@
+"""Shared plumbing: see :mod:`nblib.widgets`."""
+from __future__ import annotations
+
+import html
+
+import ipywidgets as widgets
+from matplotlib.figure import Figure
+
+from .. import style
+from ..plot import figure_png as _figure_png
+from .views import LiveBox
+
+
+def _hook(controls):
+    """Give every control a stable CSS class ``nblib-ctl-<key>`` (for tests and styling)."""
+    for key, w in controls.items():
+        cls = f"nblib-ctl-{key.replace('_', '-')}"
+        if cls not in w._dom_classes:
+            w.add_class(cls)
+
+
+def _message_widget():
+    msg = widgets.HTML(value="")
+    msg.add_class("nblib-message")
+    return msg
+
+
+def _status_widget():
+    status = widgets.HTML(value="")
+    status.add_class("nblib-status")
+    return status
+
+
+def _plot_widget():
+    out = widgets.Output()
+    out.add_class("nblib-plot")
+    return out
+
+
+def _set_message(msg, text):
+    """Show ``text`` (an error in words) in the message widget; '' clears it."""
+    msg.value = "" if not text else f'<span style="color:{style.ERROR_COLOR}">{html.escape(str(text))}</span>'
+
+
+def _describe(exc):
+    """An exception as a sentence for the message label (never a traceback)."""
+    if isinstance(exc, (ValueError, TypeError, IndexError, KeyError)):
+        return f"Refused: {exc}"
+    return f"Refused (unexpected {type(exc).__name__}): {exc}"
+
+
+def _figure3d(figsize):
+    """3-D axes on a Figure made without pyplot (the widgets display it themselves)."""
+    return Figure(figsize=figsize).add_subplot(projection="3d")
+
+
+def _show(out, fig):
+    """Replace the Output widget's content by ``fig`` as a PNG; keeps the PNG for the static copy.
+
+    The PNG is made here (not by IPython's figure formatter), so it shows
+    whether or not the notebook ran ``%matplotlib inline``.  Outside a
+    running IPython kernel (doctests, scripts) nothing is displayed.
+    """
+    from IPython import get_ipython
+    from IPython.display import Image, display
+
+    if get_ipython() is None:
+        out._nblib_png = lambda: _figure_png(fig)
+        return
+    png = _figure_png(fig)
+    out._nblib_png = lambda: png
+    with out:
+        out.clear_output(wait=True)
+        display(Image(data=png, format="png"))
+
+
+class _Controller:
+    """Last-good-state bookkeeping: one pattern for every widget.
+
+    ``controls`` maps names to value widgets.  On every change of one of them
+    the values go through ``compute(**values)`` (the name of the control that
+    changed is ``ctl.changed_name``, ``None`` for a full recomputation); if it raises, or
+    ``render(state)`` does, the message is shown and the changed control is
+    set back (quietly) to its last good value; otherwise ``on_accept(state)``
+    runs (it may set controls quietly, e.g. fields showing the state) and the
+    values become the last good ones.  Controls can join and leave
+    (:meth:`watch`, :meth:`unwatch`), e.g. one slider per interior knot.
+    """
+
+    def __init__(self, controls, compute, render, message, on_accept=None):
+        self.controls = {}
+        self.compute, self.render, self.message, self.on_accept = compute, render, message, on_accept
+        self.busy = False
+        self.state = None
+        self.changed_name = None
+        self.good = {}
+        for name, w in controls.items():
+            self.watch(name, w)
+
+    def watch(self, name, widget):
+        self.controls[name] = widget
+        widget.observe(self._observer(name), names="value")
+        self.good[name] = widget.value
+
+    def _observer(self, name):
+        def changed(change):
+            if not self.busy and self.controls.get(name) is change["owner"]:
+                self.update(name)
+        return changed
+
+    def unwatch(self, name):
+        w = self.controls.pop(name, None)
+        self.good.pop(name, None)
+        return w
+
+    def values(self):
+        return {name: w.value for name, w in self.controls.items()}
+
+    def set_quietly(self, updates):
+        """Set control values without triggering a recomputation."""
+        self.busy = True
+        try:
+            for name, value in updates.items():
+                self.controls[name].value = value
+        finally:
+            self.busy = False
+
+    def start(self):
+        """The first state: computed and drawn; a bad start raises the library's own error."""
+        self.changed_name = None
+        state = self.compute(**self.values())
+        self.render(state)
+        self._accept(state)
+        return state
+
+    def _accept(self, state):
+        self.state = state
+        _set_message(self.message, "")
+        if self.on_accept is not None:
+            self.on_accept(state)
+        self.good = self.values()
+
+    def update(self, changed=None):
+        """Recompute from the current control values; True if accepted."""
+        self.changed_name = changed
+        try:
+            state = self.compute(**self.values())
+            self.render(state)
+        except Exception as exc:  # noqa: BLE001 -- a callback must never raise into the kernel
+            _set_message(self.message, _describe(exc))
+            if changed in self.good:
+                self.set_quietly({changed: self.good[changed]})
+            return False
+        self._accept(state)
+        return True
+
+    def changed(self, name):
+        """What a control's observer does (kept for builders written against the first controller)."""
+        if not self.busy:
+            self.update(name)
+
+
+def _box(children, cls, controls, message, png, **extra):
+    """The top box: class, hooks, ``controls``, ``message`` and a stored picture."""
+    box = LiveBox(children, png=png)
+    box.add_class(cls)
+    box.controls = dict(controls)
+    box.message = message
+    _hook(box.controls)
+    for name, value in extra.items():
+        setattr(box, name, value)
+    return box
+
+

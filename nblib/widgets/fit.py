@@ -1,0 +1,97 @@
+"""12: a fitted survey: see :mod:`nblib.widgets`."""
+from __future__ import annotations
+
+import html
+
+import ipywidgets as widgets
+import numpy as np
+
+from ._controller import (
+    _box,
+    _Controller,
+    _message_widget,
+    _status_widget,
+)
+from .views import MembershipView
+
+
+def fit_explorer(x, y, truth, indeterminacy, falsity, n_u=16, smoothing=1e-6, order=(4, 4), aspect=0.6,
+                 n_range=(4, 40), smoothing_range=(1e-10, 1e-2), n=41):
+    """Net size and smoothing of a least-squares fit (notebook 12), with the fitted surfaces live in 3-D.
+
+    Each change refits with :func:`nblib.fit_surface` (``n_ctrl = (n_u,
+    max(4, round(aspect * n_u)))``, the given ``order``) and sends the new
+    surfaces and control nets into the same view.  Controls: ``"n_u"``
+    (slider "net n_u"), ``"smoothing"`` (logarithmic slider), ``"zero"``
+    (Checkbox "smoothing = 0").  A set-up the fit refuses (e.g. more control
+    points than the data support) is shown in the message line and the last
+    good fit stays.  The status line gives the net, the smoothing and the
+    rms residual per membership.
+
+    Parameters
+    ----------
+    x, y, truth, indeterminacy, falsity : array_like
+        The data collection (as for :func:`nblib.fit_surface`).
+    n_u : int
+        Control points along u at the start.
+    smoothing : float
+    order : (int, int)
+    aspect : float
+        ``n_w / n_u``.
+    n_range, smoothing_range : (number, number)
+        Slider ranges.
+    n : int
+        Grid lines per direction of the drawn surfaces.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        Class ``nblib-fit``; ``box.state`` is the current ``FittedSurface``.
+
+    Examples
+    --------
+    >>> rng = np.random.default_rng(0)
+    >>> px, py = rng.uniform(0, 1, 400), rng.uniform(0, 1, 400)
+    >>> box = fit_explorer(px, py, 0.5 + 0.3 * px, 0.2 + 0 * px, 0.4 - 0.2 * py, n_u=5)
+    >>> box.state.net.shape
+    (5, 4)
+    >>> box.controls["n_u"].value = 6
+    >>> box.state.net.shape, box.message.value
+    ((6, 4), '')
+    """
+    from ..fit import fit_surface
+
+    data = tuple(np.asarray(a, dtype=float) for a in (x, y, truth, indeterminacy, falsity))
+
+    def fit_for(n_u, value):
+        n_w = max(4, round(n_u * aspect))
+        return fit_surface(*data, n_ctrl=(n_u, n_w), order=order, smoothing=value, progress=False)
+
+    message, status = _message_widget(), _status_widget()
+    view = MembershipView(height=520)
+    lo, hi = (float(np.log10(v)) for v in smoothing_range)
+    controls = {
+        "n_u": widgets.IntSlider(value=int(n_u), min=n_range[0], max=n_range[1], description="net n_u",
+                                 continuous_update=False),
+        "smoothing": widgets.FloatLogSlider(value=float(smoothing), base=10, min=lo, max=hi,
+                                            description="smoothing", continuous_update=False),
+        "zero": widgets.Checkbox(value=False, description="smoothing = 0"),
+    }
+    box = _box([widgets.HBox([controls["n_u"], controls["smoothing"], controls["zero"]]), status, message,
+                view.figure], "nblib-fit", controls, message, png=view.static_png, view=view)
+
+    def compute(n_u, smoothing, zero):
+        return fit_for(n_u, 0.0 if zero else smoothing)
+
+    def render(s):
+        view.set_surface(s, grid=s.evaluate(*s.params(n)))
+        rms = ", ".join(f"{f} {v:.3f}" for f, v in s.rms.items())
+        text = f"net {s.net.shape[0]} x {s.net.shape[1]}, smoothing {s.smoothing:.1e}: rms {rms}"
+        view.title = f"fitted surfaces, net {s.net.shape[0]} x {s.net.shape[1]}"  # the numbers: status line
+        status.value = html.escape(text)
+
+    ctl = _Controller(controls, compute, render, message, on_accept=lambda s: setattr(box, "state", s))
+    ctl.start()
+    return box
+
+
