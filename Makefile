@@ -1,13 +1,13 @@
 # Two commands do all the set-up on a fresh clone:
 #   make lab    create/refresh the virtual environment and open the collection in JupyterLab
 #   make test   create/refresh the same environment and run every test
-# Other targets: make student (student copies), make book (static site in site/), make figures, make bench.
+# Other targets: make unit (the fast loop: no notebooks, no browser, no npm), make student (student copies), make book (static site in site/), make figures, make bench.
 PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip install -q --disable-pip-version-check
 
-.PHONY: lab test student book figures bench clean venv venv-teach venv-book venv-test
+.PHONY: lab test unit student book figures bench clean venv venv-teach venv-book venv-test venv-unit
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -34,10 +34,16 @@ $(VENV)/.stamp-test: requirements.txt requirements-teach.txt requirements-book.t
 	$(PIP) -r requirements-test.txt
 	touch $@ $(VENV)/.stamp-teach $(VENV)/.stamp-book $(VENV)/.stamp-lab
 
+# the unit loop needs no npm: the test packages without the book's MathJax tarball
+$(VENV)/.stamp-unit: requirements.txt requirements-teach.txt requirements-book.txt requirements-test.txt pyproject.toml | $(PY)
+	$(PIP) -r requirements-test.txt
+	touch $@
+
 venv: $(VENV)/.stamp-lab
 venv-teach: $(VENV)/.stamp-teach
 venv-book: $(VENV)/.stamp-book
 venv-test: $(VENV)/.stamp-test
+venv-unit: $(VENV)/.stamp-unit
 
 # as root (containers, CI boxes) JupyterLab refuses to start without --allow-root
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
@@ -47,6 +53,12 @@ lab: venv
 
 test: venv-test
 	$(PY) -m pytest -n 2 --dist loadfile $(PYTEST_ARGS)
+
+# the developer's loop: unit, property and hostile-input tests and the doctests; no notebook, no browser
+UNIT_ARGS := nblib tests --ignore=tests/browser --ignore=tests/test_notebooks.py \
+	--ignore=tests/test_exercises.py --ignore=tests/test_course.py -m "not browser and not slow"
+unit: venv-unit
+	$(PY) -m pytest -n 2 $(UNIT_ARGS) $(PYTEST_ARGS)
 
 student: venv-teach
 	$(PY) tools/nbtool.py student --out student
