@@ -10,7 +10,7 @@ Usage::
 
 ``execute`` runs a notebook top to bottom in a fresh kernel (working
 directory ``notebooks/``), stores the outputs, drops the notebook-level
-widget state and collapses the solution cells.  ``student`` writes copies
+widget state and keeps answer cells expanded.  ``student`` writes copies
 without solutions and with the exercise cells' outputs cleared.
 """
 from __future__ import annotations
@@ -129,11 +129,20 @@ def is_check(cell):
 
 
 def tidy(nb):
-    """Drop notebook-level widget state; collapse answer cells; keep metadata small."""
+    """Drop notebook-level widget state; keep answer cells expanded; keep metadata small.
+
+    Answer cells are never collapsed: cell-level ``jupyter.source_hidden``
+    survives nbgrader's ``generate_assignment`` into the release, where a
+    student would find a folded ``# YOUR CODE HERE`` cell.  Solutions are
+    hidden by nbgrader's means only (``ClearSolutions``).
+    """
     nb.metadata.pop("widgets", None)
     for cell in nb.cells:
         if is_answer(cell) or "solution" in tags(cell):
-            cell.metadata.setdefault("jupyter", {})["source_hidden"] = True
+            jupyter = cell.metadata.get("jupyter", {})
+            jupyter.pop("source_hidden", None)
+            if "jupyter" in cell.metadata and not jupyter:
+                del cell.metadata["jupyter"]
         cell.metadata.pop("execution", None)
     return nb
 
@@ -259,8 +268,6 @@ def exercise_problems(nb):
                 problems.append(f"answer cell {nbgrader_meta(c).get('grade_id')} has no solution markers")
             if c.cell_type == "markdown" and "### " in c.source and "SOLUTION" in c.source:
                 problems.append(f"written answer {nbgrader_meta(c).get('grade_id')} carries solution markers")
-            if not c.metadata.get("jupyter", {}).get("source_hidden"):
-                problems.append(f"answer cell {nbgrader_meta(c).get('grade_id')} is not collapsed")
             pending = pending or c.cell_type == "code"
         elif is_check(c):
             if "check(" not in c.source:
