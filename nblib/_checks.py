@@ -35,34 +35,27 @@ goes into the message, e.g. ``knots_u[3]``):
 ``membership(value, name)`` / ``memberships(array, name, ndim=2, shape=None)``
     a membership degree / a float array of them, each finite and in [0, 1]
     (``ndim=None`` accepts any shape, scalars included).
-``membership_order(order, name="order")``
-    a tuple of the three membership names from a stated order: a string such
-    as ``"TFI"`` / ``"T, F, I"`` or an ordered sequence of letters or names.
-    Unordered collections (``set``, ``frozenset``, dict views, mappings) and
-    ``None`` are a ``TypeError``.
 ``choice(value, name, options)``
     ``value`` if it is one of ``options`` (a ``TypeError`` if it is not even
     a string when the options are strings).
-``order(value, n_ctrl, name="order")``
-    ``(order, n_ctrl)`` as ints with ``1 <= order <= n_ctrl``.
-``knot_vector(knots, n_ctrl, order, name="knots")``
-    a new float64 knot array: real finite entries, ``n_ctrl + order`` of
-    them, non-decreasing, multiplicity <= order, non-empty parameter range,
-    and spans that stay finite in floating point.
-``knots_for_order(knots, order, name="knots")``
-    ``(knot array, order)`` when ``n_ctrl`` follows from ``len(knots)``.
+``order(value, n_ctrl, name="order", minimum=1, along=None)``
+    ``(order, n_ctrl)`` as ints with ``minimum <= order <= n_ctrl``.
+``positive(value, name)``
+    a finite real number ``> 0``, as a float.
+``weights(values, name="weights", shape=None)``
+    rational weights: finite, ``> 0``, with ratios a float can carry.
 ``in_range(t, lo, hi, name, detail="")``
     every entry of the float array ``t`` in ``[lo, hi]`` (NaN refused).
 ``mapping(value, name)``
     ``value`` if it is a mapping (``dict`` and the like).
 
-Unchecked fast path: functions whose name ends in ``_fast`` elsewhere in the
-library (``basis._basis_matrix_fast``, ``basis._nonzero_basis_fast``,
-``basis._find_spans_fast``) take arrays that these helpers already checked
-(float64 knots from :func:`knot_vector`, float64 parameters already in the
-range) and do no validation at all -- the idea of scipy's
-``BSpline.construct_fast``.  Surfaces validate their knots once, at
-construction, and evaluate through the fast path.
+Generic checks only: the domain rules live with their objects -- knot
+vectors in :mod:`nblib.knots` (``validate_knots``,
+``validate_knots_for_order``), membership names and tuple orders in
+:mod:`nblib.neutrosophic` (``MEMBERSHIP_NAMES``, ``FIELDS``,
+``parse_membership_order``).  The unchecked fast paths the library's own
+loops use (the role of scipy's ``BSpline.construct_fast``) are in
+:mod:`nblib._kernels`.
 
 Examples
 --------
@@ -80,19 +73,19 @@ TypeError: i = 1.5 (float) is not an integer index
 Traceback (most recent call last):
 ...
 TypeError: u = (1+2j) is not a real number (complex)
->>> membership_order("TFI")
-('truth', 'falsity', 'indeterminacy')
+>>> positive(-1, "radius")
+Traceback (most recent call last):
+...
+ValueError: radius = -1.0; expected a finite number > 0
 """
 from __future__ import annotations
 
 import numbers
-import re
 from collections.abc import Mapping
 
 import numpy as np
 
 __all__ = [
-    "MEMBERSHIP_NAMES",
     "NetIndexError",
     "integer",
     "index",
@@ -100,18 +93,16 @@ __all__ = [
     "reals",
     "membership",
     "memberships",
-    "membership_order",
     "choice",
     "order",
+    "positive",
+    "weights",
     "knot_vector",
-    "knots_for_order",
     "in_range",
     "mapping",
 ]
 
-MEMBERSHIP_NAMES = ("truth", "indeterminacy", "falsity")
 MAX_CTRL = 10_000_000  # control points per direction (more would only exhaust memory)
-_LETTERS = {"T": "truth", "I": "indeterminacy", "F": "falsity"}
 
 
 class NetIndexError(IndexError, ValueError):
@@ -307,137 +298,101 @@ def in_range(t, lo, hi, name, detail=""):
         )
 
 
-# -- orders and knots ----------------------------------------------------------
-def membership_order(order, name="order"):
-    """The three membership names in the stated order (letters or names)."""
-    if order is None:
-        raise TypeError(f"{name} is required: say what the tuple slots are, e.g. 'TFI' (truth, falsity, indeterminacy)")
-    if isinstance(order, (set, frozenset, Mapping)) or type(order).__name__.startswith("dict_"):
-        raise TypeError(
-            f"{name} = {_describe(order)} is unordered ({type(order).__name__}); "
-            "give a string such as 'TFI' or an ordered sequence (list or tuple)"
-        )
-    if isinstance(order, str):
-        items = [c for c in re.split(r"[\s,<>]+", order) if c]
-        if len(items) == 1 and len(items[0]) == 3:
-            items = list(items[0])
-    elif isinstance(order, (list, tuple)):
-        items = list(order)
-        for i, it in enumerate(items):
-            if not isinstance(it, str):
-                raise TypeError(f"{name}[{i}] = {_describe(it)} is not a string; expected 'T', 'I', 'F' or a name")
-    else:
-        raise TypeError(
-            f"{name} = {_describe(order)} ({type(order).__name__}); "
-            "expected a string such as 'TFI' or a list/tuple of letters or names"
-        )
-    names = tuple(_LETTERS.get(it.upper(), it.lower()) if len(it) == 1 else it.lower() for it in items)
-    if sorted(names) != sorted(MEMBERSHIP_NAMES):
-        raise ValueError(
-            f"{name} = {order!r}; expected a permutation of T, I, F "
-            f"(e.g. 'TFI' for the paper's <(x, y); T, F, I> tuples)"
-        )
-    return names
+# -- orders ----------------------------------------------------------------
+def order(value, n_ctrl, name="order", minimum=1, along=None):
+    """``(int(order), int(n_ctrl))`` with ``minimum <= order <= n_ctrl``.
 
-
-def order(value, n_ctrl, name="order"):
-    """``(int(order), int(n_ctrl))`` with ``1 <= order <= n_ctrl``."""
+    With ``along`` (``"u"`` or ``"w"``) the message says the bound is the
+    number of control points along that direction (``order_u``, ``order_w``).
+    """
     value = integer(value, name)
     n_ctrl = integer(n_ctrl, "n_ctrl")
     if n_ctrl < 1:
         raise ValueError(f"n_ctrl = {n_ctrl}; expected at least 1 control point")
     if n_ctrl > MAX_CTRL:
         raise ValueError(f"n_ctrl = {n_ctrl}; at most {MAX_CTRL:,} control points per direction are supported")
-    if value < 1:
-        raise ValueError(f"{name} = {value}; expected an order >= 1 (order = degree + 1)")
+    if along is not None:
+        if not minimum <= value <= n_ctrl:
+            raise ValueError(
+                f"{name} = {value}; expected {minimum} <= {name} <= {n_ctrl} (the number of control points "
+                f"along {along})"
+            )
+        return value, n_ctrl
+    if value < minimum:
+        raise ValueError(f"{name} = {value}; expected an order >= {minimum} (order = degree + 1)")
     if value > n_ctrl:
         raise ValueError(
             f"{name} = {value} is larger than the number of control points n_ctrl = {n_ctrl}; "
-            f"expected 1 <= {name} <= n_ctrl"
+            f"expected {minimum} <= {name} <= n_ctrl"
         )
     return value, n_ctrl
 
 
-def _knot_array(knots, name):
-    if isinstance(knots, np.ndarray) and knots.dtype.kind in "iuf":
-        if knots.ndim != 1:
-            raise ValueError(f"{name} must be one-dimensional, got shape {knots.shape}")
-        return knots.astype(np.float64, copy=True)
-    if knots is None or isinstance(knots, (str, bytes)) or not hasattr(knots, "__len__"):
-        raise TypeError(f"{name} must be a sequence of numbers, got {type(knots).__name__}")
-    if isinstance(knots, (set, frozenset, Mapping)):
-        raise TypeError(f"{name} must be an ordered sequence of numbers, got {type(knots).__name__}")
-    values = list(knots)
-    for i, v in enumerate(values):
-        if hasattr(v, "__len__") and not isinstance(v, (str, bytes)):
-            raise ValueError(f"{name} must be one-dimensional; {name}[{i}] = {_describe(v)} is a sequence")
-    return np.array([_real_scalar(v, f"{name}[{i}]") for i, v in enumerate(values)], dtype=np.float64)
+def positive(value, name):
+    """``float(value)`` for a finite real number ``> 0`` (the one "must be positive" check).
+
+    Examples
+    --------
+    >>> positive(2, "radius")
+    2.0
+    >>> positive(0.0, "radius")
+    Traceback (most recent call last):
+    ...
+    ValueError: radius = 0.0; expected a finite number > 0
+    """
+    out = real(value, name)
+    if not out > 0:
+        raise ValueError(f"{name} = {out!r}; expected a finite number > 0")
+    return out
 
 
-def knot_vector(knots, n_ctrl, order_, name="knots"):
-    """A validated new float64 knot vector for ``n_ctrl`` functions of order ``order_``."""
-    order_, n_ctrl = order(order_, n_ctrl)
-    t = _knot_array(knots, name)
-    bad = np.flatnonzero(~np.isfinite(t))
+def weights(values, name="weights", shape=None):
+    """A new float64 array of rational weights: finite, ``> 0``, ratios a float can carry.
+
+    Bools are refused like everywhere else; the first bad entry is named.
+    A rational combination only depends on the ratios of the weights, so the
+    smallest weight must be at least the smallest normal float times the
+    largest (a smaller ratio underflows to a zero weight).
+
+    Examples
+    --------
+    >>> weights([[1, 2], [3, 4]], shape=(2, 2)).tolist()
+    [[1.0, 2.0], [3.0, 4.0]]
+    >>> weights([[1.0, -1.0]])
+    Traceback (most recent call last):
+    ...
+    ValueError: weights[0, 1] = -1.0; expected a finite weight > 0
+    """
+    ndim = 2 if shape is None else len(shape)
+    arr = reals(values, name, ndim=ndim, finite=False)
+    if shape is not None and arr.shape != tuple(shape):
+        raise ValueError(f"{name} has shape {arr.shape}, expected {tuple(shape)} (one per control point)")
+    bad = np.argwhere(~(np.isfinite(arr) & (arr > 0)))
     if bad.size:
-        i = int(bad[0])
-        raise ValueError(f"{name}[{i}] = {float(t[i])!r} is not finite; expected finite real knots")
-    if t.size != n_ctrl + order_:
-        raise ValueError(
-            f"{name}: expected n_ctrl + order = {n_ctrl} + {order_} = {n_ctrl + order_} knots, got {t.size}"
-        )
-    with np.errstate(over="ignore"):
-        diffs = np.diff(t)
-    drops = np.flatnonzero(diffs < 0)
-    if drops.size:
-        i = int(drops[0]) + 1
-        raise ValueError(
-            f"{name} must be non-decreasing, but {name}[{i}] = {float(t[i])!r} < "
-            f"{name}[{i - 1}] = {float(t[i - 1])!r}"
-        )
-    values, counts = np.unique(t, return_counts=True)
-    if counts.max() > order_:
-        v = values[np.argmax(counts)]
-        raise ValueError(
-            f"{name}: knot {float(v)!r} is repeated {counts.max()} times; expected multiplicity <= order = {order_}"
-        )
-    if not t[order_ - 1] < t[n_ctrl]:
-        raise ValueError(
-            f"empty parameter range: {name}[{order_ - 1}] = {float(t[order_ - 1])!r} and "
-            f"{name}[{n_ctrl}] = {float(t[n_ctrl])!r} must satisfy start < end"
-        )
-    # spans must stay finite and resolvable in float arithmetic: the basis divides by
-    # differences of knots, so t[-1] - t[0] must not overflow, and the smallest non-zero
-    # difference must have an invertible reciprocal (no subnormal spans)
-    with np.errstate(over="ignore"):
-        width = t[-1] - t[0]
-    if not np.isfinite(width):
-        raise ValueError(
-            f"{name} spans [{float(t[0])!r}, {float(t[-1])!r}], wider than the largest float; "
-            "rescale the parameters (the basis does not change under an affine map of the knots)"
-        )
-    steps = diffs[diffs > 0]
-    if steps.size and steps.min() < np.finfo(float).tiny:
-        i = int(np.flatnonzero(diffs == steps.min())[0])
-        raise ValueError(
-            f"{name}[{i + 1}] - {name}[{i}] = {float(steps.min())!r} is a subnormal knot span; "
-            "rescale the parameters (spans must be at least the smallest normal float)"
-        )
-    return t
+        idx = tuple(bad[0])
+        raise ValueError(f"{_where(name, idx)} = {float(arr[idx])!r}; expected a finite weight > 0")
+    if arr.size:
+        ratio = arr.min() / arr.max()
+        if not ratio >= np.finfo(float).tiny:
+            idx = np.unravel_index(np.argmin(arr), arr.shape)
+            raise ValueError(
+                f"{_where(name, idx)} = {float(arr[idx])!r} is {ratio:.3g} times the largest weight "
+                f"{float(arr.max())!r}; ratios below {np.finfo(float).tiny:.3g} cannot be evaluated"
+            )
+    return arr
+
+
+# -- kept for the modules that have not switched yet (deboor, refine): the knot rules live in
+# nblib.knots (validate_knots, validate_knots_for_order); these forward there at call time
+def knot_vector(knots, n_ctrl, order_, name="knots"):
+    """Forwards to :func:`nblib.knots.validate_knots` (the knot rules live with the knots)."""
+    from .knots import validate_knots
+
+    return validate_knots(knots, n_ctrl, order_, name)
 
 
 def knots_for_order(knots, order_, name="knots"):
-    """``(validated knots, int order)`` for a basis whose size follows from ``len(knots)``."""
-    order_ = integer(order_, "order")
-    if knots is None or isinstance(knots, (str, bytes)) or not hasattr(knots, "__len__"):
-        raise TypeError(f"{name} must be a sequence of numbers, got {type(knots).__name__}")
-    if order_ < 1:
-        raise ValueError(f"order = {order_}; expected an order >= 1 (order = degree + 1)")
-    knots = _knot_array(knots, name)  # entries checked before the length
-    n_ctrl = len(knots) - order_
-    if n_ctrl < 1:
-        raise ValueError(
-            f"{len(knots)} knots cannot carry a basis of order {order_}; "
-            f"expected at least order + 1 = {order_ + 1} knots"
-        )
-    return knot_vector(knots, n_ctrl, order_, name), order_
+    """Forwards to :func:`nblib.knots.validate_knots_for_order`."""
+    from .knots import validate_knots_for_order
+
+    return validate_knots_for_order(knots, order_, name)

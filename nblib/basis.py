@@ -15,7 +15,14 @@ from __future__ import annotations
 import numpy as np
 
 from . import _checks
-from .knots import _range_fast
+from ._kernels import basis_matrix_fast as _basis_matrix_fast
+from ._kernels import check_in_range as _check_in_range
+from ._kernels import find_spans_fast as _find_spans_fast
+from ._kernels import nonzero_basis_fast as _nonzero_basis_fast
+from ._kernels import range_fast as _range_fast
+from ._kernels import span_band as _span_band  # noqa: F401 (old private names: fit, surface, tests)
+from ._kernels import span_values as _span_values  # noqa: F401
+from .knots import validate_knots_for_order
 
 __all__ = ["basis_matrix", "find_spans", "support", "as_params", "nonzero_basis"]
 
@@ -38,11 +45,6 @@ def as_params(params, name="params"):
     return _checks.reals(params, name, ndim=1, finite=False)
 
 
-def _check_in_range(t, knots, order, name):
-    lo, hi = _range_fast(knots, order)
-    _checks.in_range(t, lo, hi, name, f" = [knots[{order - 1}], knots[{len(knots) - order}]]")
-
-
 def find_spans(params, knots, order, name="params"):
     """Index ``s`` of the knot span ``[t_s, t_{s+1})`` holding each parameter.
 
@@ -60,43 +62,9 @@ def find_spans(params, knots, order, name="params"):
     return _find_spans_fast(t, knots, order)
 
 
-def _find_spans_fast(t, knots, order):
-    """:func:`find_spans` on a checked float knot array and in-range float parameters (no checks)."""
-    n_ctrl = knots.size - order
-    spans = np.searchsorted(knots, t, side="right") - 1
-    # close the last non-empty span: largest s <= n_ctrl - 1 with t_s < t_{s+1}
-    last = n_ctrl - 1
-    while knots[last] == knots[last + 1]:
-        last -= 1
-    return np.clip(spans, order - 1, last)
-
-
 def _checked_knots(knots, order):
     """``(validated float knots, int order)`` for a basis whose size follows from ``len(knots)``."""
-    return _checks.knots_for_order(knots, order)
-
-
-def _cox_de_boor(t, knots, order, stop_order):
-    """Dense Cox–de Boor table: the basis matrix of every order up to ``order``.
-
-    Returns a list ``B`` with ``B[q]`` of shape ``(len(t), len(knots) - q)``,
-    ``q = 1 .. order`` (``B[0]`` unused), evaluated on the spans of ``order``.
-    """
-    spans = _find_spans_fast(t, knots, order)
-    n_all = knots.size - 1
-    table = [None] * (order + 1)
-    b = np.zeros((t.size, n_all))
-    b[np.arange(t.size), spans] = 1.0
-    table[1] = b
-    for q in range(2, stop_order + 1):
-        left_den = knots[q - 1 : q - 1 + n_all - q + 1] - knots[: n_all - q + 1]
-        right_den = knots[q : q + n_all - q + 1] - knots[1 : n_all - q + 2]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            left = np.where(left_den > 0, (t[:, None] - knots[None, : n_all - q + 1]) / left_den, 0.0)
-            right = np.where(right_den > 0, (knots[None, q : q + n_all - q + 1] - t[:, None]) / right_den, 0.0)
-        b = left * b[:, :-1] + right * b[:, 1:]
-        table[q] = b
-    return table
+    return validate_knots_for_order(knots, order)
 
 
 def basis_matrix(params, knots, order, derivative=0, name="params"):
@@ -153,22 +121,6 @@ def basis_matrix(params, knots, order, derivative=0, name="params"):
     t = as_params(params, name)
     _check_in_range(t, knots, order, name)
     return _basis_matrix_fast(t, knots, order, derivative)
-
-
-def _basis_matrix_fast(t, knots, order, derivative=0):
-    """:func:`basis_matrix` on checked arrays: float64 knots from ``_checks.knot_vector``,
-    float64 parameters inside the range, an int derivative order (no checks)."""
-    table = _cox_de_boor(t, knots, order, order - derivative)
-    b = table[order - derivative]
-    for q in range(order - derivative + 1, order + 1):
-        n_q = knots.size - q
-        left_den = knots[q - 1 : q - 1 + n_q] - knots[:n_q]
-        right_den = knots[q : q + n_q] - knots[1 : 1 + n_q]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            left = np.where(left_den > 0, 1.0 / left_den, 0.0)
-            right = np.where(right_den > 0, 1.0 / right_den, 0.0)
-        b = (q - 1) * (b[:, :-1] * left - b[:, 1:] * right)
-    return b
 
 
 def support(knots, order, i):
@@ -244,43 +196,3 @@ def nonzero_basis(params, knots, order, name="params"):
     t = as_params(params, name)
     _check_in_range(t, knots, order, name)
     return _nonzero_basis_fast(t, knots, order)
-
-
-def _nonzero_basis_fast(t, knots, order):
-    """:func:`nonzero_basis` on checked arrays (no checks): ``(spans, values)``."""
-    spans = _find_spans_fast(t, knots, order)
-    return spans, _span_values(t, knots, spans, order)
-
-
-def _span_values(t, knots, spans, order):
-    """The loop of :func:`nonzero_basis` on checked float arrays (no validation).
-
-    Each column is a contiguous 1-D array (strided columns of a 2-D array were
-    about twice as slow for a million parameters); same operations, same order,
-    bitwise the same values.
-    """
-    cols = [np.ones(t.size)]
-    left = [None] * order
-    right = [None] * order
-    for j in range(1, order):
-        left[j] = t - knots[spans + 1 - j]
-        right[j] = knots[spans + j] - t
-        saved = np.zeros(t.size)
-        for r in range(j):
-            # right[r+1] + left[j-r] = t_{s+r+1} - t_{s+1-j+r} >= t_{s+1} - t_s > 0
-            temp = cols[r] / (right[r + 1] + left[j - r])
-            cols[r] = saved + right[r + 1] * temp
-            saved = left[j - r] * temp
-        cols.append(saved)
-    return np.stack(cols, axis=1)
-
-
-def _span_band(t, knots, spans, order, derivative):
-    """Band ``(len(t), order)`` of ``basis_matrix(t, knots, order, derivative)`` on ``spans``.
-
-    Row ``a`` holds the columns ``spans[a] - order + 1 .. spans[a]`` of the dense
-    matrix, bitwise (the other columns of a row are exactly zero).
-    """
-    dense = _basis_matrix_fast(t, knots, order, derivative)
-    cols = (spans - (order - 1))[:, None] + np.arange(order)
-    return np.take_along_axis(dense, cols, axis=1)

@@ -8,14 +8,18 @@ basis functions of a given **order** (``degree = order - 1``) has
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import numpy as np
 
 from . import _checks
+from ._kernels import range_fast as _range_fast  # the old private name (surface)
 
 __all__ = [
     "clamped_knots",
     "uniform_knots",
     "validate_knots",
+    "validate_knots_for_order",
     "validate_order",
     "parameter_range",
     "greville",
@@ -89,7 +93,7 @@ def clamped_knots(n_ctrl, order, domain=(0.0, 1.0)):
     a, b = _validate_domain(domain)
     inner = np.linspace(a, b, n_ctrl - order + 2)
     knots = np.concatenate([np.full(order - 1, a), inner, np.full(order - 1, b)])
-    return _checks.knot_vector(knots, n_ctrl, order)  # spans a float can carry (no subnormal span)
+    return _knot_vector(knots, n_ctrl, order)  # spans a float can carry (no subnormal span)
 
 
 def uniform_knots(n_ctrl, order, domain=(0.0, 1.0)):
@@ -133,7 +137,7 @@ def uniform_knots(n_ctrl, order, domain=(0.0, 1.0)):
             f"domain = ({a!r}, {b!r}): the uniform knots outside it overflow the float range; "
             "rescale the domain (the basis does not change under an affine map of the knots)"
         )
-    return _checks.knot_vector(knots, n_ctrl, order)
+    return _knot_vector(knots, n_ctrl, order)
 
 
 def as_knots(knots):
@@ -145,7 +149,7 @@ def as_knots(knots):
     >>> as_knots([0, Fraction(1, 2), 1.0]).tolist()
     [0.0, 0.5, 1.0]
     """
-    return _checks._knot_array(knots, "knots")
+    return _knot_array(knots, "knots")
 
 
 def validate_knots(knots, n_ctrl, order, name="knots"):
@@ -169,12 +173,106 @@ def validate_knots(knots, n_ctrl, order, name="knots"):
     ...
     ValueError: knots: expected n_ctrl + order = 4 + 3 = 7 knots, got 4
     """
-    return _checks.knot_vector(knots, n_ctrl, order, name)
+    return _knot_vector(knots, n_ctrl, order, name)
 
 
-def _range_fast(t, order):
-    """Parameter range of a checked float knot array (no validation)."""
-    return float(t[order - 1]), float(t[t.size - order])
+# -- the knot rules (one home: every module validates knots through these) ----------
+def _knot_array(knots, name):
+    if isinstance(knots, np.ndarray) and knots.dtype.kind in "iuf":
+        if knots.ndim != 1:
+            raise ValueError(f"{name} must be one-dimensional, got shape {knots.shape}")
+        return knots.astype(np.float64, copy=True)
+    if knots is None or isinstance(knots, (str, bytes)) or not hasattr(knots, "__len__"):
+        raise TypeError(f"{name} must be a sequence of numbers, got {type(knots).__name__}")
+    if isinstance(knots, (set, frozenset, Mapping)):
+        raise TypeError(f"{name} must be an ordered sequence of numbers, got {type(knots).__name__}")
+    values = list(knots)
+    for i, v in enumerate(values):
+        if hasattr(v, "__len__") and not isinstance(v, (str, bytes)):
+            raise ValueError(f"{name} must be one-dimensional; {name}[{i}] = {_checks._describe(v)} is a sequence")
+    return np.array([_checks._real_scalar(v, f"{name}[{i}]") for i, v in enumerate(values)], dtype=np.float64)
+
+
+def _knot_vector(knots, n_ctrl, order_, name="knots"):
+    """A validated new float64 knot vector for ``n_ctrl`` functions of order ``order_``."""
+    order_, n_ctrl = _checks.order(order_, n_ctrl)
+    t = _knot_array(knots, name)
+    bad = np.flatnonzero(~np.isfinite(t))
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError(f"{name}[{i}] = {float(t[i])!r} is not finite; expected finite real knots")
+    if t.size != n_ctrl + order_:
+        raise ValueError(
+            f"{name}: expected n_ctrl + order = {n_ctrl} + {order_} = {n_ctrl + order_} knots, got {t.size}"
+        )
+    with np.errstate(over="ignore"):
+        diffs = np.diff(t)
+    drops = np.flatnonzero(diffs < 0)
+    if drops.size:
+        i = int(drops[0]) + 1
+        raise ValueError(
+            f"{name} must be non-decreasing, but {name}[{i}] = {float(t[i])!r} < "
+            f"{name}[{i - 1}] = {float(t[i - 1])!r}"
+        )
+    values, counts = np.unique(t, return_counts=True)
+    if counts.max() > order_:
+        v = values[np.argmax(counts)]
+        raise ValueError(
+            f"{name}: knot {float(v)!r} is repeated {counts.max()} times; expected multiplicity <= order = {order_}"
+        )
+    if not t[order_ - 1] < t[n_ctrl]:
+        raise ValueError(
+            f"empty parameter range: {name}[{order_ - 1}] = {float(t[order_ - 1])!r} and "
+            f"{name}[{n_ctrl}] = {float(t[n_ctrl])!r} must satisfy start < end"
+        )
+    # spans must stay finite and resolvable in float arithmetic: the basis divides by
+    # differences of knots, so t[-1] - t[0] must not overflow, and the smallest non-zero
+    # difference must have an invertible reciprocal (no subnormal spans)
+    with np.errstate(over="ignore"):
+        width = t[-1] - t[0]
+    if not np.isfinite(width):
+        raise ValueError(
+            f"{name} spans [{float(t[0])!r}, {float(t[-1])!r}], wider than the largest float; "
+            "rescale the parameters (the basis does not change under an affine map of the knots)"
+        )
+    steps = diffs[diffs > 0]
+    if steps.size and steps.min() < np.finfo(float).tiny:
+        i = int(np.flatnonzero(diffs == steps.min())[0])
+        raise ValueError(
+            f"{name}[{i + 1}] - {name}[{i}] = {float(steps.min())!r} is a subnormal knot span; "
+            "rescale the parameters (spans must be at least the smallest normal float)"
+        )
+    return t
+
+
+def validate_knots_for_order(knots, order_, name="knots"):
+    """``(validated float64 knots, int order)`` for a basis whose size follows from ``len(knots)``.
+
+    The checks of :func:`validate_knots` with ``n_ctrl = len(knots) - order``.
+
+    Examples
+    --------
+    >>> t, order = validate_knots_for_order([0, 0, 1, 1], 2)
+    >>> t.tolist(), order
+    ([0.0, 0.0, 1.0, 1.0], 2)
+    >>> validate_knots_for_order([0, 1], 2)
+    Traceback (most recent call last):
+    ...
+    ValueError: 2 knots cannot carry a basis of order 2; expected at least order + 1 = 3 knots
+    """
+    order_ = _checks.integer(order_, "order")
+    if knots is None or isinstance(knots, (str, bytes)) or not hasattr(knots, "__len__"):
+        raise TypeError(f"{name} must be a sequence of numbers, got {type(knots).__name__}")
+    if order_ < 1:
+        raise ValueError(f"order = {order_}; expected an order >= 1 (order = degree + 1)")
+    knots = _knot_array(knots, name)  # entries checked before the length
+    n_ctrl = len(knots) - order_
+    if n_ctrl < 1:
+        raise ValueError(
+            f"{len(knots)} knots cannot carry a basis of order {order_}; "
+            f"expected at least order + 1 = {order_ + 1} knots"
+        )
+    return _knot_vector(knots, n_ctrl, order_, name), order_
 
 
 def parameter_range(knots, order):
@@ -185,7 +283,7 @@ def parameter_range(knots, order):
     >>> parameter_range([0, 0, 0, 0.5, 1, 1, 1], 3)
     (0.0, 1.0)
     """
-    t, order = _checks.knots_for_order(knots, order)
+    t, order = validate_knots_for_order(knots, order)
     return _range_fast(t, order)
 
 
@@ -200,7 +298,7 @@ def greville(knots, order):
     >>> greville(clamped_knots(4, 3), 3).tolist()
     [0.0, 0.25, 0.75, 1.0]
     """
-    t, order = _checks.knots_for_order(knots, order)
+    t, order = validate_knots_for_order(knots, order)
     n_ctrl = t.size - order
     if order == 1:
         return t[:n_ctrl].copy()

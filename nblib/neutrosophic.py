@@ -17,12 +17,13 @@ import io
 import json
 import re
 import types
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import _checks
-from ._checks import MEMBERSHIP_NAMES, NetIndexError
+from ._checks import NetIndexError
 from ._frozen import Frozen
 
 __all__ = [
@@ -35,7 +36,11 @@ __all__ = [
     "NetIndexError",
 ]
 
+MEMBERSHIP_NAMES = ("truth", "indeterminacy", "falsity")
+"""The three memberships, in the order of Definition 1 (the one tuple of their names)."""
 FIELDS = ("x", "y") + MEMBERSHIP_NAMES
+"""The five fields of a control point: the position and the three memberships."""
+_LETTERS = {"T": "truth", "I": "indeterminacy", "F": "falsity"}
 PROVENANCE_KINDS = ("printed", "corrected", "reconstructed", "user")
 FORMAT_VERSION = 1  # of the JSON document written by ControlNet.to_json
 _MAX_TEXT = 200_000_000  # characters of JSON/CSV text read at most (a 1000 x 1000 net is about 100 MB of CSV)
@@ -57,6 +62,38 @@ def check_membership(value, name="membership"):
     return _checks.membership(value, name)
 
 
+def _membership_order(order, name="order"):
+    """The three membership names in the stated order (letters or names)."""
+    if order is None:
+        raise TypeError(f"{name} is required: say what the tuple slots are, e.g. 'TFI' (truth, falsity, indeterminacy)")
+    if isinstance(order, (set, frozenset, Mapping)) or type(order).__name__.startswith("dict_"):
+        raise TypeError(
+            f"{name} = {_checks._describe(order)} is unordered ({type(order).__name__}); "
+            "give a string such as 'TFI' or an ordered sequence (list or tuple)"
+        )
+    if isinstance(order, str):
+        items = [c for c in re.split(r"[\s,<>]+", order) if c]
+        if len(items) == 1 and len(items[0]) == 3:
+            items = list(items[0])
+    elif isinstance(order, (list, tuple)):
+        items = list(order)
+        for i, it in enumerate(items):
+            if not isinstance(it, str):
+                raise TypeError(f"{name}[{i}] = {_checks._describe(it)} is not a string; expected 'T', 'I', 'F' or a name")
+    else:
+        raise TypeError(
+            f"{name} = {_checks._describe(order)} ({type(order).__name__}); "
+            "expected a string such as 'TFI' or a list/tuple of letters or names"
+        )
+    names = tuple(_LETTERS.get(it.upper(), it.lower()) if len(it) == 1 else it.lower() for it in items)
+    if sorted(names) != sorted(MEMBERSHIP_NAMES):
+        raise ValueError(
+            f"{name} = {order!r}; expected a permutation of T, I, F "
+            f"(e.g. 'TFI' for the paper's <(x, y); T, F, I> tuples)"
+        )
+    return names
+
+
 def parse_membership_order(order):
     """Normalise a stated tuple order to a tuple of membership names.
 
@@ -72,7 +109,7 @@ def parse_membership_order(order):
     >>> parse_membership_order(("truth", "indeterminacy", "falsity"))
     ('truth', 'indeterminacy', 'falsity')
     """
-    return _checks.membership_order(order)
+    return _membership_order(order)
 
 
 @dataclass(frozen=True)
@@ -351,7 +388,7 @@ class ControlNet(Frozen):
         >>> float(net.truth[0, 0]), float(net.falsity[0, 0]), float(net.indeterminacy[0, 0])
         (0.4, 0.7, 0.2)
         """
-        names = _checks.membership_order(order)
+        names = _membership_order(order)
         if isinstance(rows, (str, bytes)) or not hasattr(rows, "__iter__"):
             raise TypeError(f"rows must be a nested sequence of tuples, got {type(rows).__name__}")
         rows = list(rows)

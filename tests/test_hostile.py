@@ -267,23 +267,6 @@ def test_knot_vectors_a_float_cannot_carry(knots, order, fragment):
     check(lambda: validate_knots(knots, len(knots) - order, order), ValueError, fragment)
 
 
-def test_unchecked_fast_path_is_not_revalidating():
-    # the surface's knots were checked once; its evaluation does not read them through the checks
-    from nblib import _checks
-
-    s = NBSplineSurface(paper_example(), 4, 3)
-    calls = []
-    original = _checks.knot_vector
-    try:
-        _checks.knot_vector = lambda *a, **k: calls.append(a) or original(*a, **k)
-        s.evaluate(*s.params(7))
-        s.evaluate_at([0.2], [0.3])
-        s.basis([0.5], [0.5])
-    finally:
-        _checks.knot_vector = original
-    assert calls == []
-
-
 # -- 6. tuple text: every slot present, nothing shifted ---------------------------------------------
 @pytest.mark.parametrize(
     "text, fragments",
