@@ -29,6 +29,7 @@ regime, so both are on record.
 Writes benchmarks/results/latest.md and latest.png, and the same table to
 benchmarks/RESULTS.md and the plot to benchmarks/RESULTS.png (committed).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -46,43 +47,93 @@ def _parse_args(argv=None):
         epilog="Default run: all sections except nbval, about 4 minutes on 2 cores.",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("--only", default=",".join(SECTIONS), help=f"comma-separated sections, from {SECTIONS}")
-    p.add_argument("--quick", action="store_true", help="small configuration for development (G up to 400)")
-    p.add_argument("--grid-sizes", default=None, help="comma-separated G values (default 200,1000,2000)")
-    p.add_argument("--repeats", type=int, default=7, help="repeats of the fast methods (default 7)")
-    p.add_argument("--full", action="store_true", help="also run the slow references at every G")
-    p.add_argument("--clock", choices=("cpu", "wall"), default="cpu", help="process CPU time or wall time")
-    p.add_argument("--memory", choices=("fresh", "reused"), default="fresh",
-                   help="large arrays on fresh pages each call (default) or recycled heap memory")
-    p.add_argument("--nbval", action="store_true", help="also time the notebooks under nbval (slow)")
-    p.add_argument("--out", default=os.path.join(HERE, "results"), help="directory for latest.md/png")
-    p.add_argument("--no-commit-copy", action="store_true",
-                   help="do not write benchmarks/RESULTS.md and RESULTS.png")
-    p.add_argument("--keep-openblas-env", action="store_true",
-                   help="keep OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE if set (default: rerun without them)")
+    p.add_argument(
+        "--only",
+        default=",".join(SECTIONS),
+        help=f"comma-separated sections, from {SECTIONS}",
+    )
+    p.add_argument(
+        "--quick",
+        action="store_true",
+        help="small configuration for development (G up to 400)",
+    )
+    p.add_argument(
+        "--grid-sizes",
+        default=None,
+        help="comma-separated G values (default 200,1000,2000)",
+    )
+    p.add_argument(
+        "--repeats", type=int, default=7, help="repeats of the fast methods (default 7)"
+    )
+    p.add_argument(
+        "--full", action="store_true", help="also run the slow references at every G"
+    )
+    p.add_argument(
+        "--clock",
+        choices=("cpu", "wall"),
+        default="cpu",
+        help="process CPU time or wall time",
+    )
+    p.add_argument(
+        "--memory",
+        choices=("fresh", "reused"),
+        default="fresh",
+        help="large arrays on fresh pages each call (default) or recycled heap memory",
+    )
+    p.add_argument(
+        "--nbval",
+        action="store_true",
+        help="also time the notebooks under nbval (slow)",
+    )
+    p.add_argument(
+        "--out",
+        default=os.path.join(HERE, "results"),
+        help="directory for latest.md/png",
+    )
+    p.add_argument(
+        "--no-commit-copy",
+        action="store_true",
+        help="do not write benchmarks/RESULTS.md and RESULTS.png",
+    )
+    p.add_argument(
+        "--keep-openblas-env",
+        action="store_true",
+        help="keep OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE if set (default: rerun without them)",
+    )
     return p.parse_args(argv)
 
 
 ARGS = _parse_args() if __name__ == "__main__" else None
 
-# --- environment: before numpy is imported ------------------------------------------------
+# --- environment: before numpy is imported --------------------------------------------
 if __name__ == "__main__":
     # OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE (set on some machines for old OpenBLAS builds) slow a
     # current numpy down; for benchmarking, rerun this command alone without both of them.
     _ob = [v for v in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE") if v in os.environ]
     if _ob and not ARGS.keep_openblas_env:
-        env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")}
+        env = {
+            k: v
+            for k, v in os.environ.items()
+            if k not in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
+        }
         env["NBLIB_BENCH_UNSET"] = ",".join(f"{k}={os.environ[k]}" for k in _ob)
-        print(f"note: rerunning without {', '.join(_ob)} (see --keep-openblas-env)", flush=True)
+        print(
+            f"note: rerunning without {', '.join(_ob)} (see --keep-openblas-env)",
+            flush=True,
+        )
         os.execve(sys.executable, [sys.executable, *sys.argv], env)
-    for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS"):
+    for var in (
+        "OPENBLAS_NUM_THREADS",
+        "OMP_NUM_THREADS",
+        "MKL_NUM_THREADS",
+        "BLIS_NUM_THREADS",
+    ):
         os.environ[var] = "1"
     os.environ.setdefault("MPLBACKEND", "Agg")
     sys.path.insert(0, ROOT)
 
 import ctypes  # noqa: E402
 import gc  # noqa: E402
-import io  # noqa: E402
 import platform  # noqa: E402
 import statistics  # noqa: E402
 import subprocess  # noqa: E402
@@ -98,11 +149,17 @@ except ImportError:  # pragma: no cover
     threadpool_info = None
 
 import nblib  # noqa: E402
-from nblib import ControlNet, NBSplineSurface, basis_matrix, paper_example, tensor_product  # noqa: E402
+from nblib import (  # noqa: E402
+    ControlNet,
+    NBSplineSurface,
+    basis_matrix,
+    paper_example,
+    tensor_product,
+)
 
 FIELDS = ("x", "y", "truth", "indeterminacy", "falsity")
 
-# --- allocator regime --------------------------------------------------------------------------
+# --- allocator regime -----------------------------------------------------------------
 _M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
 
 
@@ -117,14 +174,18 @@ def set_memory_regime(kind):
         libc = ctypes.CDLL("libc.so.6")
     except OSError:
         return False
-    if kind == "fresh":  # glibc's initial threshold, kept fixed: every array >= 128 KiB is new memory
+    if (
+        kind == "fresh"
+    ):  # glibc's initial threshold, kept fixed: every array >= 128 KiB is new memory
         ok = libc.mallopt(_M_MMAP_THRESHOLD, 1 << 17)
     else:  # up to 32 MiB from the heap, never given back: memory recycled between calls
-        ok = libc.mallopt(_M_MMAP_THRESHOLD, 1 << 25) and libc.mallopt(_M_TRIM_THRESHOLD, 1 << 30)
+        ok = libc.mallopt(_M_MMAP_THRESHOLD, 1 << 25) and libc.mallopt(
+            _M_TRIM_THRESHOLD, 1 << 30
+        )
     return bool(ok)
 
 
-# --- timing ---------------------------------------------------------------------------------------
+# --- timing ---------------------------------------------------------------------------
 def clock():
     return time.process_time() if ARGS.clock == "cpu" else time.perf_counter()
 
@@ -167,7 +228,7 @@ def fmt_ms(sec):
     return f"{ms:.2f} ms"
 
 
-# --- nets --------------------------------------------------------------------------------------------
+# --- nets -----------------------------------------------------------------------------
 def cubic_net(n, seed):
     rng = np.random.default_rng(seed)
     x, y = np.meshgrid(np.linspace(-16, 16, n), np.linspace(16, -16, n), indexing="ij")
@@ -182,7 +243,7 @@ def surfaces():
     ]
 
 
-# --- grid evaluation methods ---------------------------------------------------------------------------
+# --- grid evaluation methods ----------------------------------------------------------
 def method_floor(G):
     return lambda: [np.full((G, G), 1.0) for _ in FIELDS]
 
@@ -222,12 +283,16 @@ def method_scipy_dm(s, u, w):
 def method_ndbspline(s, u, w):
     from scipy.interpolate import NdBSpline
 
-    c = np.stack([np.asarray(s.net.field(f)) for f in FIELDS], axis=-1)  # all fields in one spline
+    c = np.stack(
+        [np.asarray(s.net.field(f)) for f in FIELDS], axis=-1
+    )  # all fields in one spline
     spline = NdBSpline((s.knots_u, s.knots_w), c, (s.order_u - 1, s.order_w - 1))
 
     def run():
         uu, ww = np.meshgrid(u, w, indexing="ij")
-        vals = spline(np.stack([uu.ravel(), ww.ravel()], axis=-1)).reshape(u.size, w.size, len(FIELDS))
+        vals = spline(np.stack([uu.ravel(), ww.ravel()], axis=-1)).reshape(
+            u.size, w.size, len(FIELDS)
+        )
         return [vals[..., k] for k in range(len(FIELDS))]
 
     return run
@@ -236,8 +301,16 @@ def method_ndbspline(s, u, w):
 def method_bisplev(s, u, w):
     from scipy.interpolate import bisplev
 
-    tcks = [(s.knots_u, s.knots_w, np.asarray(s.net.field(f)).ravel(), s.order_u - 1, s.order_w - 1)
-            for f in FIELDS]
+    tcks = [
+        (
+            s.knots_u,
+            s.knots_w,
+            np.asarray(s.net.field(f)).ravel(),
+            s.order_u - 1,
+            s.order_w - 1,
+        )
+        for f in FIELDS
+    ]
     return lambda: [bisplev(u, w, tck) for tck in tcks]
 
 
@@ -274,7 +347,7 @@ def method_naive(s, u, w):
     def run():
         out = [np.empty((u.size, w.size)) for _ in FIELDS]
         wb = []
-        for b, wv in enumerate(w.tolist()):
+        for wv in w.tolist():
             sw = _py_span(tw, wv, kw, nw)
             wb.append((sw - kw + 1, _py_basis(tw, sw, wv, kw)))
         for a, uv in enumerate(u.tolist()):
@@ -299,10 +372,20 @@ def method_geomdl(s, u, w):
     n_u, n_w = s.net.shape
     surf = BSpline.Surface()
     surf.degree_u, surf.degree_v = s.order_u - 1, s.order_w - 1
-    surf.set_ctrlpts([[float(s.net.field(f)[i, j]) for f in FIELDS] for i in range(n_u) for j in range(n_w)],
-                     n_u, n_w)
+    surf.set_ctrlpts(
+        [
+            [float(s.net.field(f)[i, j]) for f in FIELDS]
+            for i in range(n_u)
+            for j in range(n_w)
+        ],
+        n_u,
+        n_w,
+    )
     surf.knotvector_u, surf.knotvector_v = s.knots_u.tolist(), s.knots_w.tolist()
-    surf.sample_size_u, surf.sample_size_v = u.size, w.size  # equally spaced over [0, 1], like u and w
+    surf.sample_size_u, surf.sample_size_v = (
+        u.size,
+        w.size,
+    )  # equally spaced over [0, 1], like u and w
 
     def run():
         surf.reset(evalpts=True)
@@ -321,8 +404,11 @@ def _have(module):
 
 
 def bench_grid(report):
-    sizes = [int(v) for v in ARGS.grid_sizes.split(",")] if ARGS.grid_sizes else (
-        [200, 400] if ARGS.quick else [200, 1000, 2000])
+    sizes = (
+        [int(v) for v in ARGS.grid_sizes.split(",")]
+        if ARGS.grid_sizes
+        else ([200, 400] if ARGS.quick else [200, 1000, 2000])
+    )
     R = 3 if ARGS.quick else ARGS.repeats
     have_geomdl = _have("geomdl")
     rows, plot_rows = [], []
@@ -347,13 +433,19 @@ def bench_grid(report):
                     methods["geomdl"] = (method_geomdl(s, u, w), 1)
             med, n, last = interleaved(methods, R)
             ref = last["nblib"]
-            err = {k: max(float(np.abs(a - b).max()) for a, b in zip(v, ref)) for k, v in last.items()
-                   if k != "floor"}
+            err = {
+                k: max(float(np.abs(a - b).max()) for a, b in zip(v, ref))
+                for k, v in last.items()
+                if k != "floor"
+            }
             del last, ref
             rows.append((name, G, med, n, err))
             plot_rows.append((name, G, med))
-            print(f"  grid {name:24s} G={G:5d}: " + ", ".join(f"{k} {fmt_ms(v)}" for k, v in med.items()),
-                  flush=True)
+            print(
+                f"  grid {name:24s} G={G:5d}: "
+                + ", ".join(f"{k} {fmt_ms(v)}" for k, v in med.items()),
+                flush=True,
+            )
         # the other memory regime: floor and nblib only
         other = "reused" if ARGS.memory == "fresh" else "fresh"
         for G in sizes:
@@ -361,14 +453,16 @@ def bench_grid(report):
                 continue
             u, w = np.linspace(0, 1, G), np.linspace(0, 1, G)
             set_memory_regime(other)
-            med, n, _ = interleaved({"floor": (method_floor(G), R), "nblib": (method_nblib(s, u, w), R)}, R)
+            med, n, _ = interleaved(
+                {"floor": (method_floor(G), R), "nblib": (method_nblib(s, u, w), R)}, R
+            )
             set_memory_regime(ARGS.memory)
             regime_rows.append((name, G, med))
     report.grid(rows, regime_rows, other)
     report.grid_plot = plot_rows
 
 
-# --- symbolic ------------------------------------------------------------------------------------------------
+# --- symbolic -------------------------------------------------------------------------
 def _pieces_of(pw, x, intervals):
     import sympy
 
@@ -389,10 +483,19 @@ def bench_symbolic(report):
 
     x = sympy.Symbol("x")
     ex = NBSplineSurface(paper_example(), 4, 3)
-    cases = [("example u (order 4, 4 points)", ex.knots_u, 4), ("example w (order 3, 4 points)", ex.knots_w, 3)]
+    cases = [
+        ("example u (order 4, 4 points)", ex.knots_u, 4),
+        ("example w (order 3, 4 points)", ex.knots_w, 3),
+    ]
     combos = [(3, 8), (5, 12)] if ARGS.quick else [(3, 8), (5, 12), (7, 16)]
     for degree, n_pts in combos:
-        cases.append((f"degree {degree}, {n_pts} points", nblib.clamped_knots(n_pts, degree + 1), degree + 1))
+        cases.append(
+            (
+                f"degree {degree}, {n_pts} points",
+                nblib.clamped_knots(n_pts, degree + 1),
+                degree + 1,
+            )
+        )
     rows = []
     for label, knots, order in cases:
         t = exact_knots(knots, order)
@@ -410,23 +513,32 @@ def bench_symbolic(report):
         n_theirs = 5 if order <= 4 else (3 if order <= 6 else 1)
         med, n, last = interleaved({"nblib": (ours, 7), "sympy": (theirs, n_theirs)}, 7)
         lo, hi = t[order - 1], t[len(t) - order]
-        intervals = [(a, b) for a, b in zip(t[:-1], t[1:]) if a < b and lo <= a and b <= hi]
-        same = all(_pieces_of(a, x, intervals) == _pieces_of(b, x, intervals)
-                   for a, b in zip(last["nblib"], last["sympy"])) and len(last["nblib"]) == len(last["sympy"])
+        intervals = [
+            (a, b) for a, b in zip(t[:-1], t[1:]) if a < b and lo <= a and b <= hi
+        ]
+        same = all(
+            _pieces_of(a, x, intervals) == _pieces_of(b, x, intervals)
+            for a, b in zip(last["nblib"], last["sympy"])
+        ) and len(last["nblib"]) == len(last["sympy"])
         rows.append((label, med["nblib"], med["sympy"], n, same))
-        print(f"  symbolic {label}: nblib {fmt_ms(med['nblib'])}, sympy {fmt_ms(med['sympy'])}, same={same}",
-              flush=True)
+        print(
+            f"  symbolic {label}: nblib {fmt_ms(med['nblib'])}, sympy {fmt_ms(med['sympy'])}, same={same}",
+            flush=True,
+        )
     u, w = sympy.symbols("u w")
 
     def surface_all():
         clear_cache()
-        return [surface_polynomials(ex, m, u, w) for m in ("truth", "indeterminacy", "falsity")]
+        return [
+            surface_polynomials(ex, m, u, w)
+            for m in ("truth", "indeterminacy", "falsity")
+        ]
 
     med, n, _ = interleaved({"surface": (surface_all, 7)}, 7)
     report.symbolic(rows, med["surface"], n["surface"])
 
 
-# --- agreement ----------------------------------------------------------------------------------------------------
+# --- agreement ------------------------------------------------------------------------
 def bench_agreement(report):
     import sympy
 
@@ -435,8 +547,10 @@ def bench_agreement(report):
     def global_form(knots, order):
         """The expanded power form on each span, evaluated in floating point (for contrast)."""
         x = sympy.Symbol("x")
-        mats = [(float(a), float(b), np.array(C.tolist(), dtype=float))
-                for (a, b), C in coefficient_matrices(knots, order, x, local=False)]
+        mats = [
+            (float(a), float(b), np.array(C.tolist(), dtype=float))
+            for (a, b), C in coefficient_matrices(knots, order, x, local=False)
+        ]
 
         def f(t):
             out = np.zeros((t.size, len(knots) - order))
@@ -449,28 +563,73 @@ def bench_agreement(report):
         return f
 
     rows = []
-    for name, s in [("paper 4x4 (orders 4x3)", NBSplineSurface(paper_example(), 4, 3)),
-                    ("8x8 cubic", NBSplineSurface(cubic_net(8, 8), 4, 4)),
-                    ("16x16 cubic", NBSplineSurface(cubic_net(16, 16), 4, 4))]:
+    for name, s in [
+        ("paper 4x4 (orders 4x3)", NBSplineSurface(paper_example(), 4, 3)),
+        ("8x8 cubic", NBSplineSurface(cubic_net(8, 8), 4, 4)),
+        ("16x16 cubic", NBSplineSurface(cubic_net(16, 16), 4, 4)),
+    ]:
         u, w = s.params(201)
         g = s.evaluate(u, w)
-        Nl, Ml = lambdify_basis(s.knots_u, s.order_u)(u), lambdify_basis(s.knots_w, s.order_w)(w)
-        Ng, Mg = global_form(s.knots_u, s.order_u)(u), global_form(s.knots_w, s.order_w)(w)
-        loc = max(float(np.abs(Nl @ np.asarray(s.net.field(f)) @ Ml.T - g[f]).max()) for f in FIELDS)
-        glo = max(float(np.abs(Ng @ np.asarray(s.net.field(f)) @ Mg.T - g[f]).max()) for f in FIELDS)
+        Nl, Ml = (
+            lambdify_basis(s.knots_u, s.order_u)(u),
+            lambdify_basis(s.knots_w, s.order_w)(w),
+        )
+        Ng, Mg = (
+            global_form(s.knots_u, s.order_u)(u),
+            global_form(s.knots_w, s.order_w)(w),
+        )
+        loc = max(
+            float(np.abs(Nl @ np.asarray(s.net.field(f)) @ Ml.T - g[f]).max())
+            for f in FIELDS
+        )
+        glo = max(
+            float(np.abs(Ng @ np.asarray(s.net.field(f)) @ Mg.T - g[f]).max())
+            for f in FIELDS
+        )
         rows.append((name, loc, glo))
-        print(f"  agreement {name}: span-local {loc:.1e}, global power form {glo:.1e}", flush=True)
+        print(
+            f"  agreement {name}: span-local {loc:.1e}, global power form {glo:.1e}",
+            flush=True,
+        )
     report.agreement(rows)
 
 
-# --- widget -----------------------------------------------------------------------------------------------------------
+# --- widget ---------------------------------------------------------------------------
 def bench_widget(report):
     """The widgets now update a live WebGL view in the browser; that is timed end to end there."""
-    report.widget_note = ("widget section: the explorers update a live plotly view in the browser, timed key press "
-                          "to painted frame by benchmarks/interaction.py (see RESULTS.md)")
+    report.widget_note = (
+        "widget section: the explorers update a live plotly view in the browser, timed key press "
+        "to painted frame by benchmarks/interaction.py (see RESULTS.md)"
+    )
     print("  " + report.widget_note)
 
-# --- report -------------------------------------------------------------------------------------------------------------
+
+# --- nbval ----------------------------------------------------------------------------
+def bench_nbval(report):
+    """Wall time of the notebook collection under nbval (lax), in a subprocess; its log in --out."""
+    nb_dir = os.path.join(ROOT, "notebooks")
+    cmd = [
+        sys.executable,
+        "-m",
+        "pytest",
+        "-q",
+        "-rf",
+        "-p",
+        "no:cacheprovider",
+        nb_dir,
+    ]
+    t0 = time.perf_counter()
+    res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    dt = time.perf_counter() - t0
+    tail = (res.stdout.strip().splitlines() or ["(no output)"])[-1]
+    os.makedirs(ARGS.out, exist_ok=True)
+    with open(os.path.join(ARGS.out, "nbval.log"), "w", encoding="utf-8") as fh:
+        fh.write(res.stdout + res.stderr)
+    report.nbval = (dt, res.returncode, tail)
+    print(f"  nbval: {dt:.1f} s wall, exit {res.returncode}: {tail}", flush=True)
+
+
+# --- report ---------------------------------------------------------------------------
 GRID_COLUMNS = [
     ("floor", "memory floor"),
     ("nblib", "**nblib**"),
@@ -498,7 +657,9 @@ class Report:
             "Median time; in brackets the ratio to the memory floor (allocating and filling five G x G float64 "
             "arrays). The last column is the largest difference of any method's values from nblib's.",
             "",
-            "| net | G x G | " + " | ".join(h for _, h in GRID_COLUMNS) + " | nblib / scipy dm | max abs diff |",
+            "| net | G x G | "
+            + " | ".join(h for _, h in GRID_COLUMNS)
+            + " | nblib / scipy dm | max abs diff |",
             "|---|---|" + "---|" * len(GRID_COLUMNS) + "---|---|",
         ]
         for name, G, med, n, err in rows:
@@ -510,24 +671,57 @@ class Report:
                     cells.append(fmt_ms(med[key]))
                 else:
                     extra = f", n={n[key]}" if n[key] < 3 else ""
-                    cells.append(f"{fmt_ms(med[key])} ({med[key] / med['floor']:.2f}x{extra})")
+                    cells.append(
+                        f"{fmt_ms(med[key])} ({med[key] / med['floor']:.2f}x{extra})"
+                    )
             ratio_dm = med["nblib"] / med["scipy_dm"]
-            lines.append(f"| {name} | {G}² | " + " | ".join(cells) + f" | {ratio_dm:.2f} | {max(err.values()):.1e} |")
+            lines.append(
+                f"| {name} | {G}² | "
+                + " | ".join(cells)
+                + f" | {ratio_dm:.2f} | {max(err.values()):.1e} |"
+            )
             if G >= 1000:
-                self.targets.append((f"grid {name}, G={G}: nblib <= 1.5x floor ({ARGS.memory} memory)",
-                                     med["nblib"] / med["floor"], 1.5))
+                self.targets.append(
+                    (
+                        f"grid {name}, G={G}: nblib <= 1.5x floor ({ARGS.memory} memory)",
+                        med["nblib"] / med["floor"],
+                        1.5,
+                    )
+                )
             if G == 200:
-                self.targets.append((f"grid {name}, G=200: nblib <= 1.5x scipy design_matrix", ratio_dm, 1.5))
+                self.targets.append(
+                    (
+                        f"grid {name}, G=200: nblib <= 1.5x scipy design_matrix",
+                        ratio_dm,
+                        1.5,
+                    )
+                )
         if regime_rows:
-            what = "freed arrays recycled by glibc" if other == "reused" else "every array >= 128 KiB on new pages"
-            lines += ["", f"The same with {other} memory ({what}), floor and nblib only:", "",
-                      "| net | G x G | memory floor | nblib |", "|---|---|---|---|"]
+            what = (
+                "freed arrays recycled by glibc"
+                if other == "reused"
+                else "every array >= 128 KiB on new pages"
+            )
+            lines += [
+                "",
+                f"The same with {other} memory ({what}), floor and nblib only:",
+                "",
+                "| net | G x G | memory floor | nblib |",
+                "|---|---|---|---|",
+            ]
             for name, G, med in regime_rows:
-                lines.append(f"| {name} | {G}² | {fmt_ms(med['floor'])} | {fmt_ms(med['nblib'])} "
-                             f"({med['nblib'] / med['floor']:.2f}x) |")
+                lines.append(
+                    f"| {name} | {G}² | {fmt_ms(med['floor'])} | {fmt_ms(med['nblib'])} "
+                    f"({med['nblib'] / med['floor']:.2f}x) |"
+                )
                 if G >= 1000:
-                    self.targets.append((f"grid {name}, G={G}: nblib <= 1.5x floor ({other} memory)",
-                                         med["nblib"] / med["floor"], 1.5))
+                    self.targets.append(
+                        (
+                            f"grid {name}, G={G}: nblib <= 1.5x floor ({other} memory)",
+                            med["nblib"] / med["floor"],
+                            1.5,
+                        )
+                    )
         self.parts.append("\n".join(lines))
 
     def symbolic(self, rows, surface_sec, n_surface):
@@ -542,15 +736,39 @@ class Report:
         ]
         for label, ours, theirs, n, same in rows:
             extra = f" (n={n['sympy']})" if n["sympy"] < 3 else ""
-            lines.append(f"| {label} | {fmt_ms(ours)} | {fmt_ms(theirs)}{extra} | {theirs / ours:.0f}x | "
-                         f"{'yes' if same else '**NO**'} |")
+            lines.append(
+                f"| {label} | {fmt_ms(ours)} | {fmt_ms(theirs)}{extra} | {theirs / ours:.0f}x | "
+                f"{'yes' if same else '**NO**'} |"
+            )
             if label.startswith("degree 5, 12"):
-                self.targets.append(("symbolic basis degree 5, 12 points: >= 20x faster than sympy (speed-up)",
-                                     theirs / ours, 20, ">="))
-            self.targets.append((f"symbolic basis {label}: polynomials identical to sympy", float(same), 1, "=="))
-        lines += ["", f"Exact surface polynomials of the worked example, all three memberships "
-                      f"(`surface_polynomials`, cache cleared): **{fmt_ms(surface_sec)}** (median of {n_surface})."]
-        self.targets.append(("symbolic surface of the example, 3 memberships < 50 ms (ms)", surface_sec * 1e3, 50))
+                self.targets.append(
+                    (
+                        "symbolic basis degree 5, 12 points: >= 20x faster than sympy (speed-up)",
+                        theirs / ours,
+                        20,
+                        ">=",
+                    )
+                )
+            self.targets.append(
+                (
+                    f"symbolic basis {label}: polynomials identical to sympy",
+                    float(same),
+                    1,
+                    "==",
+                )
+            )
+        lines += [
+            "",
+            f"Exact surface polynomials of the worked example, all three memberships "
+            f"(`surface_polynomials`, cache cleared): **{fmt_ms(surface_sec)}** (median of {n_surface}).",
+        ]
+        self.targets.append(
+            (
+                "symbolic surface of the example, 3 memberships < 50 ms (ms)",
+                surface_sec * 1e3,
+                50,
+            )
+        )
         self.parts.append("\n".join(lines))
 
     def agreement(self, rows):
@@ -562,26 +780,9 @@ class Report:
         ]
         for name, loc, glo in rows:
             lines.append(f"| {name} | {loc:.1e} | {glo:.1e} |")
-            self.targets.append((f"symbolic-to-numeric {name}: <= 1e-12 (max abs diff)", loc, 1e-12))
-        self.parts.append("\n".join(lines))
-
-    def widget(self, med, n, how):
-        lines = [
-            "### Widget update of the worked example (Agg)",
-            "",
-            f"Update: {how}.",
-            "",
-            "| what | median |",
-            "|---|---|",
-            f"| widget update (compute + redraw) | {fmt_ms(med['update'])} |",
-            f"| matplotlib alone: the same three surfaces from computed arrays, plus the PNG | {fmt_ms(med['bare'])} |",
-            f"| matplotlib alone: PNG of the widget's finished figure again | {fmt_ms(med['redraw'])} |",
-            f"| nblib compute inside the update (state + evaluation) | {fmt_ms(med['compute'])} |",
-            "",
-            f"Ratio update / bare matplotlib: **{med['update'] / med['bare']:.2f}x**; "
-            f"update / re-PNG of the same figure: {med['update'] / med['redraw']:.2f}x.",
-        ]
-        self.targets.append(("widget update <= 1.5x bare matplotlib redraw", med["update"] / med["bare"], 1.5))
+            self.targets.append(
+                (f"symbolic-to-numeric {name}: <= 1e-12 (max abs diff)", loc, 1e-12)
+            )
         self.parts.append("\n".join(lines))
 
     def markdown(self, header):
@@ -591,15 +792,34 @@ class Report:
             out += ["", self.widget_note]
         if self.nbval:
             dt, rc, tail = self.nbval
-            out += ["", "### Notebooks under nbval", "", f"`pytest notebooks/` (nbval-lax): {dt:.0f} s wall, "
-                    f"exit code {rc}, `{tail}`"]
+            out += [
+                "",
+                "### Notebooks under nbval",
+                "",
+                f"`pytest notebooks/` (nbval-lax): {dt:.0f} s wall, "
+                f"exit code {rc}, `{tail}`",
+            ]
         if self.targets:
-            out += ["", "### Targets", "", "| target | measured | met |", "|---|---|---|"]
+            out += [
+                "",
+                "### Targets",
+                "",
+                "| target | measured | met |",
+                "|---|---|---|",
+            ]
             for t in self.targets:
                 label, value, bound = t[:3]
                 op = t[3] if len(t) > 3 else "<="
-                ok = value <= bound if op == "<=" else (value >= bound if op == ">=" else value == bound)
-                shown = ("yes" if value else "no") if op == "==" else (f"{value:.2e}" if value < 1e-3 else f"{value:.2f}")
+                ok = (
+                    value <= bound
+                    if op == "<="
+                    else (value >= bound if op == ">=" else value == bound)
+                )
+                shown = (
+                    ("yes" if value else "no")
+                    if op == "=="
+                    else (f"{value:.2e}" if value < 1e-3 else f"{value:.2f}")
+                )
                 out.append(f"| {label} | {shown} | {'yes' if ok else '**no**'} |")
         return "\n".join(out) + "\n"
 
@@ -615,8 +835,16 @@ class Report:
         nets = list(dict.fromkeys(r[0] for r in self.grid_plot))
         fig = Figure(figsize=(4.2 * len(nets), 4.6), layout="constrained")
         axes = fig.subplots(1, len(nets), sharey=True, squeeze=False)[0]
-        styles = {"floor": ("k", "--"), "nblib": ("C3", "-"), "dense": ("C0", ":"), "scipy_dm": ("C1", "-"),
-                  "ndbspline": ("C2", "-"), "bisplev": ("C4", "-"), "naive": ("C5", ""), "geomdl": ("C6", "")}
+        styles = {
+            "floor": ("k", "--"),
+            "nblib": ("C3", "-"),
+            "dense": ("C0", ":"),
+            "scipy_dm": ("C1", "-"),
+            "ndbspline": ("C2", "-"),
+            "bisplev": ("C4", "-"),
+            "naive": ("C5", ""),
+            "geomdl": ("C6", ""),
+        }
         labels = dict(GRID_COLUMNS)
         for ax, net in zip(axes, nets):
             rows = [r for r in self.grid_plot if r[0] == net]
@@ -625,8 +853,15 @@ class Report:
                 if not pts:
                     continue
                 colour, ls = styles[key]
-                ax.plot(*zip(*pts), color=colour, ls=ls or "none", marker="o", ms=4,
-                        lw=2.2 if key == "nblib" else 1.2, label=labels[key].strip("*"))
+                ax.plot(
+                    *zip(*pts),
+                    color=colour,
+                    ls=ls or "none",
+                    marker="o",
+                    ms=4,
+                    lw=2.2 if key == "nblib" else 1.2,
+                    label=labels[key].strip("*"),
+                )
             pts = [(G, 1.5 * med["floor"] * 1e3) for _, G, med in rows]
             ax.plot(*zip(*pts), color="0.5", ls="-.", lw=0.8, label="1.5 x floor")
             ax.set_xscale("log")
@@ -639,7 +874,13 @@ class Report:
             ax.grid(True, which="both", alpha=0.3)
         axes[0].set_ylabel(f"median {ARGS.clock} time per call (ms)")
         handles, names = axes[0].get_legend_handles_labels()
-        fig.legend(handles, names, loc="outside lower center", ncols=len(names), fontsize="small")
+        fig.legend(
+            handles,
+            names,
+            loc="outside lower center",
+            ncols=len(names),
+            fontsize="small",
+        )
         fig.suptitle("Grid evaluation of all five fields (lower is better)")
         fig.savefig(path, dpi=110)
         return True
@@ -653,7 +894,10 @@ def header_text(regime_ok):
         info = [i for i in threadpool_info() if i.get("user_api") == "blas"]
         if info:
             i = info[0]
-            blas = f"{i.get('internal_api')} {i.get('version')} ({i.get('architecture')} kernel), {i.get('num_threads')} thread"
+            blas = (
+                f"{i.get('internal_api')} {i.get('version')} "
+                f"({i.get('architecture')} kernel), {i.get('num_threads')} thread"
+            )
     unset = os.environ.get("NBLIB_BENCH_UNSET")
     load = os.getloadavg() if hasattr(os, "getloadavg") else ("?",)
     lines = [
@@ -686,8 +930,12 @@ def main():
     header = header_text(regime_ok)
     print(header.replace("  \n", "\n"), flush=True)
     report = Report()
-    for name, fn in (("grid", bench_grid), ("symbolic", bench_symbolic), ("agreement", bench_agreement),
-                     ("widget", bench_widget)):
+    for name, fn in (
+        ("grid", bench_grid),
+        ("symbolic", bench_symbolic),
+        ("agreement", bench_agreement),
+        ("widget", bench_widget),
+    ):
         if name in only:
             print(f"[{name}]", flush=True)
             fn(report)
