@@ -3,7 +3,21 @@
 The notebooks are rendered with their stored outputs (no execution), MathJax
 is served from the site itself, and nothing is fetched from the network when
 a page is read.
+
+Two editions (``NBLIB_BOOK_EDITION``, set by build_book.py): ``student``
+(the default, ``make book``: the student copies, no solutions) and
+``instructor`` (model solutions and hidden tests).  The title, the landing
+page and every page's footer name the edition.
 """
+import os
+
+EDITION = os.environ.get("NBLIB_BOOK_EDITION", "student")
+if EDITION not in ("student", "instructor"):
+    raise ValueError(f"NBLIB_BOOK_EDITION = {EDITION!r}; expected 'student' or 'instructor'")
+EDITION_NOTE = {
+    "student": "Student edition: the exercises as you receive them, without solutions.",
+    "instructor": "Instructor edition: contains the model solutions and hidden tests. Do not publish to students.",
+}[EDITION]
 project = "nblib: neutrosophic B-spline surfaces"
 author = "the nblib authors"
 copyright = "2026, the nblib authors"
@@ -22,8 +36,10 @@ nb_mime_priority_overrides = [                    # ... whose live view needs a 
 suppress_warnings = ["mystnb.unknown_mime_type", "myst.header"]
 
 html_theme = "sphinx_book_theme"
-html_title = "nblib: neutrosophic B-spline surfaces"
+html_title = "nblib: neutrosophic B-spline surfaces" + (" (instructor edition)" if EDITION == "instructor" else "")
 html_static_path = ["_static"]
+html_css_files = ["nblib-book.css"]                 # book/static: phone, equations, print (build_book.py copies it)
+html_js_files = ["nblib-book.js"]                   # book/static: sidebar buttons on phones, full-size pictures
 mathjax_path = "mathjax/tex-mml-chtml.js"         # copied into _static by build_book.py
 html_theme_options = {
     "show_navbar_depth": 1,
@@ -31,6 +47,7 @@ html_theme_options = {
     "use_fullscreen_button": False,
     "home_page_in_toc": True,
     "show_toc_level": 2,
+    "extra_footer": f'<p class="nblib-edition">{EDITION_NOTE}</p>',
 }
 html_last_updated_fmt = None
 html_show_sourcelink = False

@@ -6,6 +6,15 @@ CSV and JSON, into ``DIR``.  The output is deterministic: two runs with the
 same options and library versions give byte-identical files (fixed SVG hash
 salt, no dates or software stamps in the metadata, fixed figure size).
 
+``DIR`` is never a user's folder: it must be new, empty or an earlier output
+of this command (recorded in the marker file ``.nblib-build``, which lists
+every file written with its size and SHA-256), never a file or a symbolic
+link, never the package's own folder or the checkout holding it, ``$HOME`` or
+``/``.  The files are written into a temporary folder beside ``DIR`` and
+swapped in, so a failed run leaves ``DIR`` as it was.  (The same rules as
+``tools/_outdir.py`` in the repository, whose tools the installed package
+cannot import.)
+
 Examples
 --------
 >>> parser = build_parser()
@@ -16,7 +25,10 @@ Examples
 from __future__ import annotations
 
 import argparse
+import hashlib
+import json
 import os
+import secrets
 import shutil
 import sys
 import tempfile
@@ -64,7 +76,9 @@ def build_parser():
     fig = sub.add_parser("figures", help="write Figures 1-4 (PNG, SVG) and the example net (CSV, JSON)",
                          description="Write Figures 1-4 of the worked example and its control net.",
                          epilog=FIGURES_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    fig.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
+    fig.add_argument("--out", required=True, metavar="DIR",
+                     help="output folder: new, empty or an earlier output of this command (replaced); "
+                          "created if missing")
     fig.add_argument("--variant", choices=VARIANTS, default="printed-y",
                      help="reading of the damaged third block of the printed net: 'printed-y' puts it at its "
                           "printed y = -16 (column j = 3), 'printed-label' at its label j = 2 (y = -6); "
@@ -91,7 +105,8 @@ def write_figures(out, variant="printed-y", dpi=150, grid=41, formats=FORMATS):
     Parameters
     ----------
     out : str or Path
-        Output directory, created if missing.
+        Output folder: new (created), empty, or an earlier output of this
+        function (then replaced).
     variant : {"printed-y", "printed-label"}
         Passed to :func:`nblib.paper_example`.
     dpi : int
@@ -107,14 +122,21 @@ def write_figures(out, variant="printed-y", dpi=150, grid=41, formats=FORMATS):
     Raises
     ------
     ValueError
-        Bad options, or an ``out`` that cannot be a directory (an existing
-        file, a path below a file, a directory that is not writable).
-        Nothing is left behind: the files are written into a temporary
-        directory inside ``out`` and moved into place only when all of them
-        are complete.
+        Bad options, or an ``out`` that must not be written: an existing
+        file, a symbolic link, a path below a file, a folder that is not
+        writable, a folder holding anything this function did not write (or
+        that was changed since), the package's own folder, its checkout,
+        ``$HOME`` or ``/``.  Nothing is changed: the files are written into a
+        temporary folder beside ``out``, which replaces ``out`` only when all
+        of them are complete.
     """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
     from .examples import EXAMPLE_ORDERS, paper_example
-    from .plot._png import save_paper_figures
+    from .plot import paper_figure
     from .surface import NBSplineSurface
 
     dpi = _checks.integer(dpi, "dpi", minimum=10, maximum=2000)
@@ -123,60 +145,146 @@ def write_figures(out, variant="printed-y", dpi=150, grid=41, formats=FORMATS):
     formats = tuple(_checks.choice(f, "formats", FORMATS) for f in formats)
     names = [f"{name}.{fmt}" for name in FIGURE_NAMES.values() for fmt in formats]
     names += ["example-net.csv", "example-net.json"]
-    out, created = _prepare_out(out, names)
+    out, created = _prepare_out(out)
     net = paper_example(variant)
     surface = NBSplineSurface(net, **EXAMPLE_ORDERS)
-    staging = Path(tempfile.mkdtemp(prefix=".nblib-figures-", dir=out))
+    metadata = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
+    staging = old = None
     try:
-        save_paper_figures(surface, FIGURE_NAMES, staging, formats, dpi=dpi, n=grid)
+        staging = Path(tempfile.mkdtemp(prefix=f".{out.name}.nblib-figures-new-", dir=out.parent))
+        with matplotlib.rc_context({"svg.hashsalt": "nblib-figures", "svg.fonttype": "path"}):
+            for number, name in FIGURE_NAMES.items():
+                ax = paper_figure(number, surface, n=grid)
+                try:
+                    for fmt in formats:
+                        ax.figure.savefig(staging / f"{name}.{fmt}", format=fmt, dpi=dpi, metadata=metadata[fmt])
+                finally:
+                    plt.close(ax.figure)
         for name, text in (("example-net.csv", net.to_csv()), ("example-net.json", net.to_json() + "\n")):
             (staging / name).write_text(text, encoding="utf-8", newline="\n")
-        written = []
-        for name in names:  # every file is complete: move them into place
-            os.replace(staging / name, out / name)
-            written.append(out / name)
+        record = {"tool": OUT_TOOL, "dirs": [], "files": _inventory(staging)}
+        (staging / OUT_MARKER).write_text(json.dumps(record, indent=0, sort_keys=True) + "\n", encoding="utf-8")
+        _check_out(out)  # nothing of the user's appeared there meanwhile
+        if out.exists():  # every file is complete: swap the folders
+            old = out.parent / f".{out.name}.nblib-figures-old-{secrets.token_hex(4)}"
+            os.rename(out, old)
+        os.rename(staging, out)
+        staging = None
     except BaseException as exc:
-        shutil.rmtree(staging, ignore_errors=True)
+        if old is not None and old.exists() and not out.exists():
+            os.rename(old, out)
+            old = None
+        if staging is not None:
+            shutil.rmtree(staging, ignore_errors=True)
         for directory in reversed(created):
             shutil.rmtree(directory, ignore_errors=True)
         if isinstance(exc, OSError):
             raise ValueError(f"--out {str(out)!r}: cannot write: {exc.strerror or exc}") from None
         raise
-    staging.rmdir()
-    return written
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+    return [out / name for name in names]
 
 
-def _prepare_out(out, names):
-    """``(out as Path, directories created)``; a clear ValueError when ``out`` cannot be used."""
+OUT_MARKER = ".nblib-build"
+OUT_TOOL = "nblib figures"
+
+
+def _inventory(folder):
+    """``{name: [size, sha256]}`` of the files in ``folder`` (flat; a link or sub-folder is listed as foreign)."""
+    files = {}
+    for path in sorted(folder.iterdir()):
+        if path.name == OUT_MARKER:
+            continue
+        if path.is_symlink() or not path.is_file():
+            files[path.name] = [-1, "not a file"]
+        else:
+            files[path.name] = [path.stat().st_size, hashlib.sha256(path.read_bytes()).hexdigest()]
+    return files
+
+
+def _protected():
+    """``(folders never written nor contained, folders never written into)``."""
+    package = Path(__file__).resolve().parent
+    sources = [package]
+    if (package.parent / "pyproject.toml").exists():  # a checkout: the repository and its sources
+        sources += [package.parent / n for n in ("notebooks", "tools", "tests", "book", ".git")]
+        never = [package.parent]
+    else:
+        never = []
+    return [p.resolve() for p in never + sources + [Path.home(), Path("/")]], [p.resolve() for p in sources]
+
+
+def _check_out(out):
+    """Refuse (ValueError) an ``out`` this command must not write; nothing is changed."""
+    protected, sources = _protected()
+    for folder in protected:
+        if out == folder:
+            raise ValueError(f"--out {str(out)!r} is a source or home folder; expected a new folder such as "
+                             f"figures-out/")
+        if folder != Path("/") and folder.is_relative_to(out):
+            raise ValueError(f"--out {str(out)!r} contains {folder}; expected a new folder of its own")
+    for folder in sources:
+        if out.is_relative_to(folder):
+            raise ValueError(f"--out {str(out)!r} is inside the sources ({folder}); expected a folder outside them")
+    if not out.is_dir():
+        return
+    entries = sorted(p.name for p in out.iterdir())
+    if not entries:
+        return
+    foreign = [e for e in entries if e != OUT_MARKER]
+    marker = out / OUT_MARKER
+    if OUT_MARKER not in entries or marker.is_symlink() or not marker.is_file():
+        shown = ", ".join(foreign[:3]) + (", ..." if len(foreign) > 3 else "")
+        raise ValueError(f"--out {str(out)!r} holds {len(foreign)} entr{'y' if len(foreign) == 1 else 'ies'} "
+                         f"({shown}) that {OUT_TOOL} did not write; choose a new or empty folder")
+    try:
+        record = json.loads(marker.read_text(encoding="utf-8"))
+        made_by, files = record["tool"], record["files"]
+    except (ValueError, KeyError, TypeError, OSError):
+        raise ValueError(f"--out {str(out)!r}: its {OUT_MARKER} is unreadable; choose a new or empty folder") from None
+    if made_by != OUT_TOOL:
+        raise ValueError(f"--out {str(out)!r} was made by {made_by}, not by {OUT_TOOL}; choose another folder")
+    changed = sorted(name for name, meta in _inventory(out).items() if files.get(name) != meta)
+    if changed:
+        shown = ", ".join(changed[:3]) + (", ..." if len(changed) > 3 else "")
+        raise ValueError(f"--out {str(out)!r} holds {len(changed)} entr{'y' if len(changed) == 1 else 'ies'} "
+                         f"({shown}) added or changed since {OUT_TOOL} wrote it; choose another folder")
+
+
+def _prepare_out(out):
+    """``(out as a resolved Path, folders created)``; a clear ValueError when ``out`` cannot be used."""
     if not isinstance(out, (str, os.PathLike)):
         raise TypeError(f"out must be a path (str or Path), got {type(out).__name__}")
-    if str(out) == "":
+    text = os.fspath(out)
+    if text.strip() == "":
         raise ValueError("--out is empty; expected a directory")
-    out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise ValueError(f"--out {str(out)!r} exists and is not a directory")
+    plain = Path(text.rstrip("/") or "/")
+    if plain.is_symlink():
+        raise ValueError(f"--out {text!r} is a symbolic link; give the real folder (a link is never followed)")
+    if plain.exists() and not plain.is_dir():
+        raise ValueError(f"--out {text!r} exists and is not a directory")
     missing = []
-    parent = out
+    parent = plain
     while not parent.exists():
         missing.append(parent)
         parent = parent.parent
     if not parent.is_dir():
-        raise ValueError(f"--out {str(out)!r} is below {str(parent)!r}, which is a file, not a directory")
+        raise ValueError(f"--out {text!r} is below {str(parent)!r}, which is a file, not a directory")
     if not os.access(parent, os.W_OK | os.X_OK):
-        raise ValueError(f"--out {str(out)!r}: the directory {str(parent)!r} is not writable")
-    for name in names:
-        if (out / name).is_dir():
-            raise ValueError(f"--out {str(out)!r}: {name} exists there as a directory")
+        raise ValueError(f"--out {text!r}: the directory {str(parent)!r} is not writable")
+    resolved = plain.resolve()
+    _check_out(resolved)
     created = []
     try:
-        for directory in reversed(missing):
+        for directory in reversed(missing[1:]):  # the parents; out itself comes by the swap
             directory.mkdir()
             created.append(directory)
     except OSError as exc:
         for directory in reversed(created):
             shutil.rmtree(directory, ignore_errors=True)
-        raise ValueError(f"--out {str(out)!r}: cannot create the directory: {exc.strerror or exc}") from None
-    return out, created
+        raise ValueError(f"--out {text!r}: cannot create the directory: {exc.strerror or exc}") from None
+    return resolved, created
 
 
 def main(argv=None):

@@ -38,7 +38,9 @@ def expected_files():
 
 def test_writes_every_file(two_runs):
     (first, _), stdout = two_runs
-    assert sorted(p.name for p in first.iterdir()) == expected_files()
+    assert sorted(p.name for p in first.iterdir()) == sorted([".nblib-build", *expected_files()])
+    marker = json.loads((first / ".nblib-build").read_text(encoding="utf-8"))  # what it made, for the next run
+    assert marker["tool"] == "nblib figures" and sorted(marker["files"]) == expected_files()
     assert len(stdout.splitlines()) == len(expected_files())          # one line per file written
     for name in FIGURES:
         assert (first / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -153,5 +155,24 @@ def test_a_write_failing_midway_leaves_nothing(tmp_path, capsys, monkeypatch):
 def test_a_directory_in_the_way_of_a_file(tmp_path, capsys):
     (tmp_path / "figure-1-truth.png").mkdir()
     err = _main_error(capsys, "--out", str(tmp_path))
-    assert "figure-1-truth.png exists there as a directory" in err
+    assert "holds 1 entry (figure-1-truth.png) that nblib figures did not write" in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["figure-1-truth.png"]
+
+
+def test_a_users_file_of_the_same_name_is_not_overwritten(tmp_path, capsys):
+    (tmp_path / "example-net.csv").write_text("my own net")
+    err = _main_error(capsys, "--out", str(tmp_path))
+    assert "example-net.csv" in err and "did not write" in err
+    assert [p.name for p in tmp_path.iterdir()] == ["example-net.csv"]
+    assert (tmp_path / "example-net.csv").read_text() == "my own net"
+
+
+def test_a_second_run_replaces_the_first(tmp_path, capsys):
+    from nblib.cli import main
+
+    out = tmp_path / "figs"
+    common = ["--dpi", "20", "--grid", "3"]
+    assert main(["figures", "--out", str(out), *common, "--formats", "png,svg"]) == 0
+    assert main(["figures", "--out", str(out), *common, "--formats", "png"]) == 0
+    assert not list(out.glob("*.svg"))                       # the earlier output was replaced, not merged
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["figs"]  # no staging folder left beside it

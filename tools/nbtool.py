@@ -12,6 +12,12 @@ Usage::
 directory ``notebooks/``), stores the outputs, drops the notebook-level
 widget state and keeps answer cells expanded.  ``student`` writes copies
 without solutions and with the exercise cells' outputs cleared.
+
+``student --out DIR`` never writes into the sources or into a folder holding
+anything it did not make (see ``tools/_outdir.py``): DIR must be new, empty or
+an earlier ``student`` output, and is replaced by a swap, so a failed run
+leaves it as it was.  A path that is missing, a folder or not a notebook is
+refused before anything runs: one line on stderr, exit status 2.
 """
 from __future__ import annotations
 
@@ -21,6 +27,10 @@ import sys
 from pathlib import Path
 
 import nbformat
+
+if str(Path(__file__).resolve().parent) not in sys.path:
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+import _outdir  # noqa: E402  (safe output folders, shared with build_book.py)
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"
@@ -195,7 +205,7 @@ CODE_STUB = "pass  # YOUR CODE HERE"
 TEXT_STUB = "YOUR ANSWER HERE"
 
 
-def student_copy(nb):
+def student_copy(nb, keep_outputs=False):
     """The student's copy, made by nbgrader's own preprocessors.
 
     ``CheckCellMetadata`` validates the nbgrader cells, ``ClearSolutions``
@@ -204,6 +214,10 @@ def student_copy(nb):
     ``ClearHiddenTests`` removes the hidden tests, ``LockCells`` makes the
     check cells read-only and ``ClearOutput`` clears every output.  Answer
     cells are shown expanded.
+
+    With ``keep_outputs=True`` (the book's student edition) the stored outputs
+    before the Exercises heading are kept and every output from that heading
+    on is cleared, as a student sees the exercises before running them.
     """
     from nbgrader.preprocessors import CheckCellMetadata, ClearHiddenTests, ClearOutput, ClearSolutions, LockCells
 
@@ -214,10 +228,18 @@ def student_copy(nb):
         ClearSolutions(code_stub={"python": CODE_STUB}, text_stub=TEXT_STUB, enforce_metadata=True),
         ClearHiddenTests(enforce_metadata=True),
         LockCells(lock_grade_cells=True, lock_solution_cells=False),
-        ClearOutput(),
     ]
+    if not keep_outputs:
+        steps.append(ClearOutput())
     for step in steps:
         nb, resources = step.preprocess(nb, resources)
+    if keep_outputs:
+        start = exercise_start(nb)
+        for k, cell in enumerate(nb.cells):
+            exercise = start is not None and k > start
+            if cell.cell_type == "code" and (exercise or nbgrader_meta(cell)):
+                cell.outputs = []
+                cell.execution_count = None
     for cell in nb.cells:
         if is_answer(cell):
             cell.metadata.get("jupyter", {}).pop("source_hidden", None)
@@ -225,16 +247,24 @@ def student_copy(nb):
     return nb
 
 
-def student(out):
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    for path in collection():
-        nb = student_copy(nbformat.read(path, as_version=4))
-        nbformat.write(nb, out / path.name)
+def write_student_copies(folder, keep_outputs=False):
+    """Write the student copies and the data files the notebooks read into ``folder`` (no checks)."""
+    folder = Path(folder)
+    paths = collection()
+    for path in paths:
+        nb = student_copy(nbformat.read(path, as_version=4), keep_outputs=keep_outputs)
+        nbformat.write(nb, folder / path.name)
     for extra in NOTEBOOKS.iterdir():  # data files the notebooks read
         if extra.is_file() and extra.suffix != ".ipynb":
-            (out / extra.name).write_bytes(extra.read_bytes())
+            (folder / extra.name).write_bytes(extra.read_bytes())
+    return paths
+
+
+def student(out):
+    """Write the student copies into ``out`` (new, empty or an earlier output; replaced by a swap)."""
+    out = _outdir.replace_dir(out, "nbtool student", write_student_copies)
     print(f"student copies of {len(collection())} notebooks written to {out}/")
+    return out
 
 
 EXERCISE_KINDS = ("Predict", "Compute", "Prove", "Design")
@@ -340,6 +370,24 @@ def check(nb, name):
     return problems
 
 
+def notebook_paths(paths):
+    """The paths as Paths, each an existing readable notebook; ValueError naming the first that is not."""
+    checked = []
+    for text in paths:
+        path = Path(text)
+        if not path.exists():
+            raise ValueError(f"{text}: no such file; expected a notebook (.ipynb)")
+        if path.is_dir():
+            raise ValueError(f"{text}: is a folder; expected a notebook file (.ipynb)")
+        try:
+            nbformat.read(path, as_version=4)
+        except Exception as exc:  # nbformat raises several kinds: not JSON, not a notebook, not readable
+            reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            raise ValueError(f"{text}: not a Jupyter notebook ({reason[:120]})") from None
+        checked.append(path)
+    return checked
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="cmd", required=True)
@@ -347,25 +395,29 @@ def main(argv=None):
     p.add_argument("paths", nargs="+")
     p.add_argument("--timeout", type=int, default=600)
     sub.add_parser("nav", help="rewrite every notebook's navigation line")
-    p = sub.add_parser("student", help="write student copies (solutions removed)")
-    p.add_argument("--out", default="student")
+    p = sub.add_parser("student", help="write student copies (solutions removed) into a new folder")
+    p.add_argument("--out", default="student",
+                   help="new, empty or earlier student folder (replaced); never the sources (default %(default)s)")
     p = sub.add_parser("check", help="lint the notebooks against the house anatomy")
     p.add_argument("paths", nargs="*")
     args = parser.parse_args(argv)
-    if args.cmd == "execute":
-        execute(args.paths, args.timeout)
-    elif args.cmd == "nav":
-        nav()
-    elif args.cmd == "student":
-        student(args.out)
-    elif args.cmd == "check":
-        bad = 0
-        for path in [Path(p) for p in args.paths] or collection():
-            problems = check(nbformat.read(path, as_version=4), path.name)
-            for msg in problems:
-                print(f"{path.name}: {msg}")
-            bad += bool(problems)
-        return 1 if bad else 0
+    try:
+        if args.cmd == "execute":
+            execute(notebook_paths(args.paths), args.timeout)
+        elif args.cmd == "nav":
+            nav()
+        elif args.cmd == "student":
+            student(args.out)
+        elif args.cmd == "check":
+            bad = 0
+            for path in notebook_paths(args.paths) or collection():
+                problems = check(nbformat.read(path, as_version=4), path.name)
+                for msg in problems:
+                    print(f"{path.name}: {msg}")
+                bad += bool(problems)
+            return 1 if bad else 0
+    except ValueError as exc:  # OutDirError is one
+        parser.exit(2, f"nbtool {args.cmd}: error: {exc}\n")
     return 0
 
 

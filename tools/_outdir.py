@@ -1,0 +1,211 @@
+"""Output folders the project's tools may write: never a user's data, never the sources.
+
+Every tool that writes a folder (``tools/build_book.py --out``,
+``tools/nbtool.py student --out``) goes through :func:`replace_dir`:
+
+* ``--out`` must not be a symbolic link or a file, must not be one of the
+  sources (the repository root, ``notebooks/``, ``nblib/``, ``tools/``,
+  ``tests/``, ``book/``, ``benchmarks/``, ``binder/``, ``.git``) or lie inside
+  one, and must not be ``$HOME``, ``/`` or a folder that contains any of these;
+* an existing folder is used only when it is empty or is an earlier output of
+  the same tool, untouched since: the tool leaves a marker file
+  ``.nblib-build`` (JSON: the tool's name and every file and folder it made,
+  with each file's size and SHA-256), and a folder holding anything else (a
+  file added, changed, or a marker of another tool) is refused;
+* the new output is built in a temporary folder *beside* ``--out`` and put in
+  place by two renames (old aside, new in), so an interrupted or failed run
+  leaves the previous output as it was.  A run killed between the two
+  renames leaves the old output as ``.NAME.TOOL-old-*`` beside it.
+
+Refusals raise :class:`OutDirError` (a ``ValueError``) with one line that
+names the option, the path and what was expected; the tools print it and exit
+with status 2.  ``nblib/cli.py`` (``python -m nblib figures``) follows the
+same rules with its own copy, since the installed package cannot import
+``tools/``.
+
+Examples
+--------
+>>> import tempfile, pathlib
+>>> base = pathlib.Path(tempfile.mkdtemp())
+>>> out = replace_dir(base / "site", "demo", lambda tmp: (tmp / "a.txt").write_text("made"))
+>>> sorted(p.name for p in out.iterdir())
+['.nblib-build', 'a.txt']
+>>> (base / "mine").mkdir(); _ = (base / "mine" / "thesis.tex").write_text("keep")
+>>> replace_dir(base / "mine", "demo", lambda tmp: None)
+Traceback (most recent call last):
+...
+_outdir.OutDirError: --out ... holds 1 entry (thesis.tex) that demo did not make; choose a new or empty folder
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import secrets
+import shutil
+import tempfile
+from pathlib import Path
+
+MARKER = ".nblib-build"
+ROOT = Path(__file__).resolve().parent.parent
+SOURCES = ("notebooks", "nblib", "tools", "tests", "book", "benchmarks", "binder", ".git")
+
+
+class OutDirError(ValueError):
+    """An output folder the tool must not write (one line: option, path, reason)."""
+
+
+def _sha256(path):
+    digest = hashlib.sha256()
+    with open(path, "rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def inventory(folder):
+    """``{"dirs": [...], "files": {relpath: [size, sha256]}}`` of everything below ``folder``.
+
+    Symbolic links are listed as files with size -1 (a tool never makes one, so
+    a folder holding one is never taken for the tool's own).
+    """
+    folder = Path(folder)
+    dirs, files = [], {}
+    for path in sorted(folder.rglob("*")):
+        rel = path.relative_to(folder).as_posix()
+        if rel == MARKER:
+            continue
+        if path.is_symlink():
+            files[rel] = [-1, os.readlink(path)]
+        elif path.is_dir():
+            dirs.append(rel)
+        else:
+            files[rel] = [path.stat().st_size, _sha256(path)]
+    return {"dirs": dirs, "files": files}
+
+
+def write_marker(folder, tool):
+    """Record in ``folder/.nblib-build`` that ``tool`` made everything now in ``folder``."""
+    record = {"tool": tool, **inventory(folder)}
+    (Path(folder) / MARKER).write_text(json.dumps(record, indent=0, sort_keys=True) + "\n", encoding="utf-8")
+
+
+def _protected(root=ROOT):
+    paths = [root] + [root / name for name in SOURCES] + [Path.home(), Path("/")]
+    return [p.resolve() for p in paths]
+
+
+def _describe(names, total):
+    shown = ", ".join(names[:3]) + (", ..." if total > 3 else "")
+    return f"{total} entr{'y' if total == 1 else 'ies'}" + (f" ({shown})" if shown else "")
+
+
+def check_out(out, tool, option="--out", root=ROOT):
+    """The resolved ``out`` when ``tool`` may (re)write it; :class:`OutDirError` otherwise.
+
+    Nothing is created or changed.
+    """
+    if not isinstance(out, (str, os.PathLike)):
+        raise TypeError(f"{option} must be a path (str or Path), got {type(out).__name__}")
+    text = os.fspath(out)
+    if text.strip() == "":
+        raise OutDirError(f"{option} is empty; expected a folder")
+    plain = Path(text.rstrip("/") or "/")
+    if plain.is_symlink():
+        raise OutDirError(f"{option} {text!r} is a symbolic link; give the real folder (a link is never followed "
+                          f"or replaced)")
+    if plain.exists() and not plain.is_dir():
+        raise OutDirError(f"{option} {text!r} exists and is not a folder (a file is never overwritten)")
+    resolved = plain.resolve()
+    sources = [p.resolve() for p in [root / name for name in SOURCES]]
+    for source in _protected(root):
+        if resolved == source:
+            raise OutDirError(f"{option} {text!r} is {source} itself, a source or home folder; "
+                              f"expected a new folder such as site/ or student/")
+        if source != Path("/") and source.is_relative_to(resolved):
+            raise OutDirError(f"{option} {text!r} contains {source}; expected a new folder of its own")
+    for source in sources:
+        if resolved.is_relative_to(source):
+            raise OutDirError(f"{option} {text!r} is inside the sources ({source}); expected a folder outside them")
+    parent = resolved
+    while not parent.exists():
+        parent = parent.parent
+    if not parent.is_dir():
+        raise OutDirError(f"{option} {text!r} is below {str(parent)!r}, which is a file, not a folder")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise OutDirError(f"{option} {text!r}: the folder {str(parent)!r} is not writable")
+    if resolved.is_dir():
+        _check_own(resolved, tool, option, text)
+    return resolved
+
+
+def _check_own(folder, tool, option, text):
+    entries = sorted(p.name for p in folder.iterdir())
+    if not entries:
+        return
+    marker = folder / MARKER
+    if MARKER not in entries or marker.is_symlink() or not marker.is_file():
+        foreign = [e for e in entries if e != MARKER]
+        raise OutDirError(f"{option} {text!r} holds {_describe(foreign, len(foreign))} that {tool} did not make; "
+                          f"choose a new or empty folder")
+    try:
+        record = json.loads(marker.read_text(encoding="utf-8"))
+        made_by, dirs, files = record["tool"], set(record["dirs"]), record["files"]
+    except (ValueError, KeyError, TypeError, OSError):
+        raise OutDirError(f"{option} {text!r}: its {MARKER} is unreadable, so what it holds may not be {tool}'s; "
+                          f"choose a new or empty folder") from None
+    if made_by != tool:
+        raise OutDirError(f"{option} {text!r} was made by {made_by}, not by {tool}; choose another folder")
+    now = inventory(folder)
+    foreign = [d for d in now["dirs"] if d not in dirs]
+    foreign += [f for f, meta in now["files"].items() if files.get(f) != meta]
+    if foreign:
+        foreign.sort()
+        raise OutDirError(f"{option} {text!r} holds {_describe(foreign, len(foreign))} added or changed since "
+                          f"{tool} wrote it; move them away or choose another folder")
+
+
+def replace_dir(out, tool, fill, option="--out", root=ROOT):
+    """Build a new ``out`` with ``fill(tmp)`` beside it, then swap it in; return ``out`` (a Path).
+
+    ``fill`` writes everything into the empty folder ``tmp``; its return value
+    is ignored.  The old ``out`` (an earlier output of ``tool``, checked again
+    just before the swap) is removed only after the new one is in place; if
+    ``fill`` fails, ``tmp`` and any parent folders created for ``out`` are
+    removed and ``out`` is left as it was.
+    """
+    out = check_out(out, tool, option, root)
+    missing, parent = [], out.parent
+    while not parent.exists():
+        missing.append(parent)
+        parent = parent.parent
+    created = []
+    tmp = old = None
+    try:
+        for folder in reversed(missing):
+            folder.mkdir()
+            created.append(folder)
+        tag = tool.replace(" ", "-").replace("/", "-")
+        tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.{tag}-new-", dir=out.parent))
+        fill(tmp)
+        write_marker(tmp, tool)
+        check_out(out, tool, option, root)  # nothing of the user's appeared there meanwhile
+        if out.exists():
+            old = out.parent / f".{out.name}.{tag}-old-{secrets.token_hex(4)}"
+            os.rename(out, old)
+        os.rename(tmp, out)
+        tmp = None
+    except BaseException as exc:
+        if old is not None and old.exists() and not out.exists():
+            os.rename(old, out)  # put the earlier output back
+            old = None
+        if tmp is not None:
+            shutil.rmtree(tmp, ignore_errors=True)
+        for folder in reversed(created):
+            shutil.rmtree(folder, ignore_errors=True)
+        if isinstance(exc, OSError) and not isinstance(exc, OutDirError):
+            raise OutDirError(f"{option} {os.fspath(out)!r}: cannot write: {exc.strerror or exc}") from None
+        raise
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+    return out
