@@ -20,23 +20,25 @@ import csv
 import io
 import json
 import re
-from types import MappingProxyType
 from dataclasses import dataclass
 from math import comb
 
 import numpy as np
 
-from . import _checks
+from . import _checks, _spline
 from . import refine as _refine
-from .basis import as_params, basis_matrix, support
+from ._frozen import Frozen, readonly
+from ._results import CurvePoints
+from .basis import basis_matrix, support
 from .deboor import de_boor
 from .knots import clamped_knots, parameter_range, uniform_knots, validate_knots
-from .neutrosophic import FIELDS, ControlNet, NeutrosophicPoint
-from .surface import _Values
+from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet, NeutrosophicPoint
 
-__all__ = ["ControlPolygon", "NBSplineCurve", "CurvePoints", "Hodograph", "isocurve", "polygon_from_array"]
+__all__ = ["ControlPolygon", "NBSplineCurve", "CurvePoints", "Hodograph", "polygon_from_array"]
 
 _NET_INDEX = re.compile(r"\[(\d+), 0\]")
+_POLYGON_VERSION = 1
+_POLYGON_KEYS = ("format", "version", "length", *FIELDS, "provenance")
 
 
 def _as_polygon_message(exc):
@@ -44,6 +46,14 @@ def _as_polygon_message(exc):
     text = _NET_INDEX.sub(r"[\1]", str(exc))
     text = re.sub(r"every \(i, j\) of a (\d+) x 1 grid", r"every index i of \1 points", text)
     return type(exc)(text)
+
+
+def _unique_keys(pairs):
+    keys = [k for k, _ in pairs]
+    dup = sorted({k for k in keys if keys.count(k) > 1})
+    if dup:
+        raise ValueError(f"JSON repeats the keys {dup}; each key may appear once")
+    return dict(pairs)
 
 
 def _check_index(i, n):
@@ -65,6 +75,9 @@ class ControlPolygon:
         Finite coordinates of the control points.
     truth, indeterminacy, falsity : array_like, shape (n+1,)
         Membership degrees, each finite and in [0, 1].
+    provenance : dict, optional
+        Per-point origin labels ``{field: sequence of n+1 labels}`` (as for
+        :class:`~nblib.ControlNet`); kept by JSON and CSV.
 
     Raises
     ------
@@ -89,7 +102,7 @@ class ControlPolygon:
 
     __slots__ = ("_net",)
 
-    def __init__(self, x, y, truth, indeterminacy, falsity):
+    def __init__(self, x, y, truth, indeterminacy, falsity, provenance=None):
         columns = {}
         length = None
         for name, values in zip(FIELDS, (x, y, truth, indeterminacy, falsity)):
@@ -105,8 +118,11 @@ class ControlPolygon:
             elif arr.shape[0] != length:
                 raise ValueError(f"{name} has length {arr.shape[0]}, expected {length} (the length of x)")
             columns[name] = arr.reshape(-1, 1)
+        if provenance is not None:
+            provenance = {f: np.array(v, dtype=object).reshape(-1, 1) if not isinstance(v, str) else v
+                          for f, v in _checks.mapping(provenance, "provenance").items()}
         try:
-            net = ControlNet(**columns)
+            net = ControlNet(**columns, provenance=provenance)
         except (TypeError, ValueError) as exc:
             raise _as_polygon_message(exc) from None
         object.__setattr__(self, "_net", net)
@@ -121,8 +137,17 @@ class ControlPolygon:
     indeterminacy = property(lambda self: self._net.indeterminacy[:, 0], doc="indeterminacy degrees in [0, 1]")
     falsity = property(lambda self: self._net.falsity[:, 0], doc="falsity degrees in [0, 1]")
 
+    @property
+    def provenance(self):
+        """Read-only mapping ``{field: labels of shape (n+1,)}``, or None without provenance."""
+        prov = self._net.provenance
+        return None if prov is None else {f: prov[f][:, 0] for f in FIELDS}
+
     def __len__(self):
         return self._net.shape[0]
+
+    def __reduce__(self):  # copy and pickle through the net (checked and frozen again)
+        return (_polygon_from_net, (self._net,))
 
     def field(self, name):
         """One of the five arrays by name (``"x"``, ``"y"``, ``"truth"``, ...)."""
@@ -194,9 +219,11 @@ class ControlPolygon:
         n, m = net.shape
         if i is not None:
             i = _check_index(i, n)
-            return cls(**{f: net.field(f)[i, :] for f in FIELDS})
-        j = _check_index(j, m)
-        return cls(**{f: net.field(f)[:, j] for f in FIELDS})
+            cut = (i, slice(None))
+        else:
+            j = _check_index(j, m)
+            cut = (slice(None), j)
+        return cls(**{f: net.field(f)[cut] for f in FIELDS})
 
     @classmethod
     def from_points(cls, points):
@@ -208,7 +235,11 @@ class ControlPolygon:
         >>> len(ControlPolygon.from_points([p, p, p]))
         3
         """
+        if isinstance(points, (str, bytes)) or not hasattr(points, "__iter__"):
+            raise TypeError(f"points must be a sequence of NeutrosophicPoint objects, got {type(points).__name__}")
         points = list(points)
+        if not points:
+            raise ValueError("points is empty; a control polygon needs at least one point")
         try:
             net = ControlNet.from_points(points, (len(points), 1))
         except (TypeError, ValueError) as exc:
@@ -238,7 +269,7 @@ class ControlPolygon:
 
     # -- JSON and CSV -----------------------------------------------------
     def to_json(self, indent=1):
-        """JSON text (floats by repr: the round trip is bit-exact).
+        """JSON text (floats by repr: the round trip is bit-exact, provenance included).
 
         Examples
         --------
@@ -246,25 +277,50 @@ class ControlPolygon:
         >>> ControlPolygon.from_json(poly.to_json()) == poly
         True
         """
-        doc = {"format": "nblib.ControlPolygon", "version": 1, "length": len(self)}
+        doc = {"format": "nblib.ControlPolygon", "version": _POLYGON_VERSION, "length": len(self)}
         doc.update({f: self.field(f).tolist() for f in FIELDS})
+        if self.provenance is not None:
+            doc["provenance"] = {f: self.provenance[f].tolist() for f in FIELDS}
         return json.dumps(doc, indent=indent, allow_nan=False)
 
     @classmethod
     def from_json(cls, text):
-        """Read :meth:`to_json` output."""
+        """Read :meth:`to_json` output.
+
+        Duplicated keys, an unknown ``version`` and unknown keys are refused
+        (``ValueError``), as :meth:`nblib.ControlNet.from_json` does.
+        """
+        if isinstance(text, (bytes, bytearray)):
+            try:
+                text = bytes(text).decode("utf-8-sig")
+            except UnicodeDecodeError as exc:
+                raise ValueError(f"text is not UTF-8: {exc}") from None
+        if not isinstance(text, str):
+            raise TypeError(f"text must be a str (or UTF-8 bytes), got {type(text).__name__}")
         try:
-            doc = json.loads(text)
-        except (json.JSONDecodeError, RecursionError) as exc:
+            doc = json.loads(text.lstrip("\ufeff"), object_pairs_hook=_unique_keys)
+        except json.JSONDecodeError as exc:
             raise ValueError(f"not valid JSON: {exc}") from None
+        except RecursionError:
+            raise ValueError("not a ControlPolygon document: JSON nested too deeply") from None
         if not isinstance(doc, dict) or doc.get("format") != "nblib.ControlPolygon":
             raise ValueError("JSON is not an nblib.ControlPolygon document (missing 'format': 'nblib.ControlPolygon')")
+        version = doc.get("version", _POLYGON_VERSION)
+        if isinstance(version, bool) or version != _POLYGON_VERSION:
+            raise ValueError(f"JSON version = {version!r}; this nblib reads version {_POLYGON_VERSION}")
+        unknown = sorted(str(k) for k in set(doc) - set(_POLYGON_KEYS))
+        if unknown:
+            raise ValueError(f"JSON has unknown keys {unknown[:5]}; an nblib.ControlPolygon document has "
+                             f"{', '.join(_POLYGON_KEYS)}")
         missing = [f for f in FIELDS if f not in doc]
         if missing:
             raise ValueError(f"JSON lacks the fields {missing}")
-        poly = cls(**{f: doc[f] for f in FIELDS})
-        if "length" in doc and doc["length"] != len(poly):
-            raise ValueError(f"JSON says length {doc['length']!r} but the arrays have length {len(poly)}")
+        provenance = doc.get("provenance")
+        if provenance is not None:
+            _checks.mapping(provenance, "provenance")
+        poly = cls(**{f: doc[f] for f in FIELDS}, provenance=provenance)
+        if "length" in doc and (isinstance(doc["length"], bool) or doc["length"] != len(poly)):
+            raise ValueError(f"JSON says length {doc['length']!r:.40} but the arrays have length {len(poly)}")
         return poly
 
     def to_csv(self):
@@ -277,13 +333,13 @@ class ControlPolygon:
         0,0.0,0.0,0.1,0.3,0.5
         1,1.0,1.0,0.2,0.4,0.6
         """
-        # the net's CSV has an extra column j (always 0): drop it
-        lines = self._net.to_csv().splitlines()
-        out = ["i," + ",".join(FIELDS)]
-        for line in lines[1:]:
-            i, _j, rest = line.split(",", 2)
-            out.append(f"{i},{rest}")
-        return "\n".join(out) + "\n"
+        # the net's CSV has an extra column j (always 0): drop it (provenance columns are kept)
+        rows = list(csv.reader(io.StringIO(self._net.to_csv())))
+        buffer = io.StringIO()
+        writer = csv.writer(buffer, lineterminator="\n")
+        for row in rows:
+            writer.writerow(row[:1] + row[2:])
+        return buffer.getvalue()
 
     @classmethod
     def from_csv(cls, text):
@@ -291,12 +347,13 @@ class ControlPolygon:
         if not isinstance(text, str):
             raise TypeError(f"text must be a str, got {type(text).__name__}")
         try:
-            table = [row for row in csv.reader(io.StringIO(text.lstrip("\ufeff"))) if row]
+            reader = csv.reader(io.StringIO(text.lstrip("\ufeff")))
+            table = [(reader.line_num, row) for row in reader if row]  # the line numbers of the text
         except csv.Error as exc:
             raise ValueError(f"not valid CSV: {exc}") from None
         if not table:
             raise ValueError("CSV is empty")
-        header = [h.strip() for h in table[0]]
+        header = [h.strip() for h in table[0][1]]
         if "j" in header:
             raise ValueError("CSV has a column j: that is a control net (use ControlNet.from_csv)")
         if "i" not in header:
@@ -306,7 +363,7 @@ class ControlPolygon:
         buffer = io.StringIO()
         writer = csv.writer(buffer, lineterminator="\n")
         writer.writerow(header[: at + 1] + ["j"] + header[at + 1 :])
-        for number, cells in enumerate(table[1:], start=2):
+        for number, cells in table[1:]:
             if len(cells) != len(header):
                 raise ValueError(f"CSV line {number} has {len(cells)} cells; the header has {len(header)}")
             writer.writerow(cells[: at + 1] + ["0"] + cells[at + 1 :])
@@ -317,33 +374,18 @@ class ControlPolygon:
         return cls._from_net(net)
 
 
+def _polygon_from_net(net):
+    return ControlPolygon._from_net(net)
+
+
 @dataclass(frozen=True, eq=False)
-class CurvePoints(_Values):
-    """Curve values at parameters ``t``; every array has shape ``(len(t),)``.
-
-    The library's one return convention for evaluation results (as
-    :class:`~nblib.SurfaceGrid`): an attribute per field, also read by name
-    (``points["truth"]``) and iterated over the field names; ``t`` is an
-    attribute only.  For ``derivative = d > 0`` the fields hold the d-th
-    derivatives (rates: memberships' derivatives are not degrees and may
-    leave [0, 1]).
-    """
-
-    t: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
-
-
-@dataclass(frozen=True)
-class Hodograph:
+class Hodograph(Frozen):
     """The derivative of a (non-rational) curve as a B-spline of order ``order - 1``.
 
     ``control`` maps each field to its control values ``Q_i`` (differences of
     the curve's control values, see :func:`nblib.refine.hodograph`).  They are
     rates, not degrees, so the hodograph is not an :class:`NBSplineCurve`.
+    Frozen: read-only arrays, a read-only mapping; copies and pickles work.
     """
 
     knots: np.ndarray
@@ -352,9 +394,14 @@ class Hodograph:
 
     def evaluate(self, t):
         """The derivative ``C'(t)`` of every field, as :class:`CurvePoints`."""
-        t = as_params(t, "t")
-        N = basis_matrix(t, self.knots, self.order)
-        return CurvePoints(t=t, **{f: N @ self.control[f] for f in FIELDS})
+        knots = np.asarray(self.knots, dtype=np.float64)
+        t = _spline.params(t, "t", *parameter_range(knots, self.order))
+        control = np.stack([self.control[f] for f in FIELDS], axis=1)
+        scale = _spline.scale_of(control)
+        with np.errstate(over="ignore", invalid="ignore"):
+            values = _spline.evaluate(t, knots, self.order, control / scale) * scale
+        _check_finite(values, "Hodograph.evaluate")
+        return CurvePoints(t=t, **dict(zip(FIELDS, values)))
 
 
 def _resolve_knots(knots, n_ctrl, order):
@@ -366,18 +413,15 @@ def _resolve_knots(knots, n_ctrl, order):
     return validate_knots(knots, n_ctrl, order)
 
 
-def _check_weights(weights, n_ctrl):
-    if weights is None:
-        return None
-    out = _checks.reals(weights, "weights", ndim=1, shape=(n_ctrl,))
-    bad = np.flatnonzero(~(out > 0))
-    if bad.size:
-        i = int(bad[0])
-        raise ValueError(f"weights[{i}] = {float(out[i])!r}; expected a finite weight > 0")
-    if np.all(out == out[0]):
-        return None  # equal weights cancel: exactly the B-spline curve
-    out.flags.writeable = False
-    return out
+def _check_finite(values, where):
+    """Finite control values must give finite results: say so instead of returning inf/NaN."""
+    for name, row in zip(FIELDS, values):
+        if not np.isfinite(row).all():
+            raise ValueError(
+                f"{where}: the {name} values overflow the float range (the true values are larger "
+                "than 1.8e308: control values near the largest float, or a derivative over very short "
+                "knot spans); rescale the control polygon or the parameters"
+            )
 
 
 def polygon_from_array(control):
@@ -388,50 +432,6 @@ def polygon_from_array(control):
     """
     control = np.asarray(control, dtype=np.float64)
     return ControlPolygon(**_refine.clean_memberships({f: control[:, a] for a, f in enumerate(FIELDS)}))
-
-
-def isocurve(surface, u=None, w=None):
-    r"""The curve on a surface at a fixed ``u`` (a curve in w) or a fixed ``w`` (a curve in u).
-
-    At fixed ``u`` the surface is :math:`\sum_j \big(\sum_i N_i(u) P_{ij}\big) M_j(w)`:
-    a curve with the control polygon :math:`Q_j = \sum_i N_i(u) P_{ij}`
-    (convex combinations of the net's columns), the knots and order of w.
-    Rational surfaces: :math:`\omega_j = \sum_i N_i(u) w_{ij}` and
-    :math:`Q_j = \sum_i N_i(u) w_{ij} P_{ij} / \omega_j`.
-
-    Examples
-    --------
-    >>> from nblib import NBSplineSurface, paper_example
-    >>> s = NBSplineSurface(paper_example(), order_u=4, order_w=3)
-    >>> c = isocurve(s, u=0.5)
-    >>> c.order, c.knots.tolist()
-    (3, [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0])
-    >>> bool(np.allclose(c.evaluate([0.2, 0.9]).truth, s.evaluate([0.5], [0.2, 0.9]).truth[0]))
-    True
-    """
-    if (u is None) == (w is None):
-        raise ValueError(f"give exactly one of u, w (got u = {u!r}, w = {w!r})")
-    fixed_u = u is not None
-    value = _checks.real(u if fixed_u else w, "u" if fixed_u else "w")
-    N, M = surface.basis([value], [surface.range_w[0]]) if fixed_u else surface.basis([surface.range_u[0]], [value])
-    row = N[0] if fixed_u else M[0]                      # the basis values at the fixed parameter
-
-    def combine(P):                                      # sum over the fixed direction's index
-        P = np.asarray(P, dtype=np.float64)
-        return row @ P if fixed_u else P @ row
-
-    weights = surface.weights
-    if weights is None:
-        columns = {f: combine(surface.net.field(f)) for f in FIELDS}
-        new_weights = None
-    else:
-        W = np.asarray(weights, dtype=np.float64) / np.max(weights)
-        new_weights = combine(W)
-        columns = {f: combine(W * np.asarray(surface.net.field(f))) / new_weights for f in FIELDS}
-    polygon = ControlPolygon(**_refine.clean_memberships(columns))
-    if fixed_u:
-        return NBSplineCurve(polygon, surface.order_w, surface.knots_w, new_weights)
-    return NBSplineCurve(polygon, surface.order_u, surface.knots_u, new_weights)
 
 
 class NBSplineCurve:
@@ -492,14 +492,19 @@ class NBSplineCurve:
             raise TypeError(f"polygon must be a ControlPolygon, got {type(polygon).__name__}")
         n_ctrl = len(polygon)
         order, _ = _checks.order(order, n_ctrl)
-        knots = _resolve_knots(knots, n_ctrl, order)
-        knots.flags.writeable = False
-        weights = _check_weights(weights, n_ctrl)
+        knots = readonly(_resolve_knots(knots, n_ctrl, order))
+        weights = _spline.weights(weights, (n_ctrl,))
         for name, value in (("_polygon", polygon), ("_order", order), ("_knots", knots), ("_weights", weights)):
             object.__setattr__(self, name, value)
 
     def __setattr__(self, name, value):
         raise AttributeError(f"NBSplineCurve is immutable (tried to set {name!r}); refinement returns a new curve")
+
+    def __delattr__(self, name):
+        raise AttributeError(f"NBSplineCurve is immutable (tried to delete {name!r})")
+
+    def __reduce__(self):  # copy and pickle through the constructor (checked and frozen again)
+        return (NBSplineCurve, (self._polygon, self._order, self._knots, self._weights))
 
     polygon = property(lambda self: self._polygon, doc="The control polygon (ControlPolygon).")
     order = property(lambda self: self._order, doc="Order k; degree = order - 1.")
@@ -521,7 +526,7 @@ class NBSplineCurve:
         return np.linspace(*self.range, n)
 
     def basis(self, t, derivative=0):
-        """The basis matrix ``N`` (``len(t) x (n+1)``) at ``t``."""
+        """The dense basis matrix ``N`` (``len(t) x (n+1)``) at ``t`` (the lesson; :meth:`evaluate` does not need it)."""
         return basis_matrix(t, self._knots, self._order, derivative, name="t")
 
     def influence(self, i):
@@ -557,22 +562,48 @@ class NBSplineCurve:
         >>> curve.evaluate([0.0, 1.0], derivative=1).x.tolist()  # 2 (P1 - P0), 2 (P2 - P1)
         [2.0, 4.0]
         """
-        t = as_params(t, "t")
         derivative = _checks.integer(derivative, "derivative", minimum=0, maximum=self.degree)
+        t = _spline.params(t, "t", *self.range)
+        values = self._values(t, derivative)
+        return CurvePoints(t=t, **dict(zip(FIELDS, values)))
+
+    def _values(self, t, derivative):
+        """``(5, len(t))`` values of every field (span by span; no dense basis matrix)."""
         P = self._polygon.as_array()
-        if self._weights is None:
-            values = self.basis(t, derivative) @ P
-        else:
-            # quotient rule: C^(d) = (A^(d) - sum_{a=1}^{d} binom(d, a) w^(a) C^(d-a)) / w
-            w = self._weights / np.max(self._weights)  # scale-free quotient; keeps w * P finite
-            A = [self.basis(t, a) @ (w[:, None] * P) for a in range(derivative + 1)]
-            W = [self.basis(t, a) @ w for a in range(derivative + 1)]
-            C = []
-            for d in range(derivative + 1):
-                value = A[d] - sum(comb(d, a) * W[a][:, None] * C[d - a] for a in range(1, d + 1))
-                C.append(value / W[0][:, None])
-            values = C[derivative]
-        return CurvePoints(t=t, **{f: values[:, a] for a, f in enumerate(FIELDS)})
+        rational = self._weights is not None
+        if rational:
+            w = self._weights / np.max(self._weights)        # scale-free quotient; keeps w * P finite
+            P = np.concatenate([P * w[:, None], w[:, None]], axis=1)
+        scale = _spline.scale_of(P[:, :5])                   # a power of two (exact); 1 unless near overflow
+        if scale != 1.0:
+            P[:, :5] /= scale
+        with np.errstate(over="ignore", invalid="ignore"):
+            if not rational:
+                values = self._span_values(t, P, derivative)
+            else:
+                parts = [self._span_values(t, P, a) for a in range(derivative + 1)]
+                # quotient rule: C^(d) = (A^(d) - sum_{a=1}^{d} binom(d, a) w^(a) C^(d-a)) / w
+                C = []
+                for d in range(derivative + 1):
+                    value = parts[d][:-1] - sum(comb(d, a) * parts[a][-1] * C[d - a] for a in range(1, d + 1))
+                    C.append(value / parts[0][-1])
+                values = C[derivative]
+            if scale != 1.0:
+                values = values * scale
+        if derivative == 0 and scale != 1.0:
+            # a value is a convex combination of the control values: only rounding can pass them
+            Pf = self._polygon.as_array()
+            values = np.clip(values, Pf.min(axis=0)[:, None], Pf.max(axis=0)[:, None])
+        elif derivative:
+            _check_finite(values, "evaluate")
+        return values
+
+    def _span_values(self, t, P, derivative):
+        """``(d, len(t))`` values of the ``derivative``-th derivative of the spline with control ``P``."""
+        knots, order, control = self._knots, self._order, P
+        if derivative:
+            knots, order, control = _spline.derivative_control(np.asarray(knots), order, control, derivative)
+        return _spline.evaluate(t, knots, order, control)
 
     def de_boor(self, t):
         """De Boor's scheme at ``t`` for all fields at once (columns ``x, y, truth, indeterminacy, falsity``).
@@ -638,9 +669,10 @@ class NBSplineCurve:
         >>> cubic.polygon.truth.round(12).tolist()   # (0.2, (0.2 + 2 * 0.8) / 3, (2 * 0.8 + 0.4) / 3, 0.4)
         [0.2, 0.6, 0.666666666667, 0.4]
         """
+        times = _checks.integer(times, "times", minimum=1)
         result = _refine.elevate_degree(self._knots, self._order, self._polygon.as_array(), times, self._weights,
                                         keep_range=True)
-        return self._from_refinement(result, self._order + _refine._check_int(times, "times", 1))
+        return self._from_refinement(result, self._order + times)
 
     def hodograph(self):
         """The first derivative as a B-spline of order ``order - 1`` (non-rational curves).
@@ -654,15 +686,14 @@ class NBSplineCurve:
         """
         if self._weights is not None:
             raise ValueError("hodograph() is for non-rational curves; use evaluate(t, derivative=1) for a rational one")
-        result = _refine.hodograph(self._knots, self._order, self._polygon.as_array())
-        knots = np.asarray(result.knots, dtype=np.float64)
-        knots.flags.writeable = False
-        control = {}
-        for a, f in enumerate(FIELDS):
-            column = np.array(result.control[:, a], dtype=np.float64)
-            column.flags.writeable = False
-            control[f] = column
-        return Hodograph(knots=knots, order=self._order - 1, control=MappingProxyType(control))
+        P = self._polygon.as_array()
+        scale = _spline.scale_of(P)                      # exact power of two; 1 unless near overflow
+        result = _refine.hodograph(self._knots, self._order, P / scale if scale != 1.0 else P)
+        with np.errstate(over="ignore"):
+            control = np.asarray(result.control, dtype=np.float64) * scale
+        _check_finite(control.T, "hodograph")
+        return Hodograph(knots=np.asarray(result.knots, dtype=np.float64), order=self._order - 1,
+                         control={f: control[:, a] for a, f in enumerate(FIELDS)})
 
     def __repr__(self):
         kind = "rational " if self._weights is not None else ""

@@ -30,6 +30,7 @@ from fractions import Fraction
 import numpy as np
 
 from . import _checks
+from ._frozen import Frozen
 
 __all__ = ["de_boor", "DeBoorScheme", "is_exact"]
 
@@ -61,8 +62,23 @@ def _exact_array(values):
     return out
 
 
-@dataclass(frozen=True)
-class DeBoorScheme:
+def _check_exact_knots(knots, name="knots"):
+    """Exact knots (Fractions) must be non-decreasing exactly, not only after rounding to floats.
+
+    The float check of :func:`nblib.validate_knots` cannot see ``a > b`` when
+    both round to the same float; in exact arithmetic that would give ratios
+    above 1 and a non-monotone result.
+    """
+    for i in range(1, len(knots)):
+        if knots[i] < knots[i - 1]:
+            raise ValueError(
+                f"{name} must be non-decreasing, but {name}[{i}] = {knots[i]} < {name}[{i - 1}] = {knots[i - 1]} "
+                "(exactly; the two round to the same float)"
+            )
+
+
+@dataclass(frozen=True, eq=False)
+class DeBoorScheme(Frozen):
     """Every level of de Boor's triangular scheme at one parameter.
 
     Indexing and iteration run over the levels, so ``scheme[0]`` is the
@@ -88,6 +104,12 @@ class DeBoorScheme:
     span: int
     levels: tuple
     alphas: tuple
+
+    def __post_init__(self):
+        # tuples of arrays: frozen entry by entry (a copy or an unpickled scheme brings fresh arrays)
+        object.__setattr__(self, "levels", list(self.levels))
+        object.__setattr__(self, "alphas", list(self.alphas))
+        super().__post_init__()
 
     @property
     def point(self):
@@ -202,6 +224,7 @@ def de_boor(knots, order, control, t):
     exact = is_exact(list(knots)) and is_exact(ctrl) and is_exact([t])
     if exact:
         knots, ctrl, t = list(_exact_array(list(knots))), _exact_array(ctrl), Fraction(t)
+        _check_exact_knots(knots)
     else:
         knots, ctrl, t = [float(v) for v in knots], ctrl.astype(np.float64), float(t)
 
@@ -218,6 +241,4 @@ def de_boor(knots, order, control, t):
             ratios.append(alpha)
         levels.append(np.array(rows, dtype=ctrl.dtype).reshape((len(rows),) + ctrl.shape[1:]))
         alphas.append(np.array(ratios, dtype=object if exact else np.float64))
-    for level in levels:
-        level.flags.writeable = False
-    return DeBoorScheme(t=t, span=s, levels=tuple(levels), alphas=tuple(alphas))
+    return DeBoorScheme(t=t, span=s, levels=levels, alphas=alphas)

@@ -40,15 +40,15 @@ arithmetic is exact.
 """
 from __future__ import annotations
 
-from collections import namedtuple
+from dataclasses import dataclass
 from fractions import Fraction
-from math import comb
 
 import numpy as np
 
-from .deboor import _exact_array, is_exact
+from . import _checks, _spline
+from ._frozen import Frozen
+from .deboor import _check_exact_knots, _exact_array, is_exact
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES
-from . import _checks
 
 __all__ = [
     "Refinement",
@@ -66,10 +66,46 @@ __all__ = [
 MAX_ORDER = 128
 """The highest order :func:`elevate_degree` will produce (a guard against runaway sizes)."""
 
-Refinement = namedtuple("Refinement", ["knots", "control", "weights"])
-Refinement.__doc__ = """New ``knots``, ``control`` (same dimensionality as given) and ``weights`` (None if not rational)."""
-NetRefinement = namedtuple("NetRefinement", ["net", "knots", "weights"])
-NetRefinement.__doc__ = """A refined control net: the new ``net``, the new ``knots`` of the refined direction, ``weights``."""
+
+
+class _Triple(Frozen):
+    """Frozen result that also unpacks like a tuple (``knots, control, weights = result``)."""
+
+    __slots__ = ()
+
+    def _items(self):
+        return tuple(getattr(self, name) for name in self.__dataclass_fields__)
+
+    def __iter__(self):
+        return iter(self._items())
+
+    def __len__(self):
+        return len(self.__dataclass_fields__)
+
+    def __getitem__(self, index):
+        return self._items()[index]
+
+
+@dataclass(frozen=True, eq=False)
+class Refinement(_Triple):
+    """New ``knots``, ``control`` (same dimensionality as given) and ``weights`` (None if not rational).
+
+    Frozen: the arrays are read-only for good (:mod:`nblib._frozen`); it
+    unpacks like a tuple.
+    """
+
+    knots: np.ndarray
+    control: np.ndarray
+    weights: np.ndarray | None
+
+
+@dataclass(frozen=True, eq=False)
+class NetRefinement(_Triple):
+    """A refined control net: the new ``net``, the new ``knots`` of the refined direction, ``weights``."""
+
+    net: object
+    knots: np.ndarray
+    weights: np.ndarray | None
 
 
 def multiplicity(knots, value):
@@ -93,51 +129,63 @@ def _check_real(value, name):
     return value
 
 
-def _prepare(knots, order, control, weights, extra=()):
+def _prepare(knots, order, control, weights, extra=(), exact_extra=True):
     """Checked working copies: ``(knots, order, ctrl2d, squeeze, exact, has_weights)``.
 
     ``ctrl2d`` is ``(n_ctrl, d)``; with weights it is the homogeneous ``(w P, w)``.
-    ``extra`` are further numbers (parameters) that decide exactness too.
+    ``extra`` are further numbers (parameters) that decide exactness too
+    (``exact_extra=False``: they are not exact).  ``knots`` comes back as a
+    list of Fractions or of floats.
     """
     order = _check_int(order, "order", 1)
-    _checks.knots_for_order(knots, order)
-    knots = list(knots)
-    n_ctrl = len(knots) - order
-    ctrl = np.asarray(control, dtype=object)
+    checked_knots, _ = _checks.knots_for_order(knots, order)
+    n_ctrl = checked_knots.size - order
+    numeric = isinstance(control, np.ndarray) and control.dtype.kind in "iuf"
+    ctrl = control if numeric else np.asarray(control, dtype=object)
     if ctrl.ndim not in (1, 2):
         raise ValueError(f"control must have shape (n_ctrl,) or (n_ctrl, d), got shape {ctrl.shape}")
-    _checks.reals(control, "control", ndim=ctrl.ndim)
+    checked_ctrl = _checks.reals(control, "control", ndim=ctrl.ndim)
     if ctrl.shape[0] != n_ctrl:
         raise ValueError(
             f"control has {ctrl.shape[0]} rows; the knots and order need n_ctrl = len(knots) - order "
-            f"= {len(knots)} - {order} = {n_ctrl}"
+            f"= {checked_knots.size} - {order} = {n_ctrl}"
         )
     squeeze = ctrl.ndim == 1
-    ctrl = ctrl.reshape(n_ctrl, -1)
     w = None
     if weights is not None:
-        checked = _checks.reals(weights, "weights", ndim=1, shape=(n_ctrl,))
-        bad = np.flatnonzero(~(checked > 0))
-        if bad.size:
-            i = int(bad[0])
-            raise ValueError(f"weights[{i}] = {float(checked[i])!r}; expected a finite weight > 0")
-        w = np.asarray(weights, dtype=object)
-    exact = is_exact(knots) and is_exact(ctrl) and (w is None or is_exact(w)) and is_exact(list(extra))
+        checked_w = _checks.reals(weights, "weights", ndim=1, shape=(n_ctrl,))
+        _spline.weights(checked_w, (n_ctrl,))          # positive, and a ratio that can be evaluated
+        w = weights
+    if numeric:
+        ctrl_exact = ctrl.dtype.kind in "iu"
+    else:
+        ctrl_exact = is_exact(ctrl)
+    if isinstance(knots, np.ndarray) and knots.dtype.kind in "iuf":
+        knots_exact = knots.dtype.kind in "iu"
+    else:
+        knots_exact = is_exact(list(knots))
+    exact = (
+        exact_extra
+        and ctrl_exact
+        and knots_exact
+        and (w is None or is_exact(w))
+        and is_exact(list(extra))
+    )
     if exact:
-        knots, ctrl = list(_exact_array(knots)), _exact_array(ctrl)
+        knots = list(_exact_array(list(knots)))
+        _check_exact_knots(knots)
+        ctrl = _exact_array(ctrl).reshape(n_ctrl, -1)
         w = None if w is None else _exact_array(w)
     else:
-        knots, ctrl = [float(v) for v in knots], ctrl.astype(np.float64)
-        w = None if w is None else w.astype(np.float64)
+        knots, ctrl = checked_knots.tolist(), checked_ctrl.reshape(n_ctrl, -1)
+        w = None if w is None else checked_w / np.max(checked_w)  # scale-free; keeps w * P finite
     if w is not None:
-        if not exact:
-            w = w / np.max(w)  # weights are scale-free; this keeps w * P finite for huge weights
         ctrl = np.concatenate([ctrl * w[:, None], w[:, None]], axis=1)
     return knots, order, ctrl, squeeze, exact, w is not None
 
 
 def _finish(knots, ctrl, squeeze, exact, has_weights):
-    """Back from working form: knots array, control (de-homogenised), weights."""
+    """Back from working form: knots array, control (de-homogenised), weights; all frozen."""
     weights = None
     if has_weights:
         weights = ctrl[:, -1].copy()
@@ -229,18 +277,59 @@ def insert_knot(knots, order, control, t, times=1, weights=None):
     ...
     ValueError: t = 2 already has multiplicity 3; inserting it 1 more time would give 4, expected multiplicity <= order = 3
     """
+    return _insert_knot(knots, order, control, t, times, weights, "t")
+
+
+def _insert_knot(knots, order, control, t, times, weights, name):
+    """:func:`insert_knot` with the caller's name for ``t`` in the messages."""
     times = _check_int(times, "times", 1)
-    _check_real(t, "t")
+    _check_real(t, name)
     knots, order, ctrl, squeeze, exact, has_w = _prepare(knots, order, control, weights, extra=[t])
     t = Fraction(t) if exact else float(t)
-    _check_parameter(knots, order, t, times)
+    _check_parameter(knots, order, t, times, name=name)
     for _ in range(times):
         knots, ctrl = _insert_once(knots, order - 1, ctrl, t)
     return _finish(knots, ctrl, squeeze, exact, has_w)
 
 
+def _pad(knots, order, ctrl, exact):
+    """Clamp-pad the ends with zero control values (the spline is unchanged): ``(knots, ctrl, left, right)``."""
+    knots = list(knots)
+    left = order - multiplicity(knots[:order], knots[0])
+    right = order - multiplicity(knots[-order:], knots[-1])
+    zero = np.zeros((1, ctrl.shape[1]), dtype=ctrl.dtype) if not exact else np.full((1, ctrl.shape[1]), Fraction(0))
+    knots = [knots[0]] * left + knots + [knots[-1]] * right
+    ctrl = np.concatenate([np.repeat(zero, left, axis=0), ctrl, np.repeat(zero, right, axis=0)])
+    return knots, ctrl, left, right
+
+
+def _as_knot_array(knots, exact):
+    return np.array(knots, dtype=object) if exact else np.asarray(knots, dtype=np.float64)
+
+
+def _checked_values(values):
+    """The caller's ``values`` checked, as a float array (one clear error per bad entry)."""
+    if isinstance(values, (str, bytes)) or not hasattr(values, "__len__"):
+        raise TypeError(f"values must be a sequence of numbers, got {type(values).__name__}")
+    checked = _checks.reals(values, "values", ndim=1)  # refuses mappings, sets, bools, NaN...
+    if checked.size + 1 > _checks.MAX_CTRL:
+        raise ValueError(f"values has {checked.size:,} entries; at most {_checks.MAX_CTRL:,} knots can be inserted")
+    return checked
+
+
 def refine(knots, order, control, values, weights=None):
     """Insert every value of ``values`` once (in increasing order): knot refinement.
+
+    All values at once by the Oslo algorithm (each new control value is the
+    blossom of the curve at ``order - 1`` consecutive new knots, see
+    :mod:`nblib._spline`): the work grows linearly with the number of knots,
+    and the result equals inserting the values one by one (:func:`insert_knot`).
+
+    Raises
+    ------
+    ValueError, TypeError
+        ``values[a]`` (the caller's index) outside the range, not a real
+        number, or a knot whose multiplicity would exceed the order.
 
     Examples
     --------
@@ -250,17 +339,51 @@ def refine(knots, order, control, values, weights=None):
     >>> new.knots.tolist(), new.control.tolist()
     ([0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0], [0.0, 0.5, 0.5, 0.0])
     """
-    if isinstance(values, (str, bytes)) or not hasattr(values, "__len__"):
-        raise TypeError(f"values must be a sequence of numbers, got {type(values).__name__}")
-    values = list(values)
-    for a, v in enumerate(values):
-        _check_real(v, f"values[{a}]")
-    knots, order, ctrl, squeeze, exact, has_w = _prepare(knots, order, control, weights, extra=values)
-    values = sorted(Fraction(v) if exact else float(v) for v in values)
-    for a, v in enumerate(values):
-        _check_parameter(knots, order, v, 1, name=f"values[{a}]")
-        knots, ctrl = _insert_once(knots, order - 1, ctrl, v)
-    return _finish(knots, ctrl, squeeze, exact, has_w)
+    checked = _checked_values(values)
+    exact_values = not isinstance(values, np.ndarray) and is_exact(list(values))
+    knots, order, ctrl, squeeze, exact, has_w = _prepare(
+        knots, order, control, weights, extra=values if exact_values else (), exact_extra=exact_values
+    )
+    new = np.array([Fraction(v) for v in values], dtype=object) if exact else checked
+    if new.size == 0:
+        return _finish(knots, ctrl, squeeze, exact, has_w)
+    old = _as_knot_array(knots, exact)
+    lo, hi = old[order - 1], old[old.size - order]
+    outside = np.flatnonzero(~((new >= lo) & (new <= hi)))
+    if outside.size:
+        a = int(outside[0])
+        raise ValueError(
+            f"values[{a}] = {_show(new[a])} is outside the parameter range [{_show(lo)}, {_show(hi)}]; "
+            "a knot can only be inserted inside the range"
+        )
+    merged = np.sort(np.concatenate([old, new]), kind="stable")
+    _check_multiplicities(merged, old, new, order)
+    padded, pctrl, left, right = _pad(knots, order, ctrl, exact)
+    pnew = [padded[0]] * left + list(merged) + [padded[-1]] * right
+    degree = order - 1
+    out = _spline.blossom_control(_as_knot_array(padded, exact), degree, pctrl,
+                                  _as_knot_array(pnew, exact), degree)
+    out = out[left : out.shape[0] - right]
+    return _finish(merged, out, squeeze, exact, has_w)
+
+
+def _check_multiplicities(merged, old, new, order):
+    """Refuse a value whose multiplicity in the merged knots would exceed ``order`` (caller's index)."""
+    counts = {}
+    if merged.dtype == object:
+        for v in merged:
+            counts[v] = counts.get(v, 0) + 1
+    else:
+        distinct, count = np.unique(merged, return_counts=True)
+        counts = dict(zip(distinct[count > order].tolist(), count[count > order].tolist()))
+    for a, v in enumerate(new.tolist() if merged.dtype != object else new):
+        total = counts.get(v, 0)
+        if total > order:
+            now = sum(1 for k in old if k == v)
+            raise ValueError(
+                f"values[{a}] = {_show(v)} already has multiplicity {now} in the knots; with every copy in "
+                f"values it would have {total}, expected multiplicity <= order = {order}"
+            )
 
 
 def _clamp_once(knots, order, ctrl):
@@ -292,60 +415,6 @@ def clamp(knots, order, control, weights=None):
     knots, order, ctrl, squeeze, exact, has_w = _prepare(knots, order, control, weights)
     knots, ctrl = _clamp_once(knots, order, ctrl)
     return _finish(knots, ctrl, squeeze, exact, has_w)
-
-
-def _remove_once(knots, degree, ctrl, value):
-    """Remove one copy of an interior knot known to be removable; returns ``(knots, ctrl, residual)``.
-
-    Inverts Boehm's insertion (solving from both ends, as in Piegl & Tiller's
-    algorithm A5.8); ``residual`` is the largest mismatch of the insertion
-    equations, 0 in exact arithmetic when the knot is removable.
-    """
-    r = max(i for i, v in enumerate(knots) if v == value)   # last copy
-    s = multiplicity(knots, value)
-    tau = knots[:r] + knots[r + 1 :]
-    k = r - 1                                                 # span of value in tau
-    n_new = ctrl.shape[0] - 1
-    q = np.empty((n_new, ctrl.shape[1]), dtype=ctrl.dtype)
-    first, last = k - degree + 1, k - s                       # the unknowns Q_first .. Q_last
-    q[:first] = ctrl[:first]
-    q[last + 1 :] = ctrl[last + 2 :]
-
-    def alpha(i):
-        return (value - tau[i]) / (tau[i + degree] - tau[i])
-
-    count = last - first + 1
-    n_left = (count + 1) // 2
-    for j in range(first, first + n_left):                    # from the left
-        q[j] = (ctrl[j] - (1 - alpha(j)) * q[j - 1]) / alpha(j)
-    for j in range(last, first + n_left - 1, -1):             # from the right
-        q[j] = (ctrl[j + 1] - alpha(j + 1) * q[j + 1]) / (1 - alpha(j + 1))
-    residual = 0
-    for i in range(first, last + 2):
-        diff = ctrl[i] - (alpha(i) * q[i] + (1 - alpha(i)) * q[i - 1])
-        residual = max(residual, max(abs(v) for v in diff))
-    return tau, q, residual
-
-
-def _bezier_elevation(degree, times, exact):
-    """Matrix ``E`` of shape ``(degree + times + 1, degree + 1)``: raised Bézier points ``E @ P``."""
-    top = degree + times
-    E = np.zeros((top + 1, degree + 1), dtype=object if exact else np.float64)
-    for i in range(top + 1):
-        for j in range(max(0, i - times), min(degree, i) + 1):
-            c = Fraction(comb(degree, j) * comb(times, i - j), comb(top, i))
-            E[i, j] = c if exact else float(c)
-    return E
-
-
-def _distinct(knots):
-    out = []
-    for v in knots:
-        if not out or v != out[-1][0]:
-            out.append([v, 1])
-        else:
-            out[-1][1] += 1
-    return out
 
 
 def elevate_degree(knots, order, control, times=1, weights=None, keep_range=False):
@@ -394,52 +463,30 @@ def elevate_degree(knots, order, control, times=1, weights=None, keep_range=Fals
     [0.0, 0.666666666667, 1.0, 1.0, 0.666666666667, 0.0]
     """
     times = _check_int(times, "times", 1)
+    if not isinstance(keep_range, (bool, np.bool_)):
+        raise TypeError(f"keep_range = {keep_range!r} ({type(keep_range).__name__}); expected True or False")
     knots, order, ctrl, squeeze, exact, has_w = _prepare(knots, order, control, weights)
     if order + times > MAX_ORDER:
         raise ValueError(
             f"times = {times} would raise order {order} to {order + times}; expected order + times <= {MAX_ORDER}"
         )
+    knots = list(knots)
     if keep_range:
         knots, ctrl = _clamp_once(knots, order, ctrl)
-    degree = order - 1
-    zero = Fraction(0) if exact else 0.0
-    # 1. pad to a clamped knot vector (zero control values: the function is unchanged)
-    pad_left = order - multiplicity(knots, knots[0])
-    pad_right = order - multiplicity(knots, knots[-1])
-    knots = [knots[0]] * pad_left + knots + [knots[-1]] * pad_right
-    ctrl = np.concatenate(
-        [np.full((pad_left, ctrl.shape[1]), zero, dtype=ctrl.dtype), ctrl,
-         np.full((pad_right, ctrl.shape[1]), zero, dtype=ctrl.dtype)]
-    )
-    original = _distinct(knots)
-    # 2. Bézier decomposition: every interior knot to multiplicity >= degree
-    for value, m in original[1:-1]:
-        for _ in range(degree - m):
-            knots, ctrl = _insert_once(knots, degree, ctrl, value)
-    # 3. raise each Bézier piece
-    E = _bezier_elevation(degree, times, exact)
-    top = degree + times
-    pieces, joints = [], []
-    for s in range(degree, len(knots) - order):
-        if knots[s] < knots[s + 1]:
-            pieces.append(E @ ctrl[s - degree : s + 1])
-    breaks = _distinct(knots)
-    new_knots = [breaks[0][0]] * (top + 1)
-    rows = [pieces[0]]
-    for (value, m), piece in zip(breaks[1:-1], pieces[1:]):
-        new_knots += [value] * (m + times)
-        rows.append(piece[1:] if m == degree else piece)     # continuous joint: shared point
-    new_knots += [breaks[-1][0]] * (top + 1)
-    ctrl = np.concatenate(rows)
-    knots = new_knots
-    # 4. remove the knots added in step 2 again
-    for value, m in original[1:-1]:
-        for _ in range(degree - m):
-            knots, ctrl, _ = _remove_once(knots, top, ctrl, value)
-    # 5. unpad
-    knots = knots[pad_left : len(knots) - pad_right]
-    ctrl = ctrl[pad_left : ctrl.shape[0] - pad_right]
-    return _finish(knots, ctrl, squeeze, exact, has_w)
+    degree, top = order - 1, order - 1 + times
+    # pad to a clamped knot vector (zero control values: the function is unchanged)
+    padded, pctrl, left, right = _pad(knots, order, ctrl, exact)
+    # every distinct knot `times` more often, then the blossom of degree `top` (linear in the knots)
+    new = []
+    for a, v in enumerate(padded):
+        new.append(v)
+        if a + 1 == len(padded) or padded[a + 1] != v:
+            new += [v] * times
+    out = _spline.blossom_control(_as_knot_array(padded, exact), degree, pctrl, _as_knot_array(new, exact), top)
+    # unpad: the end knots lose the padded copies
+    new = new[left : len(new) - right]
+    out = out[left : out.shape[0] - right]
+    return _finish(new, out, squeeze, exact, has_w)
 
 
 def hodograph(knots, order, control):
@@ -528,7 +575,7 @@ def _net_refinement(net, weights, direction, apply):
     return NetRefinement(net=ControlNet(**columns), knots=result.knots, weights=new_weights)
 
 
-def insert_knot_net(net, knots, order, direction, value, times=1, weights=None):
+def insert_knot_net(net, knots, order, direction, value, times=1, weights=None, name="value"):
     """Insert ``value`` into the ``direction`` knots of a control net (every row at once).
 
     Parameters
@@ -539,6 +586,8 @@ def insert_knot_net(net, knots, order, direction, value, times=1, weights=None):
         Knot vector and order of that direction.
     value, times
         As in :func:`insert_knot`.
+    name : str, optional
+        What the caller calls ``value`` (in error messages).
     weights : array_like, shape (n+1, m+1), optional
         Weights of a rational surface (refined in homogeneous form).
 
@@ -554,7 +603,8 @@ def insert_knot_net(net, knots, order, direction, value, times=1, weights=None):
     >>> new.net.shape, new.knots.tolist()
     ((5, 4), [0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0])
     """
-    return _net_refinement(net, weights, direction, lambda c: insert_knot(knots, order, c, value, times))
+    return _net_refinement(net, weights, direction,
+                           lambda c: _insert_knot(knots, order, c, value, times, None, name))
 
 
 def elevate_degree_net(net, knots, order, direction, times=1, weights=None):

@@ -16,24 +16,25 @@ B-spline surface.
 """
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
 from types import MappingProxyType
 
 import numpy as np
 
-from . import _checks
+from . import _checks, _spline
+from ._frozen import readonly
+from ._results import MembershipPoints, SurfaceGrid, SurfacePoints
 from .basis import (
     _basis_matrix_fast,
-    _check_in_range,
     _find_spans_fast,
     _span_band,
     _span_values,
-    as_params,
     support,
 )
+from .curve import ControlPolygon, NBSplineCurve
 from .knots import KNOT_KINDS, _range_fast, knots_of_kind, validate_knots
-from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
+from .neutrosophic import FIELDS, ControlNet
+from .refine import clean_memberships, elevate_degree_net, insert_knot_net
 
 __all__ = [
     "NBSplineSurface",
@@ -42,6 +43,7 @@ __all__ = [
     "MembershipPoints",
     "MatrixForm",
     "tensor_product",
+    "isocurve",
     "MEMBERSHIPS",
 ]
 
@@ -61,77 +63,6 @@ def tensor_product(N, P, M):
     array([[2.]])
     """
     return N @ P @ M.T
-
-
-class _Values(Mapping):
-    """The one return convention of evaluation results (:class:`SurfaceGrid`, :class:`SurfacePoints`,
-    :class:`MembershipPoints`): a frozen object with one array attribute per field, also read by
-    name (``result["truth"]``) and iterated like a mapping over the field names (``keys``,
-    ``items``, ``values``); the parameters (``u``, ``w`` or ``x``, ``y``) are attributes only.
-    """
-
-    _NAMES = FIELDS
-
-    def __getitem__(self, name):
-        if name not in self._NAMES:
-            raise KeyError(f"{name!r}; expected one of {self._NAMES}")
-        return getattr(self, name)
-
-    def __iter__(self):
-        return iter(self._NAMES)
-
-    def __len__(self):
-        return len(self._NAMES)
-
-    __eq__ = object.__eq__
-    __hash__ = None
-
-
-@dataclass(frozen=True, eq=False)
-class SurfaceGrid(_Values):
-    """Surface values on the tensor grid ``u x w``; every array has shape ``(len(u), len(w))``.
-
-    Examples
-    --------
-    >>> from nblib import paper_example
-    >>> g = NBSplineSurface(paper_example(), 4, 3).evaluate([0.0, 1.0], [0.0])
-    >>> list(g), g["truth"].tolist() == g.truth.tolist()
-    (['x', 'y', 'truth', 'indeterminacy', 'falsity'], True)
-    """
-
-    u: np.ndarray
-    w: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
-
-
-@dataclass(frozen=True, eq=False)
-class SurfacePoints(_Values):
-    """Surface values at paired parameters ``(u[a], w[a])``; every array has shape ``(len(u),)``."""
-
-    u: np.ndarray
-    w: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
-
-
-@dataclass(frozen=True, eq=False)
-class MembershipPoints(_Values):
-    """The three memberships at scattered points ``(x[a], y[a])`` (what a fitted surface predicts)."""
-
-    _NAMES = MEMBERSHIP_NAMES
-
-    x: np.ndarray
-    y: np.ndarray
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -170,28 +101,7 @@ def _resolve_knots(knots, n_ctrl, order, direction):
 
 
 def _check_weights(weights, shape):
-    if weights is None:
-        return None
-    arr = _checks.reals(weights, "weights", ndim=2, finite=False)
-    if arr.shape != shape:
-        raise ValueError(f"weights has shape {arr.shape}, expected {shape} (one per control point)")
-    bad = np.argwhere(~(np.isfinite(arr) & (arr > 0)))
-    if bad.size:
-        i, j = (int(v) for v in bad[0])
-        raise ValueError(f"weights[{i}, {j}] = {float(arr[i, j])!r}; expected a finite weight > 0")
-    if np.all(arr == arr.flat[0]):
-        return None  # equal weights cancel in the quotient: exactly the B-spline surface
-    # the surface only depends on the ratios of the weights (evaluation divides them by the
-    # largest one); a ratio below the smallest normal float would underflow to a zero weight
-    ratio = arr.min() / arr.max()
-    if not ratio >= np.finfo(float).tiny:
-        i, j = (int(v) for v in np.unravel_index(np.argmin(arr), arr.shape))
-        raise ValueError(
-            f"weights[{i}, {j}] = {float(arr[i, j])!r} is {ratio:.3g} times the largest weight "
-            f"{float(arr.max())!r}; ratios below {np.finfo(float).tiny:.3g} cannot be evaluated"
-        )
-    arr.flags.writeable = False
-    return arr
+    return _spline.weights(weights, shape)
 
 
 class _Frozen(type):
@@ -250,10 +160,8 @@ class NBSplineSurface(metaclass=_Frozen):
                 )
         self.net = net
         self.order_u, self.order_w = int(order_u), int(order_w)
-        self.knots_u = _resolve_knots(knots_u, n_u, self.order_u, "u")
-        self.knots_w = _resolve_knots(knots_w, n_w, self.order_w, "w")
-        self.knots_u.flags.writeable = False
-        self.knots_w.flags.writeable = False
+        self.knots_u = readonly(_resolve_knots(knots_u, n_u, self.order_u, "u"))
+        self.knots_w = readonly(_resolve_knots(knots_w, n_w, self.order_w, "w"))
         self.weights = _check_weights(weights, net.shape)
 
     def __setattr__(self, name, value):
@@ -324,10 +232,7 @@ class NBSplineSurface(metaclass=_Frozen):
 
     def _checked_params(self, u, w):
         """``u``, ``w`` as float arrays inside the ranges (the knots were checked at construction)."""
-        u, w = as_params(u, "u"), as_params(w, "w")
-        _check_in_range(u, self.knots_u, self.order_u, "u")
-        _check_in_range(w, self.knots_w, self.order_w, "w")
-        return u, w
+        return _spline.params(u, "u", *self.range_u), _spline.params(w, "w", *self.range_w)
 
     def matrix_form(self, u, w, field="truth"):
         """``N``, ``P``, ``M`` of equation (16) for one field, on the grid ``u x w``.
@@ -464,12 +369,10 @@ class NBSplineSurface(metaclass=_Frozen):
         >>> bool(np.allclose(finer.evaluate([0.3], [0.7]).truth, s.evaluate([0.3], [0.7]).truth))
         True
         """
-        from .refine import insert_knot_net
-
         direction = _checks.choice(direction, "direction", ("u", "w"))
         knots, order = (self.knots_u, self.order_u) if direction == "u" else (self.knots_w, self.order_w)
         return self._refined(direction, insert_knot_net(self.net, knots, order, direction, value, times,
-                                                        self.weights))
+                                                        self.weights, name="value"))
 
     def elevate_degree(self, direction="u", times=1):
         """The same surface with ``order_u`` (or ``order_w``) raised by ``times``.
@@ -487,8 +390,6 @@ class NBSplineSurface(metaclass=_Frozen):
         >>> bool(np.allclose(higher.evaluate([0.3], [0.7]).truth, s.evaluate([0.3], [0.7]).truth))
         True
         """
-        from .refine import elevate_degree_net
-
         direction = _checks.choice(direction, "direction", ("u", "w"))
         times = _checks.integer(times, "times", minimum=1)
         knots, order = (self.knots_u, self.order_u) if direction == "u" else (self.knots_w, self.order_w)
@@ -500,7 +401,7 @@ class NBSplineSurface(metaclass=_Frozen):
 
         Give exactly one of ``u``, ``w``.  At fixed ``u`` the control polygon
         is ``Q_j = sum_i N_i(u) P_ij`` with the knots and order of w (see
-        :func:`nblib.curve.isocurve`).
+        :func:`isocurve`).
 
         Examples
         --------
@@ -512,16 +413,64 @@ class NBSplineSurface(metaclass=_Frozen):
         >>> bool(np.allclose(c.evaluate([0.6]).falsity, s.evaluate([0.6], [0.25]).falsity[:, 0]))
         True
         """
-        from .curve import isocurve
-
         return isocurve(self, u=u, w=w)
 
 
 def _readonly_array(value):
-    """Arrays come back from pickle writeable: make them read-only again."""
+    """Arrays come back from pickle writeable: make them read-only again (for good)."""
     if isinstance(value, np.ndarray):
-        value.flags.writeable = False
+        return readonly(value)
     return value
+
+
+def isocurve(surface, u=None, w=None):
+    r"""The curve on a surface at a fixed ``u`` (a curve in w) or a fixed ``w`` (a curve in u).
+
+    At fixed ``u`` the surface is :math:`\sum_j \big(\sum_i N_i(u) P_{ij}\big) M_j(w)`:
+    a curve with the control polygon :math:`Q_j = \sum_i N_i(u) P_{ij}`
+    (convex combinations of the net's columns), the knots and order of w.
+    Rational surfaces: :math:`\omega_j = \sum_i N_i(u) w_{ij}` and
+    :math:`Q_j = \sum_i N_i(u) w_{ij} P_{ij} / \omega_j`.
+
+    Examples
+    --------
+    >>> from nblib import paper_example
+    >>> s = NBSplineSurface(paper_example(), order_u=4, order_w=3)
+    >>> c = isocurve(s, u=0.5)
+    >>> c.order, c.knots.tolist()
+    (3, [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0])
+    >>> bool(np.allclose(c.evaluate([0.2, 0.9]).truth, s.evaluate([0.5], [0.2, 0.9]).truth[0]))
+    True
+    """
+    if not isinstance(surface, NBSplineSurface):
+        raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
+    if (u is None) == (w is None):
+        raise ValueError(f"give exactly one of u, w (got u = {u!r:.40}, w = {w!r:.40})")
+    fixed_u = u is not None
+    name = "u" if fixed_u else "w"
+    value = _checks.real(u if fixed_u else w, name)
+    lo, hi = surface.range_u if fixed_u else surface.range_w
+    if not lo <= value <= hi:
+        raise ValueError(f"{name} = {value!r} is outside the parameter range [{lo!r}, {hi!r}]")
+    N, M = surface.basis([value], [surface.range_w[0]]) if fixed_u else surface.basis([surface.range_u[0]], [value])
+    row = N[0] if fixed_u else M[0]                      # the basis values at the fixed parameter
+
+    def combine(P):                                      # sum over the fixed direction's index
+        P = np.asarray(P, dtype=np.float64)
+        return row @ P if fixed_u else P @ row
+
+    weights = surface.weights
+    if weights is None:
+        columns = {f: combine(surface.net.field(f)) for f in FIELDS}
+        new_weights = None
+    else:
+        W = np.asarray(weights, dtype=np.float64) / np.max(weights)
+        new_weights = combine(W)
+        columns = {f: combine(W * np.asarray(surface.net.field(f))) / new_weights for f in FIELDS}
+    polygon = ControlPolygon(**clean_memberships(columns))
+    if fixed_u:
+        return NBSplineCurve(polygon, surface.order_w, surface.knots_w, new_weights)
+    return NBSplineCurve(polygon, surface.order_u, surface.knots_u, new_weights)
 
 
 def _near_overflow(stack):

@@ -1,0 +1,190 @@
+r"""The kernel of curves and surfaces: shared checks and the fast, span-local algorithms (private).
+
+Checked helpers (they raise the library's one error per bad input):
+
+``weights(weights, shape)``
+    positive finite weights as a frozen float array, or ``None`` when they
+    are all equal (equal weights cancel); a ratio smallest/largest below the
+    smallest normal float is refused (it would underflow to a zero weight
+    once the weights are scaled by the largest, which evaluation does).
+``params(values, name, lo, hi)``
+    parameters as a new float array inside ``[lo, hi]``; the message names a
+    scalar as ``name`` and an entry of a sequence as ``name[a]``.
+
+Unchecked fast path (the arguments were checked by the caller; the idea of
+scipy's ``BSpline.construct_fast``):
+
+``evaluate(t, knots, order, control)``
+    ``sum_i N_i(t) P_i`` from the ``order`` basis functions that are non-zero
+    on each parameter's span, for every column of ``control`` at once:
+    ``O(len(t) * order**2)`` work and memory ``O(len(t) * (order + d))``,
+    never the dense ``len(t) x n_ctrl`` basis matrix.
+``derivative_control(knots, order, control, d)``
+    knots, order and control values of the ``d``-th derivative (the
+    hodograph taken ``d`` times).
+``blossom_control(knots, degree, control, new_knots, new_degree)``
+    the control values of the same spline on a finer knot vector and/or a
+    higher degree, all at once: knot refinement (Oslo algorithm) and degree
+    elevation without a loop over knots.
+
+The blossom form
+----------------
+A spline of degree ``p`` on knots ``t`` with control values ``P`` has, on a
+finer knot vector ``tau`` of degree ``q >= p`` that still contains it (each
+knot of ``t`` with at least ``q - p`` more copies), the control values
+
+.. math:: Q_j = \mathcal{B}_q(\tau_{j+1}, \dots, \tau_{j+q}),
+
+the degree-``q`` blossom of the polynomial piece on a span
+``[t_mu, t_{mu+1})`` that holds ``tau_j`` (de Boor--Fix; Lyche & Mørken,
+*Spline Methods*, ch. 4; for ``q = p`` this is the Oslo algorithm).  The
+degree-``q`` blossom of a degree-``p`` piece is the average of its
+degree-``p`` blossom over the ``C(q, p)`` choices of ``p`` of the ``q``
+arguments; each degree-``p`` blossom is de Boor's scheme with one argument
+per level.  The sum over the choices is accumulated level by level (each
+level is linear in the one below), so the cost is ``q * p`` vectorised
+corner cuts for all ``j`` together.  The knots must be clamped (the caller
+pads them with zero control values).
+"""
+from __future__ import annotations
+
+from fractions import Fraction
+from math import comb
+
+import numpy as np
+
+from . import _checks
+from ._frozen import readonly
+from .basis import _find_spans_fast, _span_values
+
+__all__ = ["weights", "params", "evaluate", "derivative_control", "blossom_control", "TINY"]
+
+TINY = np.finfo(float).tiny
+_HUGE = 1e300  # control values beyond this are scaled by a power of two before the arithmetic
+
+
+def weights(weights, shape):
+    """Checked positive weights of this ``shape`` (frozen), or ``None`` if all equal."""
+    if weights is None:
+        return None
+    arr = _checks.reals(weights, "weights", ndim=len(shape), finite=False)
+    if arr.shape != tuple(shape):
+        raise ValueError(f"weights has shape {arr.shape}, expected {tuple(shape)} (one per control point)")
+    bad = np.argwhere(~(np.isfinite(arr) & (arr > 0)))
+    if bad.size:
+        where = ", ".join(str(int(v)) for v in bad[0])
+        raise ValueError(f"weights[{where}] = {float(arr[tuple(bad[0])])!r}; expected a finite weight > 0")
+    if np.all(arr == arr.flat[0]):
+        return None  # equal weights cancel in the quotient: exactly the B-spline
+    # the values depend only on the ratios of the weights (evaluation divides them by the
+    # largest one); a ratio below the smallest normal float would underflow to a zero weight
+    ratio = arr.min() / arr.max()
+    if not ratio >= TINY:
+        idx = np.unravel_index(np.argmin(arr), arr.shape)
+        where = ", ".join(str(int(v)) for v in idx)
+        raise ValueError(
+            f"weights[{where}] = {float(arr[idx])!r} is {ratio:.3g} times the largest weight "
+            f"{float(arr.max())!r}; ratios below {TINY:.3g} cannot be evaluated"
+        )
+    return readonly(arr)
+
+
+def params(values, name, lo, hi):
+    """Parameters as a new 1-D float array inside ``[lo, hi]`` (NaN refused)."""
+    scalar = np.ndim(values) == 0 and not isinstance(values, (str, bytes))
+    t = _checks.reals(values, name, ndim=1, finite=False)
+    bad = np.flatnonzero(~((t >= lo) & (t <= hi)))
+    if bad.size:
+        a = int(bad[0])
+        where = name if scalar else f"{name}[{a}]"
+        raise ValueError(f"{where} = {float(t[a])!r} is outside the parameter range [{lo!r}, {hi!r}]")
+    return t
+
+
+# -- span-local evaluation -------------------------------------------------------------
+def evaluate(t, knots, order, control):
+    """``(d, len(t))`` values ``sum_i N_i(t) control[i, c]`` (unchecked fast path).
+
+    ``knots`` is a checked float array, ``t`` float parameters inside the
+    range, ``control`` a float array ``(n_ctrl, d)``.
+    """
+    spans = _find_spans_fast(t, knots, order)
+    values = _span_values(t, knots, spans, order)          # (len(t), order), N_{s-order+1+r}(t)
+    first = spans - (order - 1)
+    columns = np.ascontiguousarray(control.T)              # (d, n_ctrl): each field's row is contiguous
+    out = np.take(columns, first, axis=1, mode="clip")     # the indices are in range: skip the raise path
+    out *= values[:, 0]
+    term = np.empty_like(out)
+    for r in range(1, order):
+        np.take(columns, first + r, axis=1, mode="clip", out=term)
+        term *= values[:, r]
+        out += term
+    return out
+
+
+def scale_of(control):
+    """A power of two ``2**e`` that brings ``max |control|`` to at most 1 when it is beyond 1e300, else 1."""
+    top = float(np.max(np.abs(control), initial=0.0))
+    if not top > _HUGE:
+        return 1.0
+    return float(np.ldexp(1.0, int(np.frexp(top)[1])))
+
+
+def derivative_control(knots, order, control, d):
+    """``(knots, order, control)`` of the ``d``-th derivative (float arrays, unchecked).
+
+    One step: ``Q_i = (k-1) (P_{i+1} - P_i) / (t_{i+k} - t_{i+1})`` on
+    ``t[1:-1]`` with order ``k - 1``; a term whose knot gap is zero belongs to
+    a basis function that vanishes everywhere, so its value is 0.
+    """
+    for _ in range(d):
+        gaps = knots[order:-1] - knots[1 : knots.size - order]
+        diff = np.diff(control, axis=0)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            q = np.where((gaps > 0)[:, None], (order - 1) * diff / np.where(gaps > 0, gaps, 1.0)[:, None], 0.0)
+        knots, order, control = knots[1:-1], order - 1, q
+    return knots, order, control
+
+
+# -- refinement and elevation, all knots at once -----------------------------------------
+def blossom_control(knots, degree, control, new_knots, new_degree):
+    """Control values on ``new_knots`` of degree ``new_degree`` (unchecked; clamped knots).
+
+    ``knots`` and ``new_knots`` are float arrays or object arrays of
+    Fractions (then the arithmetic is exact); ``control`` is ``(n_ctrl, d)``
+    of the same kind.  ``new_knots`` must contain every knot of ``knots``
+    with at least ``new_degree - degree`` more copies.
+    """
+    p, q = degree, new_degree
+    exact = control.dtype == object
+    n_new = len(new_knots) - q - 1
+    tau = new_knots
+    # the span [t_mu, t_{mu+1}) of tau_j: non-empty and a span of the control points
+    mu = np.searchsorted(knots, tau[:n_new], side="right") - 1
+    n_ctrl = control.shape[0]
+    last = n_ctrl - 1
+    while not knots[last] < knots[last + 1]:
+        last -= 1
+    mu = np.clip(mu, p, last)
+    j = np.arange(n_new)
+    # level 0: the order points P_{mu-p} .. P_mu, shape (n_new, p + 1, d)
+    levels = [control[(mu - p)[:, None] + np.arange(p + 1)]] + [None] * p
+    lo = [None] + [knots[(mu - p + r)[:, None] + np.arange(p + 1 - r)][:, :, None] for r in range(1, p + 1)]
+    hi = [None] + [knots[(mu + 1)[:, None] + np.arange(p + 1 - r)][:, :, None] for r in range(1, p + 1)]
+    width = [None] + [hi[r] - lo[r] for r in range(1, p + 1)]
+    # the arguments tau_{j+q} .. tau_{j+1}: the farthest goes to the widest level (Oslo's order,
+    # whose ratios stay in [0, 1] for knot insertion)
+    for done, k in enumerate(range(q, 0, -1)):
+        u = tau[j + k][:, None, None]
+        remaining = k - 1                                    # arguments still to come
+        for r in range(min(done + 1, p), 0, -1):
+            if levels[r - 1] is None or r + remaining < p:
+                continue
+            prev = levels[r - 1]
+            step = ((hi[r] - u) * prev[:, :-1] + (u - lo[r]) * prev[:, 1:]) / width[r]
+            levels[r] = step if levels[r] is None else levels[r] + step
+    out = levels[p][:, 0]
+    count = comb(q, p)
+    if count != 1:
+        out = out * Fraction(1, count) if exact else out / count
+    return out
