@@ -7,7 +7,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip install -q --disable-pip-version-check
 
-.PHONY: lab test unit student book figures bench clean venv venv-teach venv-book venv-test venv-unit
+.PHONY: lab test unit lint student book figures bench clean venv venv-teach venv-book venv-test venv-unit
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -44,6 +44,16 @@ venv-teach: $(VENV)/.stamp-teach
 venv-book: $(VENV)/.stamp-book
 venv-test: $(VENV)/.stamp-test
 venv-unit: $(VENV)/.stamp-unit
+
+# make lint: ruff (lint + format check, notebooks included) and mypy on nblib/; settings in pyproject.toml
+$(VENV)/.stamp-lint: requirements-lint.txt | $(PY)
+	$(PIP) -r requirements-lint.txt
+	touch $@
+
+lint: venv $(VENV)/.stamp-lint
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/ruff format --check .
+	$(VENV)/bin/mypy
 
 # as root (containers, CI boxes) JupyterLab refuses to start without --allow-root
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
