@@ -152,6 +152,9 @@ def write_figures(out, variant="printed-y", dpi=150, grid=41, formats=FORMATS):
     staging = old = None
     try:
         staging = Path(tempfile.mkdtemp(prefix=f".{out.name}.nblib-figures-new-", dir=out.parent))
+        mask = os.umask(0o022)
+        os.umask(mask)
+        os.chmod(staging, 0o777 & ~mask)  # a folder as mkdir makes it, not mkdtemp's 0700
         with matplotlib.rc_context({"svg.hashsalt": "nblib-figures", "svg.fonttype": "path"}):
             for number, name in FIGURE_NAMES.items():
                 ax = paper_figure(number, surface, n=grid)

@@ -90,7 +90,14 @@ def write_marker(folder, tool):
     (Path(folder) / MARKER).write_text(json.dumps(record, indent=0, sort_keys=True) + "\n", encoding="utf-8")
 
 
-def _protected(root=ROOT):
+def _umask():
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def _protected(root=None):
+    root = ROOT if root is None else root
     paths = [root] + [root / name for name in SOURCES] + [Path.home(), Path("/")]
     return [p.resolve() for p in paths]
 
@@ -100,7 +107,7 @@ def _describe(names, total):
     return f"{total} entr{'y' if total == 1 else 'ies'}" + (f" ({shown})" if shown else "")
 
 
-def check_out(out, tool, option="--out", root=ROOT):
+def check_out(out, tool, option="--out", root=None):
     """The resolved ``out`` when ``tool`` may (re)write it; :class:`OutDirError` otherwise.
 
     Nothing is created or changed.
@@ -117,6 +124,7 @@ def check_out(out, tool, option="--out", root=ROOT):
     if plain.exists() and not plain.is_dir():
         raise OutDirError(f"{option} {text!r} exists and is not a folder (a file is never overwritten)")
     resolved = plain.resolve()
+    root = ROOT if root is None else Path(root)
     sources = [p.resolve() for p in [root / name for name in SOURCES]]
     for source in _protected(root):
         if resolved == source:
@@ -165,7 +173,7 @@ def _check_own(folder, tool, option, text):
                           f"{tool} wrote it; move them away or choose another folder")
 
 
-def replace_dir(out, tool, fill, option="--out", root=ROOT):
+def replace_dir(out, tool, fill, option="--out", root=None):
     """Build a new ``out`` with ``fill(tmp)`` beside it, then swap it in; return ``out`` (a Path).
 
     ``fill`` writes everything into the empty folder ``tmp``; its return value
@@ -187,6 +195,7 @@ def replace_dir(out, tool, fill, option="--out", root=ROOT):
             created.append(folder)
         tag = tool.replace(" ", "-").replace("/", "-")
         tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.{tag}-new-", dir=out.parent))
+        os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp's 0700 would hide a site from its web server
         fill(tmp)
         write_marker(tmp, tool)
         check_out(out, tool, option, root)  # nothing of the user's appeared there meanwhile

@@ -352,7 +352,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     try:
         if args.pdf:
-            print_chapters(args.pdf, args.out or ROOT / "handouts", args.site, args.edition)
+            print_chapters(args.pdf, ROOT / "handouts" if args.out is None else args.out, args.site, args.edition)
         else:
             if args.site:
                 raise ValueError("--site is only used with --pdf")
