@@ -299,11 +299,11 @@ def in_range(t, lo, hi, name, detail=""):
 
 
 # -- orders ----------------------------------------------------------------
-def order(value, n_ctrl, name="order", minimum=1, along=None):
+def order(value, n_ctrl, name="order", minimum=1, along=None, what="control points"):
     """``(int(order), int(n_ctrl))`` with ``minimum <= order <= n_ctrl``.
 
     With ``along`` (``"u"`` or ``"w"``) the message says the bound is the
-    number of control points along that direction (``order_u``, ``order_w``).
+    number of ``what`` along that direction (``order_u``, ``order_w``).
     """
     value = integer(value, name)
     n_ctrl = integer(n_ctrl, "n_ctrl")
@@ -314,8 +314,7 @@ def order(value, n_ctrl, name="order", minimum=1, along=None):
     if along is not None:
         if not minimum <= value <= n_ctrl:
             raise ValueError(
-                f"{name} = {value}; expected {minimum} <= {name} <= {n_ctrl} (the number of control points "
-                f"along {along})"
+                f"{name} = {value}; expected {minimum} <= {name} <= {n_ctrl} (the number of {what} along {along})"
             )
         return value, n_ctrl
     if value < minimum:

@@ -1,8 +1,9 @@
 """The one immutability mechanism of :mod:`nblib`'s result types (private module).
 
-A result type is a frozen dataclass that inherits :class:`Frozen`::
+A result type is a :class:`Frozen` subclass decorated with :func:`frozen` (a
+``dataclasses.dataclass(frozen=True)`` whose refusals say what happened)::
 
-    @dataclass(frozen=True)
+    @frozen(eq=False)
     class Something(Frozen):
         values: dict
         t: np.ndarray
@@ -18,24 +19,28 @@ by :func:`freeze` of it:
 * an object array (labels) becomes a read-only view of a private read-only
   copy (numpy cannot put objects in a ``bytes`` buffer);
 * a mapping becomes a ``types.MappingProxyType`` over a new dict of frozen
-  values; a list becomes a tuple of frozen values;
+  values; a list or a tuple becomes a tuple of frozen values;
 * anything else (numbers, strings, tuples, other immutable objects) is kept.
 
-Assigning an attribute raises ``dataclasses.FrozenInstanceError`` (an
-``AttributeError``).  ``copy.copy``, ``copy.deepcopy`` and ``pickle`` go
+Setting or deleting an attribute raises ``dataclasses.FrozenInstanceError``
+(an ``AttributeError``) saying ``"<Type> is immutable: cannot set 'name'"``.  ``copy.copy``, ``copy.deepcopy`` and ``pickle`` go
 through the constructor (:meth:`Frozen.__reduce__`), so a copy is checked and
 frozen like the original.  A subclass with its own ``__post_init__`` (for
 validation) calls ``super().__post_init__()`` at its end.
 
 Examples
 --------
->>> import copy, dataclasses
+>>> import copy
 >>> import numpy as np
->>> @dataclasses.dataclass(frozen=True, eq=False)
+>>> @frozen(eq=False)
 ... class Pair(Frozen):
 ...     t: np.ndarray
 ...     values: dict
 >>> p = Pair(np.array([0.0, 1.0]), {"truth": np.array([0.2, 0.4])})
+>>> p.t = None
+Traceback (most recent call last):
+...
+dataclasses.FrozenInstanceError: Pair is immutable: cannot set 't'; build a new one instead
 >>> p.t.flags.writeable = True
 Traceback (most recent call last):
 ...
@@ -58,7 +63,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-__all__ = ["Frozen", "freeze", "readonly", "is_frozen_array"]
+__all__ = ["Frozen", "frozen", "freeze", "readonly", "is_frozen_array"]
 
 
 def is_frozen_array(value):
@@ -100,12 +105,13 @@ def readonly(value, dtype=None):
 
 
 def freeze(value):
-    """``value`` made immutable: arrays by :func:`readonly`, mappings as read-only proxies, lists as tuples."""
+    """``value`` made immutable: arrays by :func:`readonly`, mappings as read-only proxies, lists and tuples as
+    tuples of frozen values."""
     if isinstance(value, np.ndarray):
         return readonly(value)
     if isinstance(value, Mapping):
         return types.MappingProxyType({k: freeze(v) for k, v in value.items()})
-    if isinstance(value, list):
+    if isinstance(value, list) or type(value) is tuple:
         return tuple(freeze(v) for v in value)
     return value
 
@@ -133,3 +139,31 @@ class Frozen:
     def __reduce__(self):
         kwargs = {f.name: _thaw(getattr(self, f.name)) for f in dataclasses.fields(self) if f.init}
         return (_rebuild, (type(self), kwargs))
+
+
+def _refuse_set(self, name, value):
+    raise dataclasses.FrozenInstanceError(
+        f"{type(self).__name__} is immutable: cannot set {name!r}; build a new one instead"
+    )
+
+
+def _refuse_delete(self, name):
+    raise dataclasses.FrozenInstanceError(f"{type(self).__name__} is immutable: cannot delete {name!r}")
+
+
+def frozen(cls=None, /, **options):
+    """Class decorator for a :class:`Frozen` subclass: ``dataclass(frozen=True, **options)``.
+
+    Setting or deleting any attribute raises ``FrozenInstanceError`` naming
+    the type and the attribute.
+    """
+
+    def wrap(cls):
+        if not issubclass(cls, Frozen):
+            raise TypeError(f"@frozen needs a subclass of nblib._frozen.Frozen, got {cls.__name__}")
+        cls = dataclasses.dataclass(frozen=True, **options)(cls)
+        cls.__setattr__ = _refuse_set
+        cls.__delattr__ = _refuse_delete
+        return cls
+
+    return wrap if cls is None else wrap(cls)

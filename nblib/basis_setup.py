@@ -5,17 +5,23 @@ the explorer in :mod:`nblib.widgets` only draws what it returns.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 
-from .knots import clamped_knots, parameter_range, uniform_knots, validate_knots, validate_order
+import numpy as np
+
+from . import _checks
+from . import knots as _knots
+from ._frozen import Frozen, frozen
+from .knots import clamped_knots, knots_of_kind, parameter_range, validate_knots, validate_order
 
 __all__ = ["KNOT_KINDS", "BasisState", "basis_state", "default_interior"]
 
-KNOT_KINDS = ("clamped", "uniform", "custom")
+KNOT_KINDS = (*_knots.KNOT_KINDS, "custom")
+"""The set-ups the basis explorer offers: the named kinds of :data:`nblib.knots.KNOT_KINDS`, then
+``"custom"`` (clamped ends, interior knots given)."""
 
 
-@dataclass(frozen=True)
-class BasisState:
+@frozen
+class BasisState(Frozen):
     """One basis set-up: order, number of functions, knot kind and the knots."""
 
     order: int
@@ -54,10 +60,11 @@ def default_interior(n_ctrl, order):
     >>> default_interior(5, 3)
     (0.33, 0.67)
     """
+    order, n_ctrl = validate_order(order, n_ctrl)
     return tuple(round(float(v), 2) for v in clamped_knots(n_ctrl, order)[order:n_ctrl])
 
 
-def basis_state(order=3, n_ctrl=4, kind="clamped", interior=None):
+def basis_state(order=3, n_ctrl=4, kind="clamped", interior=None, max_ctrl=None):
     """Validate a basis set-up and build its knot vector.
 
     Parameters
@@ -71,7 +78,11 @@ def basis_state(order=3, n_ctrl=4, kind="clamped", interior=None):
         interior knots given by ``interior`` (non-decreasing, inside [0, 1],
         none repeated more than ``order`` times counting the end knots).
     interior : sequence of float, optional
-        Interior knots for ``"custom"``; default equally spaced.
+        Interior knots for ``"custom"``; default equally spaced.  Given with
+        another kind it is an error (it would be ignored).
+    max_ctrl : int, optional
+        The largest ``n_ctrl`` (and order) the caller can show, e.g. the
+        explorer's slider maximum; a larger one is refused instead of clipped.
 
     Returns
     -------
@@ -86,36 +97,53 @@ def basis_state(order=3, n_ctrl=4, kind="clamped", interior=None):
     >>> basis_state(3, 5, "custom", [0.6, 0.3])
     Traceback (most recent call last):
     ...
-    ValueError: interior knot t_4 = 0.3 is smaller than its left neighbour t_3 = 0.6; knots must not cross
+    ValueError: interior[1] = 0.3 (knot t_4) is smaller than its left neighbour interior[0] = 0.6 (knot t_3); the knots must not cross
     >>> basis_state(5, 4)
     Traceback (most recent call last):
     ...
     ValueError: order = 5 is larger than the number of control points n_ctrl = 4; expected 1 <= order <= n_ctrl
+    >>> basis_state(3, 10, max_ctrl=8)
+    Traceback (most recent call last):
+    ...
+    ValueError: n_ctrl = 10; expected n_ctrl <= 8
     """
     order, n_ctrl = validate_order(order, n_ctrl)
-    if kind == "clamped":
-        knots = clamped_knots(n_ctrl, order)
-    elif kind == "uniform":
-        knots = uniform_knots(n_ctrl, order)
-    elif kind == "custom":
-        inner = default_interior(n_ctrl, order) if interior is None else tuple(interior)
-        if len(inner) != n_ctrl - order:
-            raise ValueError(
-                f"got {len(inner)} interior knots; order {order} with {n_ctrl} control points needs "
-                f"n_ctrl - order = {n_ctrl - order}"
-            )
-        full = [0.0] * order + [float(v) for v in inner] + [1.0] * order
-        for a in range(order, n_ctrl):
-            v = full[a]
-            if not 0.0 <= v <= 1.0:
-                raise ValueError(f"interior knot t_{a} = {v:g} is outside [0, 1]")
-            if v < full[a - 1]:
-                raise ValueError(
-                    f"interior knot t_{a} = {v:g} is smaller than its left neighbour t_{a - 1} = "
-                    f"{full[a - 1]:g}; knots must not cross"
-                )
-        knots = validate_knots(full, n_ctrl, order)
+    if max_ctrl is not None:
+        max_ctrl = _checks.integer(max_ctrl, "max_ctrl", minimum=1)
+        _checks.integer(n_ctrl, "n_ctrl", maximum=max_ctrl)
+    kind = _checks.choice(kind, "kind", KNOT_KINDS)
+    if kind != "custom":
+        if interior is not None:
+            raise ValueError(f"interior = {interior!r:.60} is only used with kind = 'custom', not {kind!r}")
+        knots = knots_of_kind(kind, n_ctrl, order, name="kind")
     else:
-        raise ValueError(f"kind = {kind!r}; expected one of {KNOT_KINDS}")
+        knots = validate_knots(_custom_knots(order, n_ctrl, interior), n_ctrl, order, name="knots")
     return BasisState(order=order, n_ctrl=n_ctrl, kind=kind, knots=tuple(float(v) for v in knots),
                       parameter_range=parameter_range(knots, order))
+
+
+def _custom_knots(order, n_ctrl, interior):
+    """Clamped ends at 0 and 1 around the checked ``interior`` knots (named as the caller gave them)."""
+    n_inner = n_ctrl - order
+    if interior is None:
+        inner = np.array(default_interior(n_ctrl, order), dtype=float)
+    else:
+        if not hasattr(interior, "__len__"):
+            raise TypeError(
+                f"interior = {interior!r:.60} ({type(interior).__name__}); expected a sequence of {n_inner} knots"
+            )
+        inner = _checks.reals(interior, "interior", ndim=1)
+    if inner.size != n_inner:
+        raise ValueError(
+            f"interior has {inner.size} knots; order {order} with {n_ctrl} control points needs "
+            f"n_ctrl - order = {n_inner}"
+        )
+    for a, v in enumerate(inner):
+        if not 0.0 <= v <= 1.0:
+            raise ValueError(f"interior[{a}] = {float(v)!r} (knot t_{order + a}) is outside [0, 1]")
+        if a and v < inner[a - 1]:
+            raise ValueError(
+                f"interior[{a}] = {float(v):g} (knot t_{order + a}) is smaller than its left neighbour "
+                f"interior[{a - 1}] = {float(inner[a - 1]):g} (knot t_{order + a - 1}); the knots must not cross"
+            )
+    return np.concatenate([np.zeros(order), inner, np.ones(order)])

@@ -47,11 +47,11 @@ References
 from __future__ import annotations
 
 import numbers
-from dataclasses import dataclass
 
 import numpy as np
 
 from . import _checks
+from ._frozen import Frozen, frozen
 from .neutrosophic import MEMBERSHIP_NAMES
 from .surface import SurfaceGrid
 
@@ -193,8 +193,8 @@ def _memberships_of(grid):
     return out
 
 
-@dataclass(frozen=True, eq=False)
-class ScoreGrid(SurfaceGrid):
+@frozen(eq=False)
+class ScoreGrid(SurfaceGrid, Frozen):
     """A :class:`~nblib.surface.SurfaceGrid` plus its score and accuracy surfaces, all ``(len(u), len(w))``."""
 
     _NAMES = SurfaceGrid._NAMES + ("score", "accuracy")
@@ -240,8 +240,8 @@ def score_surface(surface, u, w):
     )
 
 
-@dataclass(frozen=True)
-class Region:
+@frozen
+class Region(Frozen):
     """One rectangle of the parameter domain and the means of the surfaces over it.
 
     ``index = (a, b)``: the a-th interval along u and the b-th along w.
@@ -258,8 +258,8 @@ class Region:
     falsity: float
 
 
-@dataclass(frozen=True)
-class RegionRanking:
+@frozen
+class RegionRanking(Frozen):
     """Regions sorted best first (score, then accuracy, then truth).
 
     Attributes

@@ -6,22 +6,39 @@ that nbval checks the numbers.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 
 import numpy as np
 
+from . import _checks
+from ._frozen import Frozen, frozen
 from .examples import EXAMPLE_ORDERS, paper_example
-from .neutrosophic import MEMBERSHIP_NAMES, ControlNet
+from .knots import KNOT_KINDS, greville, knots_of_kind
+from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
 from .surface import NBSplineSurface
 
 __all__ = ["EXPLORER_MEMBERSHIPS", "ExplorerState", "explorer_state", "edit_membership", "param_grid",
            "NurbsState", "nurbs_state", "DecisionState", "decision_state", "CurveState", "curve_state"]
 
-EXPLORER_MEMBERSHIPS = ("truth", "falsity", "indeterminacy", "all")
+EXPLORER_MEMBERSHIPS = (*MEMBERSHIP_NAMES, "all")
+"""What the surface explorer can show: one membership by name, or ``"all"`` of them."""
+_MAX_DRAWN = 100_000  # parameters drawn along one direction at most
 
 
-@dataclass(frozen=True)
-class ExplorerState:
+def _net(net):
+    """The default net, or ``net`` if it is a ControlNet."""
+    net = paper_example() if net is None else net
+    if not isinstance(net, ControlNet):
+        raise TypeError(f"net must be a ControlNet, got {type(net).__name__}")
+    return net
+
+
+def _point(i, j, shape):
+    """``(i, j)`` as ints inside a net of ``shape``; a NetIndexError (or TypeError) naming i or j."""
+    return _checks.index(i, "i", shape[0]), _checks.index(j, "j", shape[1])
+
+
+@frozen(eq=False)
+class ExplorerState(Frozen):
     """What the surface explorer shows: the surface, the memberships drawn, the selected point."""
 
     surface: NBSplineSurface
@@ -59,8 +76,8 @@ def explorer_state(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPLE_
     order_u, order_w : int
         Orders (default the example's 4 and 3).
     knots : {"clamped", "uniform"}
-        Knot kind used in both directions.
-    membership : {"truth", "falsity", "indeterminacy", "all"}
+        Knot kind used in both directions (:data:`nblib.knots.KNOT_KINDS`).
+    membership : {"truth", "indeterminacy", "falsity", "all"}
     i, j : int
         The selected control point ``P_ij``.
 
@@ -69,6 +86,14 @@ def explorer_state(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPLE_
     ExplorerState
         ``influence`` is ``surface.influence(i, j)``: the parameter rectangle
         outside of which the surface does not depend on ``P_ij``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        Naming the argument: ``knots`` not a kind's name, ``membership``
+        unknown, orders out of range, ``i``/``j`` not integers.
+    NetIndexError
+        ``i`` or ``j`` outside the net (an ``IndexError`` and a ``ValueError``).
 
     Examples
     --------
@@ -81,20 +106,18 @@ def explorer_state(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPLE_
     Traceback (most recent call last):
     ...
     ValueError: order_u = 5; expected 1 <= order_u <= 4 (the number of control points along u)
+    >>> explorer_state(i=-1)
+    Traceback (most recent call last):
+    ...
+    nblib._checks.NetIndexError: i = -1 is out of range; expected 0 <= i < 4
     """
-    net = paper_example() if net is None else net
-    if not isinstance(net, ControlNet):
-        raise TypeError(f"net must be a ControlNet, got {type(net).__name__}")
-    if membership not in EXPLORER_MEMBERSHIPS:
-        raise ValueError(f"membership = {membership!r}; expected one of {EXPLORER_MEMBERSHIPS}")
-    if knots not in ("clamped", "uniform"):
-        raise ValueError(f"knots = {knots!r}; expected 'clamped' or 'uniform'")
+    net = _net(net)
+    knots = _checks.choice(knots, "knots", KNOT_KINDS)
+    membership = _checks.choice(membership, "membership", EXPLORER_MEMBERSHIPS)
+    i, j = _point(i, j, net.shape)
     surface = NBSplineSurface(net, order_u, order_w, knots_u=knots, knots_w=knots)
-    n, m = net.shape
-    if not (0 <= i < n and 0 <= j < m):
-        raise IndexError(f"P[{i}, {j}] is outside the net of shape {net.shape}")
-    fields = ("truth", "falsity", "indeterminacy") if membership == "all" else (membership,)
-    return ExplorerState(surface=surface, memberships=fields, point=(int(i), int(j)),
+    fields = MEMBERSHIP_NAMES if membership == "all" else (membership,)
+    return ExplorerState(surface=surface, memberships=fields, point=(i, j),
                          influence=surface.influence(i, j), knot_kind=knots)
 
 
@@ -134,8 +157,10 @@ def edit_membership(net, field, i, j, text):
     ...
     ValueError: falsity[0, 0] = 'abc' is not a number; type a degree between 0 and 1
     """
-    if field not in MEMBERSHIP_NAMES:
-        raise ValueError(f"field = {field!r}; expected one of {MEMBERSHIP_NAMES}")
+    if not isinstance(net, ControlNet):
+        raise TypeError(f"net must be a ControlNet, got {type(net).__name__}")
+    field = _checks.choice(field, "field", MEMBERSHIP_NAMES)
+    i, j = _point(i, j, net.shape)
     if isinstance(text, str):
         try:
             value = float(text.strip())
@@ -158,6 +183,9 @@ def param_grid(surface, n=33):
     >>> np.round(w, 3).tolist()                # order 3: the interior knot 1/2 joins the grid
     [0.0, 0.333, 0.5, 0.667, 1.0]
     """
+    if not isinstance(surface, NBSplineSurface):
+        raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
+    n = _checks.integer(n, "n", minimum=2, maximum=_MAX_DRAWN)
     grids = []
     for knots, (lo, hi) in ((surface.knots_u, surface.range_u), (surface.knots_w, surface.range_w)):
         inner = [float(v) for v in knots if lo <= v <= hi]
@@ -166,8 +194,8 @@ def param_grid(surface, n=33):
 
 
 # --------------------------------------------------------------------------- notebook 14: one weight
-@dataclass(frozen=True)
-class NurbsState:
+@frozen(eq=False)
+class NurbsState(Frozen):
     """The rational surface with one weight changed, and where the Greville point of ``P_ij`` lands."""
 
     surface: NBSplineSurface
@@ -200,7 +228,8 @@ def nurbs_state(net=None, order_u=4, order_w=3, i=1, j=1, weight=4.0):
     i, j : int
         The weighted control point.
     weight : float
-        A positive weight (checked by :class:`NBSplineSurface`).
+        A finite weight ``> 0`` (a bool is refused); its ratio to the other
+        weights (1) must be one a float can carry.
 
     Returns
     -------
@@ -215,31 +244,30 @@ def nurbs_state(net=None, order_u=4, order_w=3, i=1, j=1, weight=4.0):
     >>> try:
     ...     nurbs_state(weight=0.0)
     ... except ValueError as exc:
-    ...     print("refused:", str(exc).split(";")[0])
-    refused: weights[1, 1] = 0.0
+    ...     print("refused:", exc)
+    refused: weight = 0.0; expected a finite number > 0
     """
-    from .knots import greville
-
-    net = paper_example() if net is None else net
-    if not isinstance(net, ControlNet):
-        raise TypeError(f"net must be a ControlNet, got {type(net).__name__}")
-    n, m = net.shape
-    if not (0 <= i < n and 0 <= j < m):
-        raise IndexError(f"P[{i}, {j}] is outside the net of shape {net.shape}")
+    net = _net(net)
+    i, j = _point(i, j, net.shape)
+    weight = _checks.positive(weight, "weight")
+    if not min(weight, 1.0 / weight) >= np.finfo(float).tiny:
+        raise ValueError(
+            f"weight = {weight!r}; its ratio to the other weights (1) must lie in "
+            f"[{np.finfo(float).tiny:.3g}, {1 / np.finfo(float).tiny:.3g}]"
+        )
     weights = np.ones(net.shape)
     weights[i, j] = weight
     surface = NBSplineSurface(net, order_u, order_w, weights=weights)
     gu = float(greville(surface.knots_u, surface.order_u)[i])
     gw = float(greville(surface.knots_w, surface.order_w)[j])
     g = surface.evaluate([gu], [gw])
-    values = {f: float(g[f][0, 0]) for f in ("x", "y", *MEMBERSHIP_NAMES)}
-    return NurbsState(surface=surface, point=(int(i), int(j)), weight=float(weight), greville=(gu, gw),
-                      values=values)
+    values = {f: float(g[f][0, 0]) for f in FIELDS}
+    return NurbsState(surface=surface, point=(i, j), weight=weight, greville=(gu, gw), values=values)
 
 
 # --------------------------------------------------------------------------- notebook 15: decisions
-@dataclass(frozen=True)
-class DecisionState:
+@frozen(eq=False)
+class DecisionState(Frozen):
     """A surface after editing the indeterminacy of one control point, and its region ranking."""
 
     surface: NBSplineSurface
@@ -288,26 +316,28 @@ def decision_state(surface=None, i=0, j=1, indeterminacy=None, key="score", n_re
 
     if surface is None:
         surface = NBSplineSurface(paper_example(), EXAMPLE_ORDERS["order_u"], EXAMPLE_ORDERS["order_w"])
+    if not isinstance(surface, NBSplineSurface):
+        raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
+    key = _checks.choice(key, "key", ("score", "accuracy"))
     net = surface.net
+    i, j = _point(i, j, net.shape)
     if indeterminacy is not None:
         net = net.replace("indeterminacy", i, j, indeterminacy)
-    else:
-        net.point(i, j)  # the index check, with the net's own message
     edited = surface.with_net(net)
-    return DecisionState(surface=edited, point=(int(i), int(j)), ranking=rank_regions(edited, n_regions, key=key),
-                         key=key)
+    return DecisionState(surface=edited, point=(i, j), ranking=rank_regions(edited, n_regions, key=key), key=key)
 
 
 # --------------------------------------------------------------------------- notebook 05: a curve
-@dataclass(frozen=True)
-class CurveState:
+@frozen(eq=False)
+class CurveState(Frozen):
     """A neutrosophic B-spline curve as the curve editor draws it: polygon, basis and curve values.
 
     ``polygon`` is a :class:`nblib.ControlPolygon`; ``t`` the parameters
     drawn; ``N`` the basis matrix at ``t`` (``len(t) x (n+1)``); ``values``
     maps ``x``, ``y`` and each membership to ``N @ P_field`` (the curve);
     ``greville`` the Greville abscissae, where the editor shows each control
-    value of a membership.
+    value of a membership.  Immutable: the arrays are read-only (for good)
+    and ``values`` is a read-only mapping.
     """
 
     polygon: object
@@ -341,8 +371,9 @@ def curve_state(polygon, order=3, knots="clamped", n=201):
     order : int
         ``1 <= order <= len(polygon)``.
     knots : {"clamped", "uniform"}
+        Knot kind (:data:`nblib.knots.KNOT_KINDS`).
     n : int
-        Parameters drawn.
+        Parameters drawn, ``2 <= n <= 100000``.
 
     Returns
     -------
@@ -362,7 +393,7 @@ def curve_state(polygon, order=3, knots="clamped", n=201):
     """
     from .basis import basis_matrix
     from .curve import ControlPolygon, NBSplineCurve
-    from .knots import clamped_knots, greville, parameter_range, uniform_knots, validate_order
+    from .knots import parameter_range, validate_order
 
     if isinstance(polygon, NBSplineCurve):
         polygon = polygon.polygon
@@ -370,14 +401,11 @@ def curve_state(polygon, order=3, knots="clamped", n=201):
         raise TypeError(f"polygon must be a ControlPolygon or NBSplineCurve, got {type(polygon).__name__}")
     n_ctrl = len(polygon)
     order, _ = validate_order(order, n_ctrl)
-    if knots == "clamped":
-        vector = clamped_knots(n_ctrl, order)
-    elif knots == "uniform":
-        vector = uniform_knots(n_ctrl, order)
-    else:
-        raise ValueError(f"knots = {knots!r}; expected 'clamped' or 'uniform'")
+    knots = _checks.choice(knots, "knots", KNOT_KINDS)
+    n = _checks.integer(n, "n", minimum=2, maximum=_MAX_DRAWN)
+    vector = knots_of_kind(knots, n_ctrl, order)
     t = np.linspace(*parameter_range(vector, order), n)
     N = basis_matrix(t, vector, order)
-    values = {f: N @ np.asarray(polygon.field(f), dtype=float) for f in ("x", "y", *MEMBERSHIP_NAMES)}
+    values = {f: N @ np.asarray(polygon.field(f), dtype=float) for f in FIELDS}
     return CurveState(polygon=polygon, order=order, knot_kind=knots, knots=tuple(float(v) for v in vector), t=t,
-                      N=N, values=values, greville=np.asarray(greville(vector, order), dtype=float))
+                      N=N, values=values, greville=greville(vector, order))

@@ -37,12 +37,13 @@ overshoot between the data points.  Approximation never does this: a
 B-spline surface lies in the convex hull of its control values.  Nothing is
 clipped or hidden:
 
-* the result is an :class:`InterpolatedSurface` (an ``NBSplineSurface``);
-  its control values are kept as plain read-only arrays (:class:`ControlGrid`,
-  attribute ``control``);
+* the result is an :class:`InterpolatedSurface`; its control values are
+  kept as plain read-only arrays (:class:`ControlGrid`, attribute
+  ``control``), and it evaluates like a surface;
 * ``valid`` is ``True`` exactly when every control membership is in [0, 1]
-  (up to ``tol``); then ``net`` is a genuine ``ControlNet`` and, by the convex
-  hull property, the surface stays in [0, 1] everywhere;
+  (up to ``tol``); then ``net`` is a genuine ``ControlNet``, ``surface`` the
+  genuine :class:`~nblib.NBSplineSurface` (every method of a surface), and,
+  by the convex hull property, the surface stays in [0, 1] everywhere;
 * otherwise ``net`` is the ``ControlGrid`` itself, ``violations`` lists each
   control entry outside [0, 1] and, for each membership, the worst place
   where the *surface* leaves [0, 1] on a sampling grid, and a
@@ -65,14 +66,17 @@ True
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import field as _field
 
 import numpy as np
 
 from . import _checks
-from .basis import basis_matrix
+from ._frozen import Frozen, frozen
+from ._kernels import basis_matrix_fast, check_in_range, range_fast
+from .basis import as_params, basis_matrix, support
+from .knots import validate_knots
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
-from .surface import NBSplineSurface
+from .surface import MatrixForm, NBSplineSurface, SurfaceGrid, SurfacePoints, tensor_product
 
 __all__ = [
     "interpolate_surface",
@@ -92,8 +96,8 @@ class NeutrosophicValidityWarning(UserWarning):
     """A surface or control net has membership values outside [0, 1]."""
 
 
-@dataclass(frozen=True)
-class Violation:
+@frozen
+class Violation(Frozen):
     """One place where a membership leaves [0, 1].
 
     ``where`` is ``"control"`` (then ``index`` is the control index
@@ -117,61 +121,74 @@ class Violation:
         return f"surface {self.field}(u={u:.4g}, w={w:.4g}) = {self.value:.6g} {side} {self.bound:g}"
 
 
-class ControlGrid:
+@frozen(eq=False, repr=False)
+class ControlGrid(Frozen):
     """Control values of an interpolating surface, *unchecked*: memberships may leave [0, 1].
 
     Read-only arrays ``x``, ``y``, ``truth``, ``indeterminacy``, ``falsity``
-    of one shape, read like a :class:`~nblib.ControlNet` (``shape``,
-    ``field(name)``, attribute access), so an ``NBSplineSurface`` evaluates
-    over it unchanged.  It is deliberately *not* a ``ControlNet``: use
-    :meth:`to_control_net` to get one, which raises if any membership is
-    outside [0, 1].
+    of one shape (finite reals, nothing more is checked), read like a
+    :class:`~nblib.ControlNet` (``shape``, ``field(name)``, attributes).  It
+    is deliberately *not* a ``ControlNet``: :meth:`to_control_net` gives one,
+    and raises if any membership is outside [0, 1].
+
+    Examples
+    --------
+    >>> g = ControlGrid([[0.0]], [[1.0]], truth=[[1.5]], indeterminacy=[[0.0]], falsity=[[-0.2]])
+    >>> g.shape, float(g.truth[0, 0])
+    ((1, 1), 1.5)
+    >>> g.to_control_net()
+    Traceback (most recent call last):
+    ...
+    ValueError: truth[0, 0] = 1.5 is outside [0, 1]; a membership degree must satisfy 0 <= value <= 1
     """
 
-    __slots__ = ("_data",)
+    x: np.ndarray
+    y: np.ndarray
+    truth: np.ndarray
+    indeterminacy: np.ndarray
+    falsity: np.ndarray
 
-    def __init__(self, fields):
-        data = {}
+    def __post_init__(self):
+        shape = None
         for name in FIELDS:
-            arr = np.array(fields[name], dtype=np.float64)
-            arr.flags.writeable = False
-            data[name] = arr
-        self._data = data
+            arr = _checks.reals(getattr(self, name), name, ndim=2, shape=shape)
+            shape = arr.shape
+            object.__setattr__(self, name, arr)
+        super().__post_init__()
 
     @property
     def shape(self):
         """``(n+1, m+1)``."""
-        return self._data["x"].shape
+        return self.x.shape
 
     def field(self, name):
         """The read-only array of one field."""
-        if name not in FIELDS:
-            raise ValueError(f"field = {name!r}; expected one of {FIELDS}")
-        return self._data[name]
-
-    def __getattr__(self, name):
-        if name in FIELDS:
-            return self._data[name]
-        raise AttributeError(f"ControlGrid has no attribute {name!r}")
+        return getattr(self, _checks.choice(name, "field", FIELDS))
 
     def as_dict(self):
         """``{field: array}`` for all five fields."""
-        return dict(self._data)
+        return {f: getattr(self, f) for f in FIELDS}
 
     def to_control_net(self):
         """This grid as a :class:`~nblib.ControlNet` (raises ``ValueError`` naming an entry outside [0, 1])."""
-        return ControlNet(**self._data)
+        return ControlNet(**self.as_dict())
 
     def __repr__(self):
         return f"ControlGrid(shape={self.shape})"
 
 
-class InterpolatedSurface(NBSplineSurface):
-    """An ``NBSplineSurface`` that passes through a grid of data points.
+@frozen(eq=False, repr=False)
+class InterpolatedSurface(Frozen):
+    """A neutrosophic B-spline surface through a grid of data points, with honest validity flags.
 
-    Made by :func:`interpolate_surface`.  Besides the ``NBSplineSurface``
-    interface (``evaluate``, ``evaluate_at``, ``matrix_form``, ``influence``,
-    ``params``, ``knots_u``, ...) it has:
+    Made by :func:`interpolate_surface`.  It is *not* an
+    :class:`~nblib.NBSplineSurface`: its control values may leave [0, 1],
+    which a ``ControlNet`` cannot hold, so it offers only what holds for any
+    control values -- evaluation (``evaluate``, ``evaluate_at``,
+    ``matrix_form``, ``basis``), ``influence``, ``params``, the knots, orders
+    and ranges.  When :attr:`valid`, :attr:`surface` is the genuine
+    ``NBSplineSurface`` (knot insertion, degree elevation, isocurves,
+    decisions...); otherwise it is ``None``.
 
     Attributes
     ----------
@@ -186,6 +203,8 @@ class InterpolatedSurface(NBSplineSurface):
         The control values, unchecked (may leave [0, 1]).
     net : ControlNet or ControlGrid
         A ``ControlNet`` when :attr:`valid`, else the ``ControlGrid``.
+    surface : NBSplineSurface or None
+        The surface on :attr:`net` when valid, else ``None``.
     valid : bool
         All control memberships in [0, 1] (within ``tol``), hence the surface too.
     violations : tuple of Violation
@@ -198,26 +217,118 @@ class InterpolatedSurface(NBSplineSurface):
         The ``(u, w)`` sampling grid used for the surface check.
     """
 
-    def __init__(self, control, order_u, order_w, knots_u, knots_w, *, data, params_u, params_w,
-                 parameterization, tol=1e-12, samples_per_span=8):
-        self.control = control
-        net = _as_net_if_valid(control, tol)
-        super().__init__(net if net is not None else _placeholder_net(control), order_u, order_w,
-                         knots_u, knots_w)
-        if net is None:
-            self.net = control  # evaluate/matrix_form read net.field(): the unchecked values
-        self.data = data
-        self.params_u = _readonly(params_u)
-        self.params_w = _readonly(params_w)
-        self.parameterization = parameterization
-        self.tol = float(tol)
-        self.check_params = (
-            _readonly(_check_grid(self.knots_u, self.order_u, params_u, samples_per_span)),
-            _readonly(_check_grid(self.knots_w, self.order_w, params_w, samples_per_span)),
-        )
-        self.violations = tuple(self._find_violations())
-        self.valid = net is not None
-        self.surface_valid = not any(v.where == "surface" for v in self.violations)
+    control: ControlGrid
+    order_u: int
+    order_w: int
+    knots_u: np.ndarray
+    knots_w: np.ndarray
+    data: ControlNet
+    params_u: np.ndarray
+    params_w: np.ndarray
+    parameterization: str
+    tol: float = 1e-12
+    samples_per_span: int = 8
+    net: object = _field(init=False)
+    surface: object = _field(init=False)
+    valid: bool = _field(init=False)
+    check_params: tuple = _field(init=False)
+    violations: tuple = _field(init=False)
+    surface_valid: bool = _field(init=False)
+
+    weights = None  # never rational
+
+    def __post_init__(self):
+        if not isinstance(self.control, ControlGrid):
+            raise TypeError(f"control must be a ControlGrid, got {type(self.control).__name__}")
+        n_u, n_w = self.control.shape
+        order_u, _ = _checks.order(self.order_u, n_u, "order_u", along="u")
+        order_w, _ = _checks.order(self.order_w, n_w, "order_w", along="w")
+        knots_u = validate_knots(self.knots_u, n_u, order_u, "knots_u")
+        knots_w = validate_knots(self.knots_w, n_w, order_w, "knots_w")
+        tol = _checks.real(self.tol, "tol", minimum=0)
+        for name, value in (("order_u", order_u), ("order_w", order_w), ("knots_u", knots_u),
+                            ("knots_w", knots_w), ("tol", tol)):
+            object.__setattr__(self, name, value)
+        net = _as_net_if_valid(self.control, tol)
+        surface = None if net is None else NBSplineSurface(net, order_u, order_w, knots_u, knots_w)
+        object.__setattr__(self, "net", self.control if net is None else net)
+        object.__setattr__(self, "surface", surface)
+        object.__setattr__(self, "valid", net is not None)
+        object.__setattr__(self, "check_params", (
+            _check_grid(knots_u, order_u, self.params_u, self.samples_per_span),
+            _check_grid(knots_w, order_w, self.params_w, self.samples_per_span),
+        ))
+        object.__setattr__(self, "violations", tuple(self._find_violations()))
+        object.__setattr__(self, "surface_valid", not any(v.where == "surface" for v in self.violations))
+        super().__post_init__()
+
+    # -- what holds for any control values ----------------------------------------
+    @property
+    def degree_u(self):
+        """Degree in u, ``order_u - 1``."""
+        return self.order_u - 1
+
+    @property
+    def degree_w(self):
+        """Degree in w, ``order_w - 1``."""
+        return self.order_w - 1
+
+    @property
+    def range_u(self):
+        """Parameter range in u."""
+        return range_fast(self.knots_u, self.order_u)
+
+    @property
+    def range_w(self):
+        """Parameter range in w."""
+        return range_fast(self.knots_w, self.order_w)
+
+    def params(self, n_u=41, n_w=None):
+        """Equally spaced parameters over both ranges, ``(u, w)``."""
+        n_u = _checks.integer(n_u, "n_u", minimum=1, maximum=_checks.MAX_CTRL)
+        n_w = n_u if n_w is None else _checks.integer(n_w, "n_w", minimum=1, maximum=_checks.MAX_CTRL)
+        return np.linspace(*self.range_u, n_u), np.linspace(*self.range_w, n_w)
+
+    def basis(self, u, w, du=0, dw=0):
+        """The basis matrices ``(N, M)`` at ``u`` and ``w`` (derivative orders ``du``, ``dw``)."""
+        du = _checks.integer(du, "du", minimum=0, maximum=self.order_u - 1)
+        dw = _checks.integer(dw, "dw", minimum=0, maximum=self.order_w - 1)
+        u, w = as_params(u, "u"), as_params(w, "w")
+        check_in_range(u, self.knots_u, self.order_u, "u")
+        check_in_range(w, self.knots_w, self.order_w, "w")
+        return (basis_matrix_fast(u, self.knots_u, self.order_u, du),
+                basis_matrix_fast(w, self.knots_w, self.order_w, dw))
+
+    def matrix_form(self, u, w, field="truth"):
+        """``N``, ``P``, ``M`` of equation (16) for one field, on the grid ``u x w``."""
+        field = _checks.choice(field, "field", FIELDS)
+        N, M = self.basis(u, w)
+        return MatrixForm(N=N, P=self.control.field(field), M=M, field=field)
+
+    def evaluate(self, u, w, du=0, dw=0):
+        """All five fields on the tensor grid ``u x w`` (a :class:`~nblib.SurfaceGrid`)."""
+        N, M = self.basis(u, w, du, dw)
+        out = {f: tensor_product(N, self.control.field(f), M) for f in FIELDS}
+        return SurfaceGrid(u=as_params(u, "u"), w=as_params(w, "w"), **out)
+
+    def evaluate_at(self, u, w):
+        """All five fields at paired parameters ``(u[a], w[a])`` (a :class:`~nblib.SurfacePoints`)."""
+        u, w = as_params(u, "u"), as_params(w, "w")
+        if u.shape != w.shape:
+            raise ValueError(f"u and w must have the same length, got {u.size} and {w.size}")
+        N, M = self.basis(u, w)
+        out = {f: np.einsum("ai,ij,aj->a", N, self.control.field(f), M) for f in FIELDS}
+        return SurfacePoints(u=u, w=w, **out)
+
+    def influence(self, i, j):
+        """Parameter rectangle ``((u0, u1), (w0, w1))`` where control value ``[i, j]`` acts."""
+        i = _checks.index(i, "i", self.control.shape[0])
+        j = _checks.index(j, "j", self.control.shape[1])
+        return support(self.knots_u, self.order_u, i), support(self.knots_w, self.order_w, j)
+
+    def with_net(self, net):
+        """A plain ``NBSplineSurface`` with the same orders and knots on another net."""
+        return NBSplineSurface(net, self.order_u, self.order_w, self.knots_u, self.knots_w)
 
     def _find_violations(self):
         tol = self.tol
@@ -226,8 +337,7 @@ class InterpolatedSurface(NBSplineSurface):
             for i, j in np.argwhere((arr < -tol) | (arr > 1 + tol)):
                 value = float(arr[i, j])
                 yield Violation("control", name, (int(i), int(j)), value, 0.0 if value < 0 else 1.0)
-        if all(np.all((self.control.field(n) >= -tol) & (self.control.field(n) <= 1 + tol))
-               for n in MEMBERSHIP_NAMES):
+        if self.valid:
             return  # convex hull: the surface cannot leave [0, 1]
         u, w = self.check_params
         grid = self.evaluate(u, w)
@@ -240,22 +350,12 @@ class InterpolatedSurface(NBSplineSurface):
             if vals[a, b] > 1 + tol:
                 yield Violation("surface", name, (float(u[a]), float(w[b])), float(vals[a, b]), 1.0)
 
-    def with_net(self, net):
-        """A plain ``NBSplineSurface`` with the same orders and knots on another net."""
-        return NBSplineSurface(net, self.order_u, self.order_w, self.knots_u, self.knots_w)
-
     def __repr__(self):
         state = "valid" if self.valid else f"NOT valid: {len(self.violations)} violation(s)"
         return (
             f"InterpolatedSurface(data {self.data.shape}, order_u={self.order_u}, order_w={self.order_w}, "
             f"parameterization={self.parameterization!r}, {state})"
         )
-
-
-def _readonly(arr):
-    arr = np.array(arr, dtype=np.float64)
-    arr.flags.writeable = False
-    return arr
 
 
 def _as_net_if_valid(control, tol):
@@ -266,12 +366,6 @@ def _as_net_if_valid(control, tol):
             return None
         fields[name] = np.clip(arr, 0.0, 1.0)  # only rounding-level (<= tol) excursions are clipped
     return ControlNet(**fields)
-
-
-def _placeholder_net(control):
-    # NBSplineSurface.__init__ checks its net; the real (unchecked) values replace it right after
-    zeros = np.zeros(control.shape)
-    return ControlNet(control.x, control.y, zeros, zeros, zeros)
 
 
 def _check_grid(knots, order, params, per_span):
@@ -385,16 +479,6 @@ def _warning_text(surface):
     return text + " (see .violations; a least-squares fit, nblib.fit_surface, stays in [0, 1])"
 
 
-def _check_order(name, order, n):
-    order = _checks.integer(order, name)
-    if not 2 <= order <= n:
-        raise ValueError(
-            f"{name} = {order}; interpolating {n} data points along {name[-1]} needs "
-            f"2 <= {name} <= {n} (degree >= 1, order <= number of points)"
-        )
-    return int(order)
-
-
 def interpolate_surface(data, order_u, order_w, parameterization="chord", *, tol=1e-12,
                         samples_per_span=8, warn=True):
     r"""The neutrosophic B-spline surface through every point of a data grid.
@@ -424,8 +508,9 @@ def interpolate_surface(data, order_u, order_w, parameterization="chord", *, tol
     Returns
     -------
     InterpolatedSurface
-        An ``NBSplineSurface`` with ``params_u``, ``params_w``, ``valid``,
-        ``violations`` and ``control``.
+        Evaluates like a surface; ``params_u``, ``params_w``, ``valid``,
+        ``violations``, ``control``, and ``surface`` (the
+        :class:`~nblib.NBSplineSurface`, when valid).
 
     Raises
     ------
@@ -462,8 +547,8 @@ def interpolate_surface(data, order_u, order_w, parameterization="chord", *, tol
     if not isinstance(data, ControlNet):
         raise TypeError(f"data must be a ControlNet (a grid of neutrosophic data points), got {type(data).__name__}")
     n_u, n_w = data.shape
-    order_u = _check_order("order_u", order_u, n_u)
-    order_w = _check_order("order_w", order_w, n_w)
+    order_u, _ = _checks.order(order_u, n_u, "order_u", minimum=2, along="u", what="data points")  # degree >= 1
+    order_w, _ = _checks.order(order_w, n_w, "order_w", minimum=2, along="w", what="data points")
     tol = _checks.real(tol, "tol", minimum=0)
     if not tol < 0.5:
         raise ValueError(f"tol = {tol!r}; expected a small number 0 <= tol < 0.5")
@@ -484,8 +569,8 @@ def interpolate_surface(data, order_u, order_w, parameterization="chord", *, tol
                 "for this parameterization); rescale the data"
             )
     surface = InterpolatedSurface(
-        ControlGrid(control), order_u, order_w, knots_u, knots_w, data=data, params_u=params_u,
-        params_w=params_w, parameterization=parameterization, tol=tol, samples_per_span=int(samples_per_span),
+        ControlGrid(**control), order_u, order_w, knots_u, knots_w, data=data, params_u=params_u,
+        params_w=params_w, parameterization=parameterization, tol=tol, samples_per_span=samples_per_span,
     )
     if warn and not surface.valid:
         warnings.warn(_warning_text(surface), NeutrosophicValidityWarning, stacklevel=2)

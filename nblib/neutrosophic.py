@@ -18,13 +18,12 @@ import json
 import re
 import types
 from collections.abc import Mapping
-from dataclasses import dataclass
 
 import numpy as np
 
 from . import _checks
 from ._checks import NetIndexError
-from ._frozen import Frozen
+from ._frozen import Frozen, frozen
 
 __all__ = [
     "MEMBERSHIP_NAMES",
@@ -112,8 +111,8 @@ def parse_membership_order(order):
     return _membership_order(order)
 
 
-@dataclass(frozen=True)
-class NeutrosophicPoint:
+@frozen
+class NeutrosophicPoint(Frozen):
     """One neutrosophic control point ``<(x, y); truth, indeterminacy, falsity>``.
 
     Examples
@@ -133,6 +132,7 @@ class NeutrosophicPoint:
             object.__setattr__(self, name, _checks.real(getattr(self, name), name))
         for name in MEMBERSHIP_NAMES:
             object.__setattr__(self, name, check_membership(getattr(self, name), name))
+        super().__post_init__()
 
     def as_tuple(self, order="TIF"):
         """``((x, y), m1, m2, m3)`` with memberships in the stated order."""
@@ -162,7 +162,7 @@ def _as_real_array(values, name, shape=None):
     return _checks.reals(values, name, ndim=2, shape=shape, finite=False)
 
 
-@dataclass(frozen=True, eq=False, repr=False)
+@frozen(eq=False, repr=False)
 class ControlNet(Frozen):
     """The neutrosophic control net relation (NCNR): a grid of neutrosophic points.
 

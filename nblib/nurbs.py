@@ -30,12 +30,12 @@ This module adds what the notebooks need on top of
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 
 import numpy as np
 
-from .knots import clamped_knots, greville
 from . import _checks
+from ._frozen import Frozen, frozen
+from .knots import clamped_knots, greville
 from .neutrosophic import MEMBERSHIP_NAMES, ControlNet
 from .surface import NBSplineSurface, tensor_product
 
@@ -69,13 +69,6 @@ def _arc_memberships(values, n_w):
     return out
 
 
-def _check_positive(value, name):
-    v = _checks.real(value, name)
-    if not v > 0:
-        raise ValueError(f"{name} = {v!r}; expected a finite number > 0")
-    return v
-
-
 def quarter_circle_net(radius=1.0, truth=None, indeterminacy=None, falsity=None):
     """Control net and weights of an exact quarter circle of ``radius`` (3 x 1).
 
@@ -107,7 +100,7 @@ def quarter_circle_net(radius=1.0, truth=None, indeterminacy=None, falsity=None)
     >>> weights.ravel().round(6).tolist()
     [1.0, 0.707107, 1.0]
     """
-    r = _check_positive(radius, "radius")
+    r = _checks.positive(radius, "radius")
     m = _arc_memberships({"truth": truth, "indeterminacy": indeterminacy, "falsity": falsity}, 1)
     net = ControlNet(x=[[r], [r], [0.0]], y=[[0.0], [r], [r]], **m)
     return net, np.array(QUARTER_CIRCLE_WEIGHTS).reshape(3, 1)
@@ -153,8 +146,8 @@ def rational_field(surface, values, u, w):
     return tensor_product(N, surface.weights * P, M) / tensor_product(N, surface.weights, M)
 
 
-@dataclass(frozen=True)
-class CylinderPatch:
+@frozen(eq=False)
+class CylinderPatch(Frozen):
     """A quarter cylinder ``x^2 + y^2 = radius^2``, ``0 <= z <= height``, with memberships.
 
     Attributes
@@ -211,8 +204,8 @@ def cylinder_patch(radius=1.0, height=1.0, n_w=3, truth=None, indeterminacy=None
     >>> z.tolist()
     [[0.0, 5.0], [0.0, 5.0], [0.0, 5.0]]
     """
-    r = _check_positive(radius, "radius")
-    h = _check_positive(height, "height")
+    r = _checks.positive(radius, "radius")
+    h = _checks.positive(height, "height")
     n_w = _checks.integer(n_w, "n_w", minimum=2)
     order_w = min(3, n_w)
     heights = h * greville(clamped_knots(n_w, order_w), order_w)
@@ -225,7 +218,6 @@ def cylinder_patch(radius=1.0, height=1.0, n_w=3, truth=None, indeterminacy=None
     weights = np.outer(QUARTER_CIRCLE_WEIGHTS, np.ones(n_w))
     surface = NBSplineSurface(net, order_u=3, order_w=order_w, weights=weights)
     z = np.outer(np.ones(3), heights)
-    z.flags.writeable = False
     return CylinderPatch(surface=surface, z=z, radius=r, height=h)
 
 

@@ -17,15 +17,17 @@ a float is read by its shortest decimal repr, so ``0.5 -> 1/2`` and
 from __future__ import annotations
 
 import numbers
-from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
 import sympy
 
 from . import _checks
+from ._frozen import Frozen, frozen
 from .basis import as_params, find_spans
-from .surface import MEMBERSHIPS, tensor_product
+from .knots import validate_knots_for_order
+from .neutrosophic import FIELDS
+from .surface import tensor_product
 
 __all__ = [
     "to_rational",
@@ -44,6 +46,12 @@ __all__ = [
 def to_rational(value, name="value"):
     """Exact sympy Rational for an int, Fraction, sympy Rational or float.
 
+    Checked by the library's validation layer (:func:`nblib._checks.real`):
+    bools, complex numbers, strings and ``None`` are a ``TypeError``, NaN and
+    infinities a ``ValueError``, each naming ``name``.  A float is read by its
+    shortest repr (``0.1 -> 1/10``); an exact irrational (``sqrt(2)``) is
+    refused rather than rounded.
+
     Examples
     --------
     >>> to_rational(0.5), to_rational(0.1), to_rational(Fraction(2, 3))
@@ -52,24 +60,21 @@ def to_rational(value, name="value"):
     Traceback (most recent call last):
     ...
     ValueError: value = nan is not finite; expected a finite real number
+    >>> to_rational(True, "knots[2]")
+    Traceback (most recent call last):
+    ...
+    TypeError: knots[2] = True is not a real number (bool)
     """
-    if isinstance(value, bool):
-        raise TypeError(f"{name} = {value!r} is a bool; expected a real number")
     if isinstance(value, sympy.Rational):
         return value
-    if isinstance(value, sympy.Float):
-        value = float(value)
-    if isinstance(value, (numbers.Integral, np.integer)):
-        return sympy.Integer(int(value))
+    if isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_)):
+        return sympy.Integer(int(value))  # exact, however large
     if isinstance(value, Fraction):
         return sympy.Rational(value.numerator, value.denominator)
-    if isinstance(value, (float, np.floating)):
-        if not np.isfinite(value):
-            raise ValueError(f"{name} = {value!r} is not finite; expected a finite real number")
-        return sympy.Rational(repr(float(value)))
-    raise TypeError(
-        f"{name} = {value!r} ({type(value).__name__}) is not an int, Fraction, sympy Rational or float"
-    )
+    if isinstance(value, sympy.Basic) and not isinstance(value, sympy.Float):
+        if getattr(value, "is_number", False) and getattr(value, "is_extended_real", False):
+            raise TypeError(f"{name} = {value} is not a rational number; give a Rational, a Fraction or a float")
+    return sympy.Rational(repr(_checks.real(value, name)))
 
 
 def _check_symbol(symbol, name="symbol"):
@@ -94,12 +99,12 @@ def exact_knots(knots, order):
     if knots is None or isinstance(knots, (str, bytes, set, frozenset, dict)) or not hasattr(knots, "__len__"):
         raise TypeError(f"knots must be a sequence of numbers, got {type(knots).__name__}")
     exact = tuple(to_rational(v, f"knots[{i}]") for i, v in enumerate(knots))
-    _checks.knots_for_order([float(v) for v in exact], order)
+    validate_knots_for_order([float(v) for v in exact], order)
     return exact
 
 
-@dataclass(frozen=True)
-class BasisPiece:
+@frozen
+class BasisPiece(Frozen):
     """The basis restricted to one non-empty knot span.
 
     Attributes
@@ -447,7 +452,7 @@ def surface_polynomials(surface, membership, u, w):
 
     if not isinstance(surface, NBSplineSurface):
         raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
-    _checks.choice(membership, "membership", MEMBERSHIPS)
+    _checks.choice(membership, "membership", FIELDS)
     u, w = _check_symbol(u, "u"), _check_symbol(w, "w")
     # On a patch the surface is sum_{p,q} C[p, q] u^p w^q with C = A_u P_patch A_w^T, where
     # A_u[p, r] is the coefficient of u^p in the r-th non-zero basis function of the span:

@@ -6,8 +6,8 @@ membership check of :mod:`nblib.neutrosophic`.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 
+from ._frozen import Frozen, frozen
 from .neutrosophic import check_membership
 
 __all__ = ["TOL", "TripleReport", "triple_report"]
@@ -16,8 +16,8 @@ TOL = 1e-9
 """Tolerance of the equalities T + F = 1, I = 0 and I = 1 - T - F (slider steps are floats)."""
 
 
-@dataclass(frozen=True)
-class TripleReport:
+@frozen
+class TripleReport(Frozen):
     """Which kinds of set a membership triple ``(truth, indeterminacy, falsity)`` belongs to.
 
     Conventions (explained in notebook 01):

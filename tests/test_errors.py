@@ -452,7 +452,7 @@ def test_bad_symbolic_input():
     sympy = pytest.importorskip("sympy")
     from nblib.symbolic import exact_knots, surface_polynomials, to_rational
 
-    check(lambda: to_rational(True), TypeError, "value = True is a bool")
+    check(lambda: to_rational(True), TypeError, "value = True is not a real number (bool)")
     check(lambda: to_rational("0.5", "knots[2]"), TypeError, "knots[2] = '0.5'")
     check(lambda: to_rational(float("inf")), ValueError, "value = inf is not finite")
     check(lambda: to_rational(float("nan"), "P[1, 2]"), ValueError, "P[1, 2] = nan")

@@ -171,12 +171,14 @@ def test_empty_parameter_arrays():
     assert all(v.shape == (0,) for v in s.evaluate_at([], []).values())
 
 
-def test_fields_are_separate_writable_arrays():
+def test_fields_are_separate_frozen_arrays():
     s = NBSplineSurface(paper_example(), 4, 3)
     g = s.evaluate(*s.params(11))
     arrays = [g[f] for f in FIELDS]
     for a in arrays:
-        assert a.flags.c_contiguous and a.flags.writeable
+        assert a.flags.c_contiguous and not a.flags.writeable
+        with pytest.raises(ValueError):
+            a.flags.writeable = True  # frozen for good, not only flagged
     assert not any(np.shares_memory(a, b) for i, a in enumerate(arrays) for b in arrays[i + 1 :])
 
 

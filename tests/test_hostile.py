@@ -55,6 +55,15 @@ def check(call, exc_type, *fragments):
     return message
 
 
+def refused_change(call, *fragments):
+    """An AttributeError (FrozenInstanceError is one) saying the object is immutable."""
+    with pytest.raises(AttributeError) as info:
+        call()
+    message = str(info.value)
+    for fragment in ("immutable", *fragments):
+        assert fragment in message, f"{fragment!r} not in {message!r}"
+
+
 @pytest.fixture(scope="module")
 def surface():
     return NBSplineSurface(paper_example(), order_u=4, order_w=3)
@@ -514,8 +523,8 @@ def interpolated():
 def test_surfaces_refuse_attribute_changes(request, which, name):
     obj = request.getfixturevalue(which)
     before = repr(obj)
-    check(lambda: setattr(obj, name, 2), AttributeError, "immutable", repr(name))
-    check(lambda: delattr(obj, name), AttributeError, "immutable")
+    refused_change(lambda: setattr(obj, name, 2), repr(name))
+    refused_change(lambda: delattr(obj, name))
     assert repr(obj) == before
 
 
@@ -542,7 +551,7 @@ def test_fitted_containers_are_read_only(fitted, mutate):
 
 @pytest.mark.parametrize("which", ["valid", "violations", "params_u", "data"])
 def test_interpolated_attributes_are_frozen(interpolated, which):
-    check(lambda: setattr(interpolated, which, None), AttributeError, "immutable")
+    refused_change(lambda: setattr(interpolated, which, None), repr(which))
 
 
 def test_net_and_provenance_are_read_only():
@@ -563,7 +572,7 @@ def test_copies_and_pickles_stay_frozen(request, which):
     obj = request.getfixturevalue(which)
     for twin in (copy.deepcopy(obj), pickle.loads(pickle.dumps(obj)), copy.copy(obj)):
         assert repr(twin) == repr(obj)
-        check(lambda: setattr(twin, "order_u", 1), AttributeError, "immutable")
+        refused_change(lambda: setattr(twin, "order_u", 1))
         with pytest.raises(ValueError):
             twin.knots_u[0] = 5.0
         u, w = obj.params(5)

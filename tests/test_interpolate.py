@@ -50,12 +50,14 @@ def test_passes_through_every_data_point(parameterization, shape, orders):
         assert np.abs(g[name] - data.field(name)).max() < 1e-10, name
 
 
-def test_is_an_nbspline_surface_and_matches_scipy():
+def test_invalid_interpolant_is_not_a_surface_and_matches_scipy():
     from scipy.interpolate import BSpline
 
     data = grid_data(6, 5, seed=4)
     s = quiet(interpolate_surface, data, 4, 3)
-    assert isinstance(s, NBSplineSurface) and isinstance(s, InterpolatedSurface)
+    # control values outside [0, 1]: not an NBSplineSurface (it could not honour insert_knot, isocurve...)
+    assert isinstance(s, InterpolatedSurface) and not isinstance(s, NBSplineSurface)
+    assert not s.valid and s.surface is None
     # independent evaluation with scipy (degree = order - 1) of the tensor product
     P = np.asarray(s.control.truth)
     u, w = 0.37, 0.81
@@ -171,7 +173,7 @@ def test_rounding_level_excursions_are_not_violations():
     [
         (lambda d: interpolate_surface({"x": 1}, 3, 3), TypeError, "data must be a ControlNet"),
         (lambda d: interpolate_surface(d, 1, 3), ValueError, r"order_u = 1; .*2 <= order_u <= 5"),
-        (lambda d: interpolate_surface(d, 3, 5), ValueError, r"order_w = 5; .*4 data points"),
+        (lambda d: interpolate_surface(d, 3, 5), ValueError, r"order_w = 5; expected 2 <= order_w <= 4 \(the number of data points along w\)"),
         (lambda d: interpolate_surface(d, 3.0, 3), TypeError, r"order_u = 3.0 \(float\) is not an integer"),
         (lambda d: interpolate_surface(d, 3, True), TypeError, "order_w = True is a bool"),
         (lambda d: interpolate_surface(d, 3, 3, parameterization="arc"), ValueError, "parameterization = 'arc'"),
@@ -195,3 +197,46 @@ def test_coincident_points_are_named():
         interpolate_surface(ControlNet(x0, np.zeros((4, 2)), z, z, z), 3, 2)
     s = interpolate_surface(ControlNet(x0, np.zeros((4, 2)), z, z, z), 3, 2, parameterization="uniform")
     assert s.valid  # uniform parameters do not need distinct positions
+
+
+# -- the contract: a valid interpolant is a genuine surface, an invalid one claims nothing it cannot keep --------
+def test_valid_interpolant_offers_every_surface_method_through_its_surface():
+    xs, ys = np.meshgrid([0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 2.0], indexing="ij")
+    data = ControlNet(xs, ys, truth=0.2 + 0.1 * xs, indeterminacy=0.1 + 0.05 * ys, falsity=np.full((4, 3), 0.5))
+    s = interpolate_surface(data, 3, 3)
+    assert s.valid and isinstance(s.surface, NBSplineSurface) and s.surface.net is s.net
+    u, w = s.params(9, 7)
+    direct = s.evaluate(u, w)
+    for name in nblib.neutrosophic.FIELDS:  # the interpolant and its surface are one surface
+        np.testing.assert_allclose(s.surface.evaluate(u, w)[name], direct[name], rtol=0, atol=1e-14)
+    finer = s.surface.insert_knot(0.3)  # knot insertion keeps the surface (Boehm)
+    np.testing.assert_allclose(finer.evaluate(u, w).truth, direct.truth, rtol=0, atol=1e-14)
+    curve = s.surface.isocurve(u=0.5)  # the truth of x = 0.2 + 0.1 x is linear: hand value at any w
+    assert curve.evaluate([0.25]).truth[0] == pytest.approx(float(s.evaluate([0.5], [0.25]).truth[0, 0]), abs=1e-14)
+
+
+def test_invalid_interpolant_evaluates_outside_the_unit_interval_and_has_no_surface_methods():
+    # quadratic Bezier through 0, 1, 0 at u = 0, 1/2, 1: control 0, 2, 0 (hand derivation)
+    xs, ys = np.meshgrid([0.0, 1.0, 2.0], [0.0, 1.0], indexing="ij")
+    t = np.array([[0.0, 0.0], [1.0, 1.0], [0.0, 0.0]])
+    s = quiet(interpolate_surface, ControlNet(xs, ys, t, np.zeros((3, 2)), np.zeros((3, 2))), 3, 2)
+    assert not s.valid and s.surface is None and isinstance(s.net, ControlGrid)
+    assert s.control.truth[:, 0].tolist() == pytest.approx([0.0, 2.0, 0.0], abs=1e-14)
+    assert s.evaluate([0.25], [0.0]).truth[0, 0] == pytest.approx(0.75, abs=1e-14)  # 2 * 2 * (1/4)(3/4)
+    for method in ("insert_knot", "elevate_degree", "isocurve"):
+        assert not hasattr(s, method)
+
+
+def test_interpolant_is_immutable_and_copies_through_the_constructor():
+    import copy
+    import pickle
+
+    s = quiet(interpolate_surface, grid_data(5, 4, seed=3), 3, 3)
+    for arr in (s.control.truth, s.knots_u, s.params_u, s.check_params[0]):
+        with pytest.raises(ValueError, match="cannot set WRITEABLE"):
+            arr.flags.writeable = True
+    with pytest.raises(AttributeError):
+        s.valid = True
+    for twin in (copy.copy(s), copy.deepcopy(s), pickle.loads(pickle.dumps(s))):
+        assert twin.valid == s.valid and len(twin.violations) == len(s.violations)
+        np.testing.assert_array_equal(twin.control.truth, s.control.truth)

@@ -259,5 +259,5 @@ def test_rational_basis_bad_weights():
         rational_basis([0, 0, 0, 1, 1, 1], 3, [0, 1], 1, [[1], [-1], [1]], u, w)
     with pytest.raises(ValueError, match=re.escape("weights[1, 0] = -sqrt(2); expected a positive real weight")):
         rational_basis([0, 0, 0, 1, 1, 1], 3, [0, 1], 1, [[1], [-sympy.sqrt(2)], [1]], u, w)
-    with pytest.raises(TypeError, match=re.escape("weights[0, 0] = True is a bool")):
+    with pytest.raises(TypeError, match=re.escape("weights[0, 0] = True is not a real number (bool)")):
         rational_basis([0, 0, 0, 1, 1, 1], 3, [0, 1], 1, [[True], [1], [1]], u, w)
