@@ -9,6 +9,8 @@ this directory on ``sys.path``; there is no ``tests/__init__.py``).
 """
 from __future__ import annotations
 
+import os
+import tempfile
 from fractions import Fraction
 
 import numpy as np
@@ -16,6 +18,14 @@ from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 
 from nblib import ControlNet
+
+# Hypothesis caches the constants it finds in the code under test in
+# .hypothesis/constants of the working directory, whatever the database setting
+# (it reads this variable when it first needs the directory, so here is in time):
+# keep that, and any example database, out of the checkout.
+os.environ.setdefault(
+    "HYPOTHESIS_STORAGE_DIRECTORY", os.path.join(tempfile.gettempdir(), "nblib-hypothesis")
+)
 
 # Property tests stay fast: few examples, no deadline (the machine is shared),
 # no example database written into the working tree.
