@@ -16,7 +16,7 @@ from importlib import import_module
 from .basis import basis_matrix, find_spans, nonzero_basis, support
 from .examples import EXAMPLE_ORDERS, PAPER_ORDER, PRINTED_TUPLES, paper_example, varied_example
 from .knots import KNOT_KINDS, clamped_knots, greville, parameter_range, uniform_knots, validate_knots
-from .neutrosophic import MEMBERSHIP_NAMES, ControlNet, NeutrosophicPoint
+from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet, NetIndexError, NeutrosophicPoint
 from .surface import MatrixForm, MembershipPoints, NBSplineSurface, SurfaceGrid, SurfacePoints, tensor_product
 from .decision import accuracy, certainty, rank_regions, score, score_surface
 from .nurbs import cylinder_patch, quarter_circle, quarter_circle_net, rational_basis, rational_field
@@ -54,6 +54,8 @@ __all__ = [
     "ControlNet",
     "NeutrosophicPoint",
     "MEMBERSHIP_NAMES",
+    "FIELDS",
+    "NetIndexError",
     "NBSplineSurface",
     "SurfaceGrid",
     "SurfacePoints",

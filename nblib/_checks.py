@@ -382,16 +382,13 @@ def weights(values, name="weights", shape=None):
 
 
 # -- kept for the modules that have not switched yet (deboor, refine): the knot rules live in
-# nblib.knots (validate_knots, validate_knots_for_order); these forward there at call time
+# nblib.knots (validate_knots, validate_knots_for_order), which installs them here when it is
+# imported (importing it from here would be an import circle).  Remove once nothing calls these.
 def knot_vector(knots, n_ctrl, order_, name="knots"):
-    """Forwards to :func:`nblib.knots.validate_knots` (the knot rules live with the knots)."""
-    from .knots import validate_knots
-
-    return validate_knots(knots, n_ctrl, order_, name)
+    """Old name of :func:`nblib.knots.validate_knots` (installed by :mod:`nblib.knots`)."""
+    raise RuntimeError("nblib.knots is not imported; call nblib.knots.validate_knots")
 
 
 def knots_for_order(knots, order_, name="knots"):
-    """Forwards to :func:`nblib.knots.validate_knots_for_order`."""
-    from .knots import validate_knots_for_order
-
-    return validate_knots_for_order(knots, order_, name)
+    """Old name of :func:`nblib.knots.validate_knots_for_order` (installed by :mod:`nblib.knots`)."""
+    raise RuntimeError("nblib.knots is not imported; call nblib.knots.validate_knots_for_order")
