@@ -1,47 +1,49 @@
-r"""Gridded height data as neutrosophic data: projection, a membership rule, maps.
+r"""Gridded height data as neutrosophic data: projection, a membership rule, the sample grid.
 
 Three steps take a topographic-bathymetric grid (heights in metres, positive
 up, negative below sea level) to data that :func:`nblib.fit_surface` can fit:
 
-1. **Projection** (:func:`project_lonlat`).  Longitude and latitude become
-   kilometres with the *local equirectangular* projection
+1. **Projection** (:func:`project_lonlat`, :func:`unproject_xy`).  Longitude
+   and latitude become kilometres with the *local equirectangular* projection
 
-   .. math:: x = R\,\Delta\lambda\,\cos\varphi_0, \qquad y = R\,\Delta\varphi
+   .. math:: x = R\,\Delta\lambda\,\cos\varphi_s, \qquad y = R\,\Delta\varphi
 
    (angles in radians, :math:`\Delta` measured from an origin,
-   :math:`\varphi_0` the latitude of true scale, ``R`` the mean Earth radius).
+   :math:`\varphi_s` the latitude of true scale, ``R`` the mean Earth radius).
    It keeps north-south distances exact on the sphere and east-west distances
-   exact on the parallel :math:`\varphi_0`; at latitude :math:`\varphi` the
-   map shows east-west lengths times :math:`\cos\varphi_0 / \cos\varphi`
-   (about :math:`1 + \tan\varphi_0\,(\varphi - \varphi_0)`: 2 % too long one
+   exact on the parallel :math:`\varphi_s`; at latitude :math:`\varphi` the
+   map shows east-west lengths times :math:`\cos\varphi_s / \cos\varphi`
+   (about :math:`1 + \tan\varphi_s\,(\varphi - \varphi_s)`: 2 % too long one
    degree north of 49° N, 2 % too short one degree south).  Enough for a map a
    few hundred kilometres across; not a survey-grade projection.
 
 2. **A rule** (:func:`level_memberships`, :func:`sea_memberships`).  For a
-   proposition about the height ``h`` such as *"this place is sea"*
-   (``h`` below the level 0 m) the signed margin ``d`` (``level - h`` for
-   "below", ``h - level`` for "above") is read as evidence, with four scales:
+   proposition about the height ``h`` of a grid point, such as *"this place
+   is sea"* (``h`` below 0 m), with the margin ``d`` (``level - h`` for
+   "below", ``h - level`` for "above"):
 
    .. math::
-      T = \min\bigl(1, \max(d, 0)/s_T\bigr), \qquad
-      F = \min\bigl(1, \max(-d, 0)/s_F\bigr),
+      e = \min\bigl(1, |d| / s\bigr), \qquad
+      I = 1 - (1 - c)(1 - f), \qquad
+      T = e\,(1 - I)\ [d > 0], \qquad F = e\,(1 - I)\ [d < 0],
 
-   .. math::
-      I = \max\bigl(I_\text{border}, I_\text{coarse}\bigr), \quad
-      I_\text{border} = \max\bigl(0, 1 - |d|/s_B\bigr), \quad
-      I_\text{coarse} = [\,lo < \text{level} < hi\,]\;\min\bigl(1, (hi - lo)/s_R\bigr),
-
-   where ``lo`` and ``hi`` are the lowest and highest heights among the grid
-   point and its eight neighbours (the four grid cells that meet at the
-   point).  Truth grows with the margin on the "true" side, falsity with the
-   margin on the other; indeterminacy is 1 exactly at the level and, where
-   the level passes through the neighbouring cells, grows with their relief:
-   there the grid is too coarse to say where the border lies.  This reading
-   of the data is a *modelling choice*, not a property of the data; the
-   scales are parameters so that it can be changed and its effect seen.
+   where ``s`` is the scale of the side ``d`` is on, ``c`` is 1 where the
+   level line of the grid's linear interpolant runs through the point and
+   falls to 0 at ``reach`` grid steps from it, and ``f`` is the
+   indeterminacy of a *flagged* value (a placeholder height, not a
+   measurement; 0 elsewhere).  In words: ``I`` is the share of the verdict
+   the data leave open (the level passes through the cell: the grid's
+   resolution cannot say which side the place is on; or the value is a
+   placeholder), and truth and falsity share the rest according to how
+   decisive the height is.  Hence :math:`T + I + F = 1 - (1 - e)(1 - I) \le
+   1`, with the shortfall only where the height is within one scale of the
+   level and nothing else is uncertain, and ``T = 1`` only where ``I = 0``.
+   The rule is a *modelling choice*, not a property of the data; its
+   parameters are arguments so that it can be changed and its effect seen.
 
 The maps of these grids and memberships are in :mod:`nblib.plot.maps`
-(matplotlib); this module needs only numpy.
+(matplotlib); this module needs only numpy (and matplotlib's ``cbook`` to
+find its sample file).
 
 :func:`load_topobathy` reads matplotlib's sample grid ``topobathy.npz``
 (heights over 126°-122° W, 48°-50° N: southern Vancouver Island, the Strait of
@@ -54,26 +56,34 @@ A fitted surface evaluated on ``(x, y)`` returns arrays indexed ``[i, j]``
 
 Examples
 --------
->>> import numpy as np
->>> m = sea_memberships([[-100.0, 10.0, 300.0]], depth_scale=200, height_scale=200,
-...                     border_scale=50, relief_scale=1000)
->>> m.truth.tolist(), m.falsity.tolist()         # 100/200; 10/200 and 300/200 clipped to 1
-([[0.5, 0.0, 0.0]], [[0.0, 0.05, 1.0]])
->>> m.border.tolist()                            # 1 - |h|/50, at least 0
-[[0.0, 0.8, 0.0]]
->>> m.coarse.tolist()      # 0 m inside the neighbourhoods of the first two points: relief 110, 400 (/1000)
-[[0.11, 0.4, 0.0]]
->>> m.indeterminacy.tolist()
-[[0.11, 0.8, 0.0]]
+Two rows by hand with the default sea rule (scales 20 m, reach half a step,
+flag -1 m with ``f = 1/2``): 40 m deep and 10 m high above; the flag value
+-1 m and 90 m deep below.  The point 10 m high has the coast on two of its
+grid lines: 10/50 = 1/5 of a step towards the -40 m point and 10/100 = 1/10
+towards the -90 m point; the nearer one is inside its cell, so
+``c = 1 - (1/10)/(1/2) = 4/5``.  The other crossings (4/5 and 9/10 of a step
+from the sea points) lie outside their cells.
+
+>>> m = sea_memberships([[-40.0, 10.0], [-1.0, -90.0]])
+>>> m.crossing.round(12).tolist(), m.flagged.tolist()
+([[0.0, 0.8], [0.0, 0.0]], [[False, False], [True, False]])
+>>> m.indeterminacy.round(12).tolist()       # c; at the flag 1 - (1 - 0)(1 - 1/2)
+[[0.0, 0.8], [0.5, 0.0]]
+>>> m.truth.round(12).tolist(), m.falsity.round(12).tolist()   # e (1 - I): 1; 1/2; 1 and (10/20)(1/5)
+([[1.0, 0.0], [0.5, 1.0]], [[0.0, 0.1], [0.0, 0.0]])
+>>> (m.truth + m.indeterminacy + m.falsity).round(12).tolist()   # 1 - (1 - e)(1 - I) = 1 - (1/2)(1/5)
+[[1.0, 0.9], [1.0, 1.0]]
 """
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
 from . import _checks
+from ._frozen import Frozen, readonly
 from .neutrosophic import MEMBERSHIP_NAMES
 
 __all__ = [
@@ -92,15 +102,17 @@ __all__ = [
 EARTH_RADIUS_KM = 6371.0088
 """Mean Earth radius (IUGG arithmetic mean radius R1), kilometres."""
 
-SEA_RULE_DEFAULTS = {"depth_scale": 200.0, "height_scale": 200.0, "border_scale": 50.0, "relief_scale": 1000.0}
-"""Default scales (metres) of :func:`sea_memberships`."""
+SEA_RULE_DEFAULTS = {"depth_scale": 20.0, "height_scale": 20.0, "reach": 0.5, "flag_value": -1.0,
+                     "flag_indeterminacy": 0.5}
+"""Default parameters of :func:`sea_memberships` (scales in metres, ``reach`` in grid steps)."""
 
 SIDES = ("below", "above")
+_TINY = float(np.finfo(np.float64).tiny)
 
 
 # --------------------------------------------------------------------------- checks
 def _array(values, name):
-    """A float64 array of finite reals of any dimension (0-d allowed), checked by ``_checks.reals``."""
+    """A new float64 array of finite reals of any dimension (0-d allowed), checked by ``_checks.reals``."""
     try:
         ndim = np.ndim(values)
     except ValueError:  # numpy 2: an inhomogeneous (ragged) nested sequence
@@ -117,27 +129,54 @@ def _positive(value, name, finite=True):
     return out
 
 
+def _where(name, values, idx):
+    return f"{name}[{', '.join(map(str, idx))}]" if values.ndim else name
+
+
+def _first_outside(values, lo, hi):
+    """Index (a tuple, ``()`` for 0-d) of the first entry outside ``[lo, hi]``, or None."""
+    bad = np.argwhere(np.atleast_1d(~((values >= lo) & (values <= hi))))
+    if not bad.size:
+        return None
+    return tuple(int(v) for v in bad[0]) if values.ndim else ()
+
+
+def _degrees(values, name, lo, hi, what):
+    idx = _first_outside(values, lo, hi)
+    if idx is not None:
+        raise ValueError(f"{_where(name, values, idx)} = {float(values[idx])!r} is not a {what}; "
+                         f"expected {lo:g} <= {name} <= {hi:g}")
+    return values
+
+
 def _latitudes(lat, name):
-    bad = np.argwhere(np.abs(lat) > 90)
-    if bad.size:
-        idx = tuple(int(v) for v in bad[0])
-        where = f"{name}[{', '.join(map(str, idx))}]" if idx else name
-        raise ValueError(f"{where} = {float(lat[idx])!r} is not a latitude; expected -90 <= {name} <= 90")
-    return lat
+    return _degrees(lat, name, -90.0, 90.0, "latitude")
+
+
+def _longitudes(lon, name):
+    return _degrees(lon, name, -360.0, 360.0, "longitude in degrees (either -180..180 or 0..360)")
 
 
 # --------------------------------------------------------------------------- projection
 def _projection(origin, true_scale_lat, radius_km):
-    """The checked parameters of the equirectangular projection: ``lon0, lat0, phi_s, radius``."""
+    """The checked projection: ``lon0, lat0, kx, ky`` (kilometres per degree east on the map, and north)."""
     if isinstance(origin, (str, bytes)) or not hasattr(origin, "__len__") or len(origin) != 2:
-        raise TypeError(f"origin = {origin!r}; expected a pair (lon0, lat0) in degrees")
-    lon0 = _checks.real(origin[0], "origin[0] (lon0)")
+        raise TypeError(f"origin = {_checks._describe(origin)}; expected a pair (lon0, lat0) in degrees")
+    lon0 = _checks.real(origin[0], "origin[0] (lon0)", minimum=-360, maximum=360)
     lat0 = _checks.real(origin[1], "origin[1] (lat0)", minimum=-90, maximum=90)
     phi_s = _checks.real(true_scale_lat, "true_scale_lat")
     if not -90 < phi_s < 90:
         raise ValueError(f"true_scale_lat = {phi_s!r}; expected -90 < true_scale_lat < 90 (cos > 0)")
     radius = _positive(radius_km, "radius_km")
-    return lon0, lat0, phi_s, radius
+    ky = radius * (math.pi / 180.0)
+    if not (ky >= _TINY and math.isfinite(ky * 360.0)):
+        raise ValueError(f"radius_km = {radius!r} is outside the range a float can project with; expected "
+                         f"{_TINY * 180 / math.pi:.3g} <= radius_km <= {np.finfo(float).max / 2 / math.pi:.3g}")
+    kx = ky * math.cos(math.radians(phi_s))
+    if not kx >= _TINY:
+        raise ValueError(f"true_scale_lat = {phi_s!r} with radius_km = {radius!r} makes a degree of longitude "
+                         f"{kx!r} km, below the smallest normal float; take a latitude further from the pole")
+    return lon0, lat0, kx, ky
 
 
 def project_lonlat(lon, lat, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
@@ -148,9 +187,9 @@ def project_lonlat(lon, lat, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
     Parameters
     ----------
     lon, lat : array_like
-        Degrees (any shapes that broadcast).  Longitudes may use either
-        convention (-180..180 or 0..360): differences are taken modulo 360,
-        in [-180, 180).
+        Degrees (any shapes that broadcast).  Longitudes in [-360, 360], in
+        either convention (-180..180 or 0..360): differences are taken modulo
+        360, in [-180, 180).  Latitudes in [-90, 90].
     origin : (float, float)
         ``(lon0, lat0)`` of the point mapped to ``(0, 0)``.
     true_scale_lat : float
@@ -162,7 +201,17 @@ def project_lonlat(lon, lat, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
     Returns
     -------
     x, y : numpy.ndarray
-        Kilometres east and north of the origin.
+        Kilometres east and north of the origin (always finite).
+
+    Raises
+    ------
+    TypeError
+        Non-numeric coordinates or parameters, ``origin`` not a pair.
+    ValueError
+        NaN/inf, a latitude outside [-90, 90] or a longitude outside
+        [-360, 360] (the first is named, scalars too), shapes that do not
+        broadcast, ``true_scale_lat`` at a pole, a radius a float cannot
+        project with.
 
     Notes
     -----
@@ -179,55 +228,84 @@ def project_lonlat(lon, lat, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
     ([0.0, 72.951], [111.195, 111.195])
     >>> project_lonlat(1.0, 0.0, origin=(359.0, 0.0), true_scale_lat=0.0)[0].round(3)   # across 0/360
     np.float64(222.39)
+    >>> project_lonlat(0.0, 1000.0, origin=(0.0, 0.0), true_scale_lat=0.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: lat = 1000.0 is not a latitude; expected -90 <= lat <= 90
     """
-    lon = _array(lon, "lon")
+    lon = _longitudes(_array(lon, "lon"), "lon")
     lat = _latitudes(_array(lat, "lat"), "lat")
-    lon0, lat0, phi_s, radius = _projection(origin, true_scale_lat, radius_km)
+    lon0, lat0, kx, ky = _projection(origin, true_scale_lat, radius_km)
     try:
         lon, lat = np.broadcast_arrays(lon, lat)
     except ValueError:
         raise ValueError(f"lon has shape {np.shape(lon)} and lat {np.shape(lat)}; they must broadcast") from None
-    dlon = (lon - lon0 + 180.0) % 360.0 - 180.0
-    x = radius * np.deg2rad(dlon) * math.cos(math.radians(phi_s))
-    y = radius * np.deg2rad(lat - lat0)
-    return x, y
+    dlon = (lon - lon0 + 180.0) % 360.0 - 180.0            # in [-180, 180): |x| <= 180 kx, finite
+    return kx * dlon, ky * (lat - lat0)
 
 
 def unproject_xy(x, y, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
     """The inverse of :func:`project_lonlat`: kilometres back to longitude/latitude in degrees.
 
     Longitudes come back in the convention of ``origin[0]`` (e.g. 0..360 east for
-    ``topobathy.npz``), without wrapping.
+    ``topobathy.npz``), without wrapping.  Points that no longitude/latitude
+    projects to are refused: ``x`` more than half a turn (180° of longitude)
+    from the origin, ``y`` beyond a pole.
 
     Examples
     --------
     >>> lon, lat = unproject_xy(72.951, 111.195, origin=(235.0, 48.0), true_scale_lat=49.0)
     >>> round(float(lon), 3), round(float(lat), 3)
     (236.0, 49.0)
+    >>> unproject_xy(0.0, 1e6, origin=(235.0, 48.0), true_scale_lat=49.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: y = 1000000.0 km is latitude 9041.2; expected -90 <= latitude <= 90 (-15344.9 <= y <= 4670.19 km)
     """
     x = _array(x, "x")
     y = _array(y, "y")
-    lon0, lat0, phi_s, radius = _projection(origin, true_scale_lat, radius_km)
+    lon0, lat0, kx, ky = _projection(origin, true_scale_lat, radius_km)
     try:
         x, y = np.broadcast_arrays(x, y)
     except ValueError:
         raise ValueError(f"x has shape {np.shape(x)} and y {np.shape(y)}; they must broadcast") from None
-    lon = lon0 + np.rad2deg(x / (radius * math.cos(math.radians(phi_s))))
-    lat = lat0 + np.rad2deg(y / radius)
-    return lon, lat
+    with np.errstate(over="ignore"):
+        dlon = x / kx
+        dlat = y / ky
+    idx = _first_outside(dlon, -180.0, 180.0)
+    if idx is not None:
+        raise ValueError(f"{_where('x', x, idx)} = {float(x[idx])!r} km is {float(dlon[idx]):.6g} degrees of "
+                         f"longitude from the origin; expected at most 180, i.e. |x| <= {180 * kx:.6g} km")
+    lat = lat0 + dlat
+    idx = _first_outside(lat, -90.0, 90.0)
+    if idx is not None:
+        raise ValueError(f"{_where('y', y, idx)} = {float(y[idx])!r} km is latitude {float(lat[idx]):.6g}; "
+                         f"expected -90 <= latitude <= 90 ({(-90 - lat0) * ky:.6g} <= y <= {(90 - lat0) * ky:.6g} km)")
+    return lon0 + dlon, lat
 
 
 # --------------------------------------------------------------------------- the grid
-@dataclass(frozen=True)
-class ElevationGrid:
-    """A height grid with its geographic and projected coordinates.
+def _increasing(v, name):
+    if v.size < 2:
+        raise ValueError(f"{name} has {v.size} value(s); expected at least 2")
+    drops = np.flatnonzero(~(np.diff(v) > 0))
+    if drops.size:
+        a = int(drops[0]) + 1
+        raise ValueError(f"{name} must increase, but {name}[{a}] = {float(v[a])!r} <= "
+                         f"{name}[{a - 1}] = {float(v[a - 1])!r}")
+    return v
+
+
+@dataclass(frozen=True, eq=False)
+class ElevationGrid(Frozen):
+    """A height grid with its geographic and projected coordinates (immutable, checked when built).
 
     Attributes
     ----------
     lon : numpy.ndarray, shape (n_lon,)
-        Longitudes, degrees (as stored: ``topobathy.npz`` uses 0..360 east).
+        Longitudes, degrees (as stored: ``topobathy.npz`` uses 0..360 east), increasing.
     lat : numpy.ndarray, shape (n_lat,)
-        Latitudes, degrees north.
+        Latitudes, degrees north, increasing.
     height : numpy.ndarray, shape (n_lat, n_lon)
         Metres above sea level (negative below), ``height[j, i]`` at
         ``(lon[i], lat[j])``.
@@ -239,6 +317,9 @@ class ElevationGrid:
         Latitude of true scale, the middle latitude by default.
     source : str
         Where the grid came from.
+
+    Every array is read-only for good (:mod:`nblib._frozen`); build one with
+    :func:`elevation_grid`, which computes ``x`` and ``y``.
     """
 
     lon: np.ndarray
@@ -249,6 +330,20 @@ class ElevationGrid:
     origin: tuple
     true_scale_lat: float
     source: str = ""
+
+    def __post_init__(self):
+        lon = _increasing(_longitudes(_checks.reals(self.lon, "lon"), "lon"), "lon")
+        lat = _increasing(_latitudes(_checks.reals(self.lat, "lat"), "lat"), "lat")
+        height = _checks.reals(self.height, "height", ndim=2, shape=(lat.size, lon.size))
+        x = _checks.reals(self.x, "x", shape=(lon.size,))
+        y = _checks.reals(self.y, "y", shape=(lat.size,))
+        lon0, lat0, _, _ = _projection(self.origin, self.true_scale_lat, EARTH_RADIUS_KM)
+        if not isinstance(self.source, str):
+            raise TypeError(f"source = {_checks._describe(self.source)}; expected a string")
+        for name, value in (("lon", lon), ("lat", lat), ("height", height), ("x", x), ("y", y),
+                            ("origin", (lon0, lat0)), ("true_scale_lat", float(self.true_scale_lat))):
+            object.__setattr__(self, name, value)
+        super().__post_init__()
 
     @property
     def shape(self):
@@ -264,12 +359,21 @@ class ElevationGrid:
         """Flattened ``(x, y, values)`` of every ``step``-th grid point, ready for :func:`nblib.fit_surface`.
 
         ``values`` defaults to ``height``; any array of the grid's shape works
-        (e.g. a membership).
+        (e.g. a membership).  The three arrays are new (writable) copies:
+        changing them changes nothing in the grid.
+
+        Examples
+        --------
+        >>> g = elevation_grid([0.0, 1.0], [0.0, 1.0], [[1.0, 2.0], [3.0, 4.0]])
+        >>> x, y, v = g.samples()
+        >>> v[0] = 99.0
+        >>> v.tolist(), g.height.tolist()
+        ([99.0, 2.0, 3.0, 4.0], [[1.0, 2.0], [3.0, 4.0]])
         """
         step = _checks.integer(step, "step", minimum=1)
         values = self.height if values is None else _checks.reals(values, "values", ndim=2, shape=self.shape)
-        xx, yy = np.meshgrid(self.x[::step], self.y[::step])
-        return xx.ravel(), yy.ravel(), values[::step, ::step].ravel()
+        xx, yy = np.meshgrid(self.x[::step], self.y[::step])      # new arrays
+        return xx.ravel(), yy.ravel(), np.array(values[::step, ::step], dtype=np.float64).ravel()
 
 
 def elevation_grid(lon, lat, height, origin=None, true_scale_lat=None, source=""):
@@ -288,16 +392,8 @@ def elevation_grid(lon, lat, height, origin=None, true_scale_lat=None, source=""
     ...
     ValueError: height has shape (1, 2), expected (2, 2)
     """
-    lon = _checks.reals(lon, "lon")
-    lat = _latitudes(_checks.reals(lat, "lat"), "lat")
-    for name, v in (("lon", lon), ("lat", lat)):
-        if v.size < 2:
-            raise ValueError(f"{name} has {v.size} value(s); expected at least 2")
-        drops = np.flatnonzero(np.diff(v) <= 0)
-        if drops.size:
-            a = int(drops[0]) + 1
-            raise ValueError(f"{name} must increase, but {name}[{a}] = {float(v[a])!r} <= "
-                             f"{name}[{a - 1}] = {float(v[a - 1])!r}")
+    lon = _increasing(_longitudes(_checks.reals(lon, "lon"), "lon"), "lon")
+    lat = _increasing(_latitudes(_checks.reals(lat, "lat"), "lat"), "lat")
     height = _checks.reals(height, "height", ndim=2, shape=(lat.size, lon.size))
     if origin is None:
         origin = (float(lon[0]), float(lat[0]))
@@ -305,9 +401,11 @@ def elevation_grid(lon, lat, height, origin=None, true_scale_lat=None, source=""
         true_scale_lat = float(lat[0] + lat[-1]) / 2
     x, _ = project_lonlat(lon, np.full(lon.size, float(lat[0])), origin, true_scale_lat)
     _, y = project_lonlat(np.full(lat.size, float(lon[0])), lat, origin, true_scale_lat)
-    return ElevationGrid(lon=lon, lat=lat, height=height, x=x, y=y,
-                         origin=(float(origin[0]), float(origin[1])),
-                         true_scale_lat=float(true_scale_lat), source=str(source))
+    _checks.reals(x, "x (the projected lon)")    # the projection never gives inf; a last guard
+    if isinstance(source, str) is False:
+        raise TypeError(f"source = {_checks._describe(source)}; expected a string")
+    return ElevationGrid(lon=lon, lat=lat, height=height, x=x, y=y, origin=(float(origin[0]), float(origin[1])),
+                         true_scale_lat=float(true_scale_lat), source=source)
 
 
 def load_topobathy(origin=(234.0, 48.0), true_scale_lat=49.0):
@@ -317,14 +415,17 @@ def load_topobathy(origin=(234.0, 48.0), true_scale_lat=49.0):
     longitude 234.0-238.0 (126-122 W) and latitude 48.0-50.0 N.  matplotlib
     ships it as sample data for its examples and documentation (its user
     guide uses it for ``TwoSlopeNorm``) and documents no source, resolution
-    or vertical datum.  The projection's origin defaults to the corner
-    (126° W, 48° N) and its true-scale latitude to 49° N, the middle.
+    or vertical datum.  About one point in six holds exactly -1 m, a band
+    along every shore and the whole of the narrow inlets: a placeholder for
+    water of unknown depth (see :func:`sea_memberships`).  The projection's
+    origin defaults to the corner (126° W, 48° N) and its true-scale latitude
+    to 49° N, the middle.
 
     Examples
     --------
     >>> g = load_topobathy()
-    >>> g.shape, float(g.height.min()), float(g.height.max())
-    ((91, 120), -1437.0, 2205.0)
+    >>> g.shape, float(g.height.min()), float(g.height.max()), int((g.height == -1).sum())
+    ((91, 120), -1437.0, 2205.0, 1897)
     >>> round(float(g.x[-1] - g.x[0]), 1), round(float(g.y[-1] - g.y[0]), 1)   # km across and up
     (289.4, 218.8)
     """
@@ -338,22 +439,37 @@ def load_topobathy(origin=(234.0, 48.0), true_scale_lat=49.0):
 
 
 # --------------------------------------------------------------------------- the rule
-@dataclass(frozen=True)
-class GridMemberships:
-    """Truth, indeterminacy and falsity of a proposition at every grid point (one shape throughout).
+@dataclass(frozen=True, eq=False)
+class GridMemberships(Frozen):
+    """Truth, indeterminacy and falsity of a proposition at every grid point, with the rule's parts.
 
-    ``border`` and ``coarse`` are the two terms whose maximum is the
-    indeterminacy; ``relief`` is ``hi - lo`` over each point's 3 x 3
-    neighbourhood; ``rule`` states the rule and its scales in words.
+    Every array has the grid's shape and is immutable (:mod:`nblib._frozen`).
+
+    Attributes
+    ----------
+    truth, indeterminacy, falsity : numpy.ndarray
+        The memberships, in [0, 1].
+    evidence : numpy.ndarray
+        ``e``: how strongly the height alone decides the proposition
+        (``min(1, |margin| / scale)``; 1 at flagged points).
+    crossing : numpy.ndarray
+        ``c``: 1 where the level runs through the point, falling to 0 at
+        ``reach`` grid steps from it (the level line of the grid's linear
+        interpolant, along the grid lines); 0 where it passes further away.
+    flagged : numpy.ndarray of bool
+        Points holding the flag value (a placeholder, not a measurement).
+    rule : str
+        The rule and its parameters in words.
+
     ``m["truth"]`` works as well as ``m.truth``.
     """
 
     truth: np.ndarray
     indeterminacy: np.ndarray
     falsity: np.ndarray
-    border: np.ndarray
-    coarse: np.ndarray
-    relief: np.ndarray
+    evidence: np.ndarray
+    crossing: np.ndarray
+    flagged: np.ndarray
     rule: str
 
     def __getitem__(self, name):
@@ -362,42 +478,149 @@ class GridMemberships:
         return getattr(self, name)
 
 
-def _window_range(h):
-    """Lowest and highest value over each point's 3 x 3 neighbourhood (clipped at the edges)."""
-    p = np.pad(h, 1, mode="edge")  # a repeated edge value changes neither the min nor the max
-    n_r, n_c = h.shape
-    stack = np.stack([p[a:a + n_r, b:b + n_c] for a in range(3) for b in range(3)])
-    return stack.min(axis=0), stack.max(axis=0)
+# the four grid lines from a point to its neighbours: (the point's slice, the neighbour's slice)
+_NEIGHBOURS = (
+    ((slice(None), slice(None, -1)), (slice(None), slice(1, None))),   # east
+    ((slice(None), slice(1, None)), (slice(None), slice(None, -1))),   # west
+    ((slice(None, -1), slice(None)), (slice(1, None), slice(None))),   # north (next row)
+    ((slice(1, None), slice(None)), (slice(None, -1), slice(None))),   # south
+)
 
 
-def level_memberships(heights, level=0.0, side="below", truth_scale=200.0, falsity_scale=200.0,
-                      border_scale=50.0, relief_scale=1000.0):
+def _crossing(sign, size, reach):
+    """``max(0, 1 - t / reach)``, ``t`` (grid steps) the nearest level crossing along the four grid lines.
+
+    ``sign`` (int8) and ``size`` (>= 0) are the sign and the magnitude of a
+    scaled margin.  Between a point and a neighbour of the opposite sign the
+    linear interpolant reaches the level at ``t = |d0| / (|d0| + |d1|)`` of
+    the way; a point on the level has ``t = 0``.  One temporary array of a
+    grid line's size at a time.
+    """
+    tmin = np.where(sign == 0, 0.0, np.inf)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        for mine, theirs in _NEIGHBOURS:
+            opposite = (sign[mine] * sign[theirs]) < 0
+            t = np.add(size[mine], size[theirs])
+            np.divide(size[mine], t, out=t)
+            t[~opposite] = np.inf
+            np.minimum(tmin[mine], t, out=tmin[mine])
+            del opposite, t
+        np.divide(tmin, reach, out=tmin)      # a tiny reach may overflow: inf, then c = 0
+    np.subtract(1.0, tmin, out=tmin)
+    np.maximum(tmin, 0.0, out=tmin)
+    return tmin
+
+
+def _rule(heights, level, side, scales, reach, flag_value, flag_indeterminacy, names):
+    """The checked rule; ``names`` are the caller's parameter names (for messages and the rule text)."""
+    h = _checks.reals(heights, names["heights"], ndim=2)       # a new float64 array: our work buffer
+    if h.size == 0:
+        raise ValueError(f"{names['heights']} has shape {h.shape}; expected at least one value")
+    level = _checks.real(level, names["level"])
+    side = _checks.choice(side, "side", SIDES)
+    s_true = _positive(scales[0], names["true"])
+    s_false = _positive(scales[1], names["false"])
+    reach = _checks.real(reach, "reach")
+    if not 0 < reach <= 1:
+        raise ValueError(f"reach = {reach!r}; expected 0 < reach <= 1 (grid steps)")
+    if flag_value is not None:
+        flag_value = _checks.real(flag_value, "flag_value")
+    f = _checks.membership(flag_indeterminacy, "flag_indeterminacy")
+    flagged = (h == flag_value) if flag_value is not None else np.zeros(h.shape, dtype=bool)
+    # a quarter of the margin (positive on the side that makes the proposition true): no overflow below
+    q = h
+    del h
+    np.multiply(q, 0.25, out=q)
+    if side == "below":
+        np.subtract(0.25 * level, q, out=q)
+    else:
+        np.subtract(q, 0.25 * level, out=q)
+    sign = np.sign(q).astype(np.int8)
+    size = np.abs(q, out=q)
+    crossing = readonly(_crossing(sign, size, reach))
+    # evidence of the height: min(1, |margin| / scale) = min(1, 4 |q| / scale), scale by side
+    evidence = size
+    del size, q
+    with np.errstate(over="ignore"):
+        true_side = sign > 0
+        np.divide(evidence, s_true, out=evidence, where=true_side)
+        np.logical_not(true_side, out=true_side)
+        np.divide(evidence, s_false, out=evidence, where=true_side)
+        del true_side
+        np.multiply(evidence, 4.0, out=evidence)
+    np.minimum(evidence, 1.0, out=evidence)
+    evidence[flagged & (sign != 0)] = 1.0               # a flag keeps its sign and loses its magnitude
+    evidence = readonly(evidence)
+    # indeterminacy: either reason (the level in the cell, a flagged value) leaves the answer open
+    indeterminacy = np.array(crossing)
+    if f > 0 and flagged.any():
+        indeterminacy[flagged] = 1.0 - (1.0 - crossing[flagged]) * (1.0 - f)
+    indeterminacy = readonly(indeterminacy)
+    # truth and falsity share what is decided, 1 - I, by the height's evidence on their side
+    truth = np.subtract(1.0, indeterminacy)
+    np.multiply(truth, evidence, out=truth)
+    truth[sign <= 0] = 0.0
+    truth = readonly(truth)
+    falsity = np.subtract(1.0, indeterminacy)
+    np.multiply(falsity, evidence, out=falsity)
+    falsity[sign >= 0] = 0.0
+    falsity = readonly(falsity)
+    del sign
+    flag_text = (f"; points at exactly {flag_value:g} are flagged (evidence 1 on their side, "
+                 f"I at least {f:g})" if flag_value is not None else "")
+    rule = (f"'height {side} {level:g}': e = min(1, |margin| / ({s_true:g} on the true side, {s_false:g} on "
+            f"the false side)); c = 1 - t/{reach:g}, t the grid steps to the level line of the linear "
+            f"interpolant{flag_text}; I = 1 - (1 - c)(1 - flag term); T = e (1 - I) where the margin is "
+            f"positive, F = e (1 - I) where it is negative")
+    return GridMemberships(truth=truth, indeterminacy=indeterminacy, falsity=falsity, evidence=evidence,
+                           crossing=crossing, flagged=flagged, rule=rule)
+
+
+def level_memberships(heights, level=0.0, side="below", truth_scale=20.0, falsity_scale=20.0, reach=0.5,
+                      flag_value=None, flag_indeterminacy=0.5):
     r"""Truth, indeterminacy and falsity of "the height is below (or above) ``level``" on a grid.
 
-    With the margin ``d = level - h`` (``side="below"``) or ``d = h - level``
-    (``side="above"``) and ``lo``/``hi`` the extremes over each point's
-    3 x 3 neighbourhood:
+    The margin is ``d = level - h`` (``side="below"``) or ``d = h - level``
+    (``side="above"``); positive means the proposition holds at the point.
 
-    * ``truth = min(1, max(d, 0) / truth_scale)``
-    * ``falsity = min(1, max(-d, 0) / falsity_scale)``
-    * ``indeterminacy = max(border, coarse)`` with
-      ``border = max(0, 1 - |d| / border_scale)`` and
-      ``coarse = min(1, (hi - lo) / relief_scale)`` where ``lo < level < hi``, else 0.
+    * **evidence** ``e = min(1, |d| / s)``, ``s = truth_scale`` where
+      ``d > 0`` and ``falsity_scale`` where ``d < 0`` (1 at flagged points);
+    * **crossing** ``c = max(0, 1 - t / reach)``: ``t`` is the distance, in
+      grid steps along the lines to the four neighbours, from the point to
+      the level line of the grid's linear interpolant (a neighbour of the
+      other sign puts it at ``t = |d0| / (|d0| + |d1|)``; ``t = 0`` on the
+      level); ``c = 0`` when no crossing lies within ``reach``;
+    * ``I = 1 - (1 - c)(1 - f)`` with ``f = flag_indeterminacy`` at flagged
+      points and 0 elsewhere (``I = c`` there);
+    * ``T = e (1 - I)`` where ``d > 0``, ``F = e (1 - I)`` where ``d < 0``
+      (both 0 on the level).
+
+    So ``T + I + F = 1 - (1 - e)(1 - I) <= 1``: equal to 1 where the height
+    is decisive (``e = 1``) or the answer fully open (``I = 1``); below 1 by
+    the missing evidence ``(1 - e)(1 - I)`` where the height lies within a
+    scale of the level and nothing else makes it indeterminate.  ``T = 1``
+    needs ``I = 0``: the two never meet.
 
     Parameters
     ----------
     heights : array_like, shape (n_rows, n_cols)
-        Finite heights (any unit; the scales are in the same unit).
+        Finite heights on a regular grid (any unit; the scales are in the same unit).
     level : float, optional
         The level of the proposition, default 0.
     side : {"below", "above"}, optional
         Which side of ``level`` makes the proposition true.
-    truth_scale, falsity_scale, border_scale : float, optional
-        Margins (> 0) at which truth reaches 1, falsity reaches 1 and the
-        border term vanishes.
-    relief_scale : float, optional
-        Relief (> 0) of a neighbourhood crossed by the level at which the
-        coarse-grid term reaches 1; ``math.inf`` switches that term off.
+    truth_scale, falsity_scale : float, optional
+        Margins (finite, > 0) at which the height alone is full evidence for
+        and against the proposition; default 20.
+    reach : float, optional
+        Grid steps (``0 < reach <= 1``) over which the crossing term falls from
+        1 to 0; the default 0.5 marks the points whose own cell (half a step
+        each way) the level line passes through.
+    flag_value : float or None, optional
+        A height that is a placeholder rather than a measurement (default
+        None: no flag).
+    flag_indeterminacy : float, optional
+        ``f`` in [0, 1], the indeterminacy a flagged value adds; default 0.5.
 
     Returns
     -------
@@ -407,71 +630,86 @@ def level_memberships(heights, level=0.0, side="below", truth_scale=200.0, falsi
     Raises
     ------
     TypeError
-        Non-numeric heights or scales, ``side`` not a string.
+        Non-numeric heights or parameters, ``side`` not a string.
     ValueError
-        Not 2-D, NaN/inf heights (the first is named), scales <= 0 or NaN,
-        ``side`` not "below"/"above".
+        Not 2-D or empty, NaN/inf heights (the first is named), scales not
+        finite and > 0, ``reach`` outside (0, 1], ``flag_indeterminacy``
+        outside [0, 1], ``side`` not "below"/"above".
 
     Examples
     --------
-    "Above 500 m" on one row of heights; the neighbourhoods of the last two points
-    contain 500 m (reliefs 600 and 420), the first one's (300..480) does not:
+    "Above 500 m" on one row of heights, scales 400 (truth) and 100
+    (falsity), ``reach=1``.  Margins ``h - 500`` = -200, -20, 400; the level
+    lies between the last two points, ``20 / 420 = 1/21`` of a step from the
+    second and ``20/21`` from the third, so ``c = 20/21`` and ``1/21``:
 
     >>> m = level_memberships([[300.0, 480.0, 900.0]], level=500, side="above", truth_scale=400,
-    ...                       falsity_scale=100, border_scale=40, relief_scale=1200)
-    >>> m.truth.tolist(), m.falsity.tolist()
-    ([[0.0, 0.0, 1.0]], [[1.0, 0.2, 0.0]])
-    >>> m.border.tolist(), m.coarse.tolist()
-    ([[0.0, 0.5, 0.0]], [[0.0, 0.5, 0.35]])
-    >>> level_memberships([[0.0, 1.0]], border_scale=-5)
+    ...                       falsity_scale=100, reach=1.0)
+    >>> m.evidence.tolist()                          # min(1, 200/100), 20/100, min(1, 400/400)
+    [[1.0, 0.2, 1.0]]
+    >>> m.indeterminacy.round(6).tolist()            # 0, 20/21, 1/21
+    [[0.0, 0.952381, 0.047619]]
+    >>> m.truth.round(6).tolist(), m.falsity.round(6).tolist()   # 20/21; 1 and 0.2 (1 - 20/21) = 1/105
+    ([[0.0, 0.0, 0.952381]], [[1.0, 0.009524, 0.0]])
+    >>> level_memberships([[0.0, 1.0]], reach=2)
     Traceback (most recent call last):
     ...
-    ValueError: border_scale = -5.0; expected a finite number > 0
+    ValueError: reach = 2.0; expected 0 < reach <= 1 (grid steps)
     """
-    h = _checks.reals(heights, "heights", ndim=2)
-    if h.size == 0:
-        raise ValueError(f"heights has shape {h.shape}; expected at least one value")
-    level = _checks.real(level, "level")
-    side = _checks.choice(side, "side", SIDES)
-    s_t = _positive(truth_scale, "truth_scale")
-    s_f = _positive(falsity_scale, "falsity_scale")
-    s_b = _positive(border_scale, "border_scale")
-    s_r = _positive(relief_scale, "relief_scale", finite=False)
-    d = level - h if side == "below" else h - level
-    truth = np.minimum(1.0, np.maximum(d, 0.0) / s_t)
-    falsity = np.minimum(1.0, np.maximum(-d, 0.0) / s_f)
-    border = np.maximum(0.0, 1.0 - np.abs(d) / s_b)
-    lo, hi = _window_range(h)
-    relief = hi - lo
-    crossed = (lo < level) & (hi > level)
-    coarse = np.where(crossed, np.minimum(1.0, relief / s_r), 0.0)
-    indeterminacy = np.maximum(border, coarse)
-    rule = (f"'height {side} {level:g}': truth = margin/{s_t:g}, falsity = -margin/{s_f:g} (each clipped "
-            f"to [0, 1]); indeterminacy = max(1 - |margin|/{s_b:g}, relief/{s_r:g} where the level "
-            f"crosses the 3 x 3 neighbourhood)")
-    return GridMemberships(truth=truth, indeterminacy=indeterminacy, falsity=falsity, border=border,
-                           coarse=coarse, relief=relief, rule=rule)
+    names = {"heights": "heights", "level": "level", "true": "truth_scale", "false": "falsity_scale"}
+    return _rule(heights, level, side, (truth_scale, falsity_scale), reach, flag_value, flag_indeterminacy,
+                 names)
 
 
-def sea_memberships(heights, depth_scale=200.0, height_scale=200.0, border_scale=50.0, relief_scale=1000.0,
-                    sea_level=0.0):
+def sea_memberships(heights, depth_scale=20.0, height_scale=20.0, reach=0.5, flag_value=-1.0,
+                    flag_indeterminacy=0.5, sea_level=0.0, *, border_scale=None, relief_scale=None):
     """The proposition *"this place is sea"*: :func:`level_memberships` below ``sea_level``.
 
-    Evidence for sea is depth (``truth = depth / depth_scale``, clipped),
-    evidence against is height (``falsity = height / height_scale``),
-    indeterminacy is 1 at the shoreline level and fades over
-    ``border_scale``, and is raised where the shoreline passes through a
-    point's neighbouring cells with a relief comparable to ``relief_scale``
-    (the grid is too coarse there to place the coast).  Defaults
-    :data:`SEA_RULE_DEFAULTS`, in metres.
+    Depth is evidence for sea and height evidence against, each full at
+    ``depth_scale`` / ``height_scale`` metres (default 20 m: beyond that no
+    tide, no choice of vertical datum and no averaging over a grid cell turns
+    sea into land or land into sea); the indeterminacy is 1 where the grid's
+    coastline runs through the point and falls to 0 at ``reach`` grid steps;
+    values of exactly ``flag_value`` (default -1 m: the band of
+    ``topobathy.npz`` where the depth is missing) count as sea without a
+    depth and add ``flag_indeterminacy``.  Defaults :data:`SEA_RULE_DEFAULTS`.
+
+    ``border_scale`` and ``relief_scale`` belonged to the earlier rule (depth
+    / 200 m) and mean nothing here; they are accepted, ignored and warned
+    about (``FutureWarning``) until :func:`nblib.widgets.coast_explorer`
+    stops passing them.
 
     Examples
     --------
-    >>> m = sea_memberships([[-300.0, -25.0], [-30.0, -10.0]])   # all sea: no window crosses 0 m
-    >>> m.truth.tolist()
-    [[1.0, 0.125], [0.15, 0.05]]
-    >>> m.indeterminacy.tolist()
-    [[0.0, 0.5], [0.4, 0.8]]
+    One row, default rule: 300 m deep, the flag value -1 m, 30 m and 5 m high.
+    The coast lies between the second and third points, ``1/31`` of a step
+    from the second (inside its cell: ``c = 1 - (1/31)/0.5 = 29/31``) and
+    ``30/31`` from the third (outside its cell: ``c = 0``).  The flagged point
+    has ``I = 1 - (2/31)(1/2) = 30/31`` and ``T = 1 - I = 1/31``; the point
+    5 m high has evidence ``5/20`` and nothing else, so ``T + I + F = 0.25``:
+
+    >>> m = sea_memberships([[-300.0, -1.0, 30.0, 5.0]])
+    >>> m.crossing.round(4).tolist(), m.flagged.tolist()
+    ([[0.0, 0.9355, 0.0, 0.0]], [[False, True, False, False]])
+    >>> m.indeterminacy.round(4).tolist()
+    [[0.0, 0.9677, 0.0, 0.0]]
+    >>> m.truth.round(4).tolist(), m.falsity.tolist()
+    ([[1.0, 0.0323, 0.0, 0.0]], [[0.0, 0.0, 1.0, 0.25]])
+    >>> sea_memberships([[0.0, 1.0]], depth_scale=-5)
+    Traceback (most recent call last):
+    ...
+    ValueError: depth_scale = -5.0; expected a finite number > 0
     """
-    return level_memberships(heights, level=sea_level, side="below", truth_scale=depth_scale,
-                             falsity_scale=height_scale, border_scale=border_scale, relief_scale=relief_scale)
+    legacy = [name for name, v in (("border_scale", border_scale), ("relief_scale", relief_scale))
+              if v is not None]
+    if border_scale is not None:  # checked as before, so a widget still refuses what it refused
+        _positive(border_scale, "border_scale")
+    if relief_scale is not None:
+        _positive(relief_scale, "relief_scale", finite=False)
+    if legacy:
+        warnings.warn(f"{' and '.join(legacy)} belonged to the earlier sea rule and are ignored; the rule's "
+                      f"parameters are depth_scale, height_scale, reach, flag_value, flag_indeterminacy",
+                      FutureWarning, stacklevel=2)
+    names = {"heights": "heights", "level": "sea_level", "true": "depth_scale", "false": "height_scale"}
+    return _rule(heights, sea_level, "below", (depth_scale, height_scale), reach, flag_value,
+                 flag_indeterminacy, names)

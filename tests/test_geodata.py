@@ -7,6 +7,7 @@ sample file with numpy directly -- never from the functions under test.
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import matplotlib
 
@@ -14,13 +15,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
+from conftest import FAST  # noqa: E402
 from hypothesis import given  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 from hypothesis.extra.numpy import arrays  # noqa: E402
 
-from conftest import FAST  # noqa: E402
 from nblib import geodata  # noqa: E402
-from nblib.plot import maps  # noqa: E402
 from nblib.geodata import (  # noqa: E402
     EARTH_RADIUS_KM,
     elevation_grid,
@@ -29,6 +29,7 @@ from nblib.geodata import (  # noqa: E402
     project_lonlat,
     sea_memberships,
 )
+from nblib.plot import maps  # noqa: E402
 
 R = EARTH_RADIUS_KM
 
@@ -113,79 +114,145 @@ def test_projection_refuses_bad_input(kwargs, exc, text):
 
 
 # --------------------------------------------------------------------------- the rule, by hand
+F_ = Fraction
+
+
 def test_sea_rule_on_a_three_by_three_grid_by_hand():
-    h = np.array([[-400.0, -100.0, -20.0],
-                  [-150.0, -1.0, 30.0],
-                  [-60.0, 10.0, 500.0]])
-    m = sea_memberships(h, depth_scale=200, height_scale=100, border_scale=40, relief_scale=800)
-    # truth = depth / 200, clipped; falsity = height / 100, clipped
-    assert m.truth.tolist() == [[1.0, 0.5, 0.1], [0.75, 0.005, 0.0], [0.3, 0.0, 0.0]]
-    assert m.falsity.tolist() == [[0.0, 0.0, 0.0], [0.0, 0.0, 0.3], [0.0, 0.1, 1.0]]
-    # border = max(0, 1 - |h| / 40)
-    border = [[0.0, 0.0, 0.5], [0.0, 1 - 1 / 40, 0.25], [0.0, 0.75, 0.0]]
-    np.testing.assert_allclose(m.border, border, rtol=0, atol=1e-15)
-    # 3 x 3 neighbourhoods (clipped at the edges): lo, hi and whether 0 m lies strictly between
-    # (0,0): {-400,-100,-150,-1}: no      (0,1): {-400,-100,-20,-150,-1,30}: yes, relief 430
-    # (0,2): {-100,-20,-1,30}: yes, 130   (1,0): {-400,-100,-150,-1,-60,10}: yes, 410
-    # (1,1): all nine: 900              (1,2): {-100,-20,-1,30,10,500}: 600
-    # (2,0): {-150,-1,-60,10}: 160      (2,1): {-150,-1,30,-60,10,500}: 650   (2,2): {-1,30,10,500}: 501
-    relief = [[399.0, 430.0, 130.0], [410.0, 900.0, 600.0], [160.0, 650.0, 501.0]]
-    assert m.relief.tolist() == relief
-    coarse = [[0.0, 430 / 800, 130 / 800], [410 / 800, 1.0, 600 / 800], [160 / 800, 650 / 800, 501 / 800]]
-    np.testing.assert_allclose(m.coarse, coarse, rtol=1e-15, atol=0)
-    np.testing.assert_allclose(m.indeterminacy, np.maximum(border, coarse), rtol=1e-15, atol=0)
+    h = np.array([[-400.0, -1.0, 30.0],
+                  [-60.0, -8.0, 12.0],
+                  [-1.0, -1.0, 500.0]])
+    m = sea_memberships(h)          # defaults: scales 20 m, reach 1/2 step, flag -1 m, f = 1/2
+    # margins d = -h; the coast crossings on the grid lines to the four neighbours, t = |d0| / (|d0| + |d1|):
+    # (0,1) -1 | 30: t = 1/31 -> c = 1 - 2/31;   (0,2): t = 30/31 > 1/2 -> 0
+    # (1,1) -8 | 12: t = 8/20 -> c = 1 - 4/5;    (1,2): t = 12/20 > 1/2 -> 0
+    # (2,1) -1 | 500: t = 1/501 -> c = 1 - 2/501; (2,2): t = 500/501 -> 0; every other point: no crossing
+    crossing = [[0, 1 - F_(2, 31), 0], [0, F_(1, 5), 0], [0, 1 - F_(2, 501), 0]]
+    flagged = [[False, True, False], [False, False, False], [True, True, False]]
+    # evidence min(1, |h| / 20); 1 at the flags: only (1,1) 8/20 and (1,2) 12/20 are below 1
+    evidence = [[1, 1, 1], [1, F_(2, 5), F_(3, 5)], [1, 1, 1]]
+    # I = c, at the flags 1 - (1 - c)(1 - 1/2)
+    indeterminacy = [[0, 1 - F_(1, 31), 0], [0, F_(1, 5), 0], [F_(1, 2), 1 - F_(1, 501), 0]]
+    # T = e (1 - I) on the sea side, F = e (1 - I) on the land side
+    truth = [[1, F_(1, 31), 0], [1, F_(2, 5) * F_(4, 5), 0], [F_(1, 2), F_(1, 501), 0]]
+    falsity = [[0, 0, 1], [0, 0, F_(3, 5)], [0, 0, 1]]
+    assert m.flagged.tolist() == flagged
+    for name, expected in (("crossing", crossing), ("evidence", evidence), ("indeterminacy", indeterminacy),
+                           ("truth", truth), ("falsity", falsity)):
+        np.testing.assert_allclose(getattr(m, name), np.array(expected, dtype=float), rtol=1e-14, atol=1e-15,
+                                   err_msg=name)
+    total = m.truth + m.indeterminacy + m.falsity
+    # 1 - (1 - e)(1 - I): below 1 only at (1,1): 1 - (3/5)(4/5) = 13/25, and at (1,2): 1 - (2/5) = 3/5
+    np.testing.assert_allclose(total, [[1, 1, 1], [1, 13 / 25, 3 / 5], [1, 1, 1]], rtol=1e-14)
     for name in ("truth", "indeterminacy", "falsity"):
         assert m[name] is getattr(m, name)
 
 
 def test_above_500_m_by_hand():
-    h = np.array([[300.0, 480.0, 900.0]])
-    m = level_memberships(h, level=500, side="above", truth_scale=400, falsity_scale=100,
-                          border_scale=40, relief_scale=1200)
-    assert m.truth.tolist() == [[0.0, 0.0, 1.0]]          # (900 - 500) / 400
-    np.testing.assert_allclose(m.falsity, [[1.0, 0.2, 0.0]], atol=1e-15)   # 200/100 -> 1; 20/100
-    np.testing.assert_allclose(m.border, [[0.0, 0.5, 0.0]], atol=1e-15)    # 1 - 20/40
-    # windows {300, 480} (500 not inside), {300, 480, 900} (relief 600), {480, 900} (relief 420)
-    np.testing.assert_allclose(m.coarse, [[0.0, 0.5, 0.35]], atol=1e-15)
-    np.testing.assert_allclose(m.indeterminacy, [[0.0, 0.5, 0.35]], atol=1e-15)
+    m = level_memberships([[300.0, 480.0, 900.0]], level=500, side="above", truth_scale=400, falsity_scale=100,
+                          reach=1.0)
+    # margins h - 500 = -200, -20, 400; the level 20/420 = 1/21 of a step from the middle point
+    np.testing.assert_allclose(m.crossing, [[0, 20 / 21, 1 / 21]], rtol=1e-14, atol=1e-15)
+    np.testing.assert_allclose(m.evidence, [[1, 0.2, 1]], rtol=1e-14)   # 200/100 -> 1; 20/100; 400/400
+    np.testing.assert_allclose(m.truth, [[0, 0, 20 / 21]], rtol=1e-14, atol=1e-15)
+    np.testing.assert_allclose(m.falsity, [[1, 0.2 / 21, 0]], rtol=1e-14, atol=1e-15)
 
 
-def test_the_level_itself_is_fully_indeterminate_and_infinite_relief_scale_switches_coarse_off():
-    m = sea_memberships([[0.0, -300.0], [900.0, -50.0]], relief_scale=math.inf)
-    assert m.indeterminacy[0, 0] == 1.0 and m.truth[0, 0] == 0.0 and m.falsity[0, 0] == 0.0
-    assert m.coarse.tolist() == [[0.0, 0.0], [0.0, 0.0]]
+def test_a_flag_on_the_false_side_and_a_flag_at_the_level():
+    # "below 0" with the placeholder +3 (say, land of unknown height): evidence 1 against, I at least 1/4
+    m = level_memberships([[3.0, 3.0], [40.0, 50.0]], flag_value=3.0, flag_indeterminacy=0.25)
+    assert m.flagged.tolist() == [[True, True], [False, False]]
+    np.testing.assert_allclose(m.indeterminacy, [[0.25, 0.25], [0, 0]], atol=1e-15)
+    np.testing.assert_allclose(m.falsity, [[0.75, 0.75], [1, 1]], atol=1e-15)
+    assert not m.truth.any()
+    # a flag exactly at the level: no side, so no evidence; the level runs through it (c = 1, I = 1)
+    m = level_memberships([[0.0, -30.0]], flag_value=0.0)
+    assert m.evidence.tolist() == [[0.0, 1.0]] and m.indeterminacy.tolist() == [[1.0, 0.0]]
+    assert m.truth.tolist() == [[0.0, 1.0]]
+
+
+def test_reach_one_shares_each_crossing_between_its_two_points():
+    # with reach = 1 the two points on either side of a crossing get c = 1 - t and t: together 1
+    h = np.array([[-30.0, 10.0, 70.0]])
+    m = level_memberships(h, reach=1.0)
+    np.testing.assert_allclose(m.crossing, [[1 / 4, 3 / 4, 0]], rtol=1e-14)   # t = 30/40 from the first
+
+
+def naive_rule(h, level=0.0, side="below", s_true=20.0, s_false=20.0, reach=0.5, flag=None, f=0.5):
+    """The rule written out point by point in plain Python (an independent implementation)."""
+    rows, cols = len(h), len(h[0])
+    out = {k: [[0.0] * cols for _ in range(rows)] for k in ("truth", "indeterminacy", "falsity")}
+    for j in range(rows):
+        for i in range(cols):
+            d = level - h[j][i] if side == "below" else h[j][i] - level
+            t_min = 0.0 if d == 0 else math.inf
+            for dj, di in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+                if 0 <= j + dj < rows and 0 <= i + di < cols and d != 0:
+                    d1 = level - h[j + dj][i + di] if side == "below" else h[j + dj][i + di] - level
+                    if d * d1 < 0 or (d > 0 > d1) or (d < 0 < d1):
+                        t_min = min(t_min, abs(d) / (abs(d) + abs(d1)))
+            c = max(0.0, 1.0 - t_min / reach)
+            flagged = flag is not None and h[j][i] == flag
+            e = (1.0 if d != 0 else 0.0) if flagged else min(1.0, abs(d) / (s_true if d > 0 else s_false))
+            ind = 1 - (1 - c) * (1 - (f if flagged else 0.0))
+            out["indeterminacy"][j][i] = ind
+            out["truth"][j][i] = e * (1 - ind) if d > 0 else 0.0
+            out["falsity"][j][i] = e * (1 - ind) if d < 0 else 0.0
+    return out
 
 
 heights = arrays(np.float64, st.tuples(st.integers(1, 6), st.integers(1, 6)),
-                 elements=st.floats(-3000, 3000, allow_nan=False))
+                 elements=st.sampled_from([-1.0, 0.0]) | st.floats(-3000, 3000, allow_nan=False))
 scale = st.floats(1e-3, 1e4)
 
 
 @FAST
-@given(heights, scale, scale, scale, scale, st.floats(-500, 500))
-def test_memberships_are_in_the_unit_interval_and_truth_and_falsity_exclude_each_other(h, s1, s2, s3, s4, level):
-    m = level_memberships(h, level=level, truth_scale=s1, falsity_scale=s2, border_scale=s3, relief_scale=s4)
+@given(heights, scale, scale, st.floats(0.01, 1.0), st.floats(0, 1), st.sampled_from(["below", "above"]),
+       st.sampled_from([None, -1.0, 0.0]))
+def test_the_rule_agrees_with_a_plain_python_version(h, s1, s2, reach, f, side, flag):
+    m = level_memberships(h, side=side, truth_scale=s1, falsity_scale=s2, reach=reach, flag_value=flag,
+                          flag_indeterminacy=f)
+    ref = naive_rule(h.tolist(), 0.0, side, s1, s2, reach, flag, f)
     for name in ("truth", "indeterminacy", "falsity"):
-        v = m[name]
+        np.testing.assert_allclose(m[name], ref[name], rtol=1e-12, atol=1e-12, err_msg=name)
+
+
+@FAST
+@given(heights, scale, scale, st.floats(-500, 500), st.floats(0.01, 1.0))
+def test_memberships_in_the_unit_interval_and_what_the_rule_can_and_cannot_say(h, s1, s2, level, reach):
+    m = level_memberships(h, level=level, truth_scale=s1, falsity_scale=s2, reach=reach, flag_value=-1.0)
+    for name in ("truth", "indeterminacy", "falsity", "evidence", "crossing"):
+        v = getattr(m, name)
         assert v.shape == h.shape and np.all((v >= 0) & (v <= 1))
-    assert np.all(m.truth * m.falsity == 0)   # truth needs h < level, falsity h > level
+    assert np.all(m.truth * m.falsity == 0)                    # truth needs h < level, falsity h > level
+    total = m.truth + m.indeterminacy + m.falsity
+    np.testing.assert_allclose(total, 1 - (1 - m.evidence) * (1 - m.indeterminacy), atol=1e-12)
+    assert np.all(total <= 1 + 1e-12)
+    assert not np.any((m.truth == 1) & (m.indeterminacy > 0))  # T = 1 needs I = 0
+    assert not np.any((m.falsity == 1) & (m.indeterminacy > 0))
 
 
 @FAST
 @given(heights, scale, scale)
-def test_above_on_minus_h_is_below_on_h(h, s1, s2):
+def test_above_on_minus_h_is_below_on_h_and_the_axes_are_alike(h, s1, s2):
     below = level_memberships(h, 0.0, "below", truth_scale=s1, falsity_scale=s2)
     above = level_memberships(-h, 0.0, "above", truth_scale=s1, falsity_scale=s2)
+    turned = level_memberships(h.T, 0.0, "below", truth_scale=s1, falsity_scale=s2)
+    flipped = level_memberships(h[::-1, ::-1], 0.0, "below", truth_scale=s1, falsity_scale=s2)
     for name in ("truth", "indeterminacy", "falsity"):
         np.testing.assert_array_equal(below[name], above[name])
+        np.testing.assert_array_equal(below[name], turned[name].T)
+        np.testing.assert_array_equal(below[name], flipped[name][::-1, ::-1])
 
 
 @pytest.mark.parametrize("kwargs, exc, text", [
-    ({"border_scale": 0.0}, ValueError, "border_scale = 0.0; expected a finite number > 0"),
+    ({"truth_scale": 0.0}, ValueError, "truth_scale = 0.0; expected a finite number > 0"),
     ({"truth_scale": -1}, ValueError, "truth_scale = -1.0"),
     ({"falsity_scale": math.nan}, ValueError, "falsity_scale = nan is not finite"),
-    ({"relief_scale": math.nan}, ValueError, "relief_scale = nan"),
-    ({"relief_scale": True}, TypeError, "relief_scale = True"),
+    ({"falsity_scale": math.inf}, ValueError, "falsity_scale = inf is not finite"),
+    ({"reach": 0.0}, ValueError, "reach = 0.0; expected 0 < reach <= 1"),
+    ({"reach": True}, TypeError, "reach = True"),
+    ({"flag_indeterminacy": 1.5}, ValueError, "flag_indeterminacy = 1.5 is outside [0, 1]"),
+    ({"flag_value": "x"}, TypeError, "flag_value = 'x' is not a real number"),
     ({"side": "under"}, ValueError, "side = 'under'; expected one of ('below', 'above')"),
     ({"side": 1}, TypeError, "side = 1"),
     ({"level": "zero"}, TypeError, "level = 'zero' is not a real number"),
@@ -197,7 +264,7 @@ def test_rule_refuses_bad_parameters(kwargs, exc, text):
 
 
 @pytest.mark.parametrize("h, exc, text", [
-    ([1.0, 2.0], ValueError, "heights must be"),
+    ([1.0, 2.0], ValueError, "heights must be two-dimensional"),
     ([[1.0, np.inf]], ValueError, "heights[0, 1] = inf is not finite"),
     ([[1.0], [2.0, 3.0]], ValueError, "heights is ragged"),
     ([["a", 1.0]], TypeError, "heights[0, 0]"),
@@ -207,6 +274,32 @@ def test_rule_refuses_bad_heights(h, exc, text):
     with pytest.raises(exc) as info:
         sea_memberships(h)
     assert text in str(info.value)
+
+
+def test_the_sea_rule_on_the_salish_sea_by_numpy_alone():
+    # the chapter's headline shares recomputed from the raw file with plain numpy (no nblib rule)
+    from matplotlib import cbook
+
+    with np.load(cbook.get_sample_data("topobathy.npz", asfileobj=False)) as raw:
+        h = raw["topo"].astype(np.float64)
+    m = sea_memberships(load_topobathy().height)
+    assert int((h == -1).sum()) == 1897 and m.flagged.sum() == 1897
+    # T >= 0.8 needs e (1 - I) >= 0.8: away from the flags and the coast that is depth >= 16 m
+    n_r, n_c = h.shape
+    t_min = np.full(h.shape, np.inf)
+    for j in range(n_r):
+        for i in range(n_c):
+            for dj, di in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+                jj, ii = j + dj, i + di
+                if 0 <= jj < n_r and 0 <= ii < n_c and h[j, i] * h[jj, ii] < 0:
+                    t_min[j, i] = min(t_min[j, i], abs(h[j, i]) / (abs(h[j, i]) + abs(h[jj, ii])))
+    c = np.maximum(0, 1 - 2 * t_min)
+    c[h == 0] = 1
+    ind = np.where(h == -1, 1 - (1 - c) / 2, c)
+    e = np.where(h == -1, 1.0, np.minimum(1, np.abs(h) / 20))
+    truth = np.where(h < 0, e * (1 - ind), 0.0)
+    np.testing.assert_allclose(m.truth, truth, atol=1e-12)
+    np.testing.assert_allclose(m.indeterminacy, ind, atol=1e-12)
 
 
 # --------------------------------------------------------------------------- grids
@@ -298,9 +391,9 @@ def test_coast_explorer_accepts_a_change_and_refuses_a_bad_scale_keeping_the_las
     assert "border_scale = -5.0" in box.message.value and "Refused" in box.message.value
     assert box.controls["border_scale"].value == 50.0                   # the field is set back
     assert box.state is good                                            # the maps are not redrawn
-    box.controls["border_scale"].value = 100.0                          # a good value clears the message
+    box.controls["depth_scale"].value = 400.0                           # a good value clears the message
     assert box.message.value == ""
-    assert box.state.border[0, 1] == pytest.approx(1 - 1 / 100)         # 1 m deep, border scale 100
+    assert box.state.truth[0, 0] == 0.75 and box.state.truth[1, 0] == 1.0   # 300/400; 500/400 -> 1
 
 
 def test_coast_explorer_refuses_bad_initial_scales_with_the_library_message():
