@@ -57,7 +57,7 @@ from . import _checks
 from ._frozen import readonly
 from .basis import _find_spans_fast, _span_values
 
-__all__ = ["weights", "params", "evaluate", "derivative_control", "blossom_control", "TINY"]
+__all__ = ["weights", "params", "evaluate", "derivative_control", "blossom_control", "scale_exponent", "TINY"]
 
 TINY = np.finfo(float).tiny
 _HUGE = 1e300  # control values beyond this are scaled by a power of two before the arithmetic
@@ -122,12 +122,15 @@ def evaluate(t, knots, order, control):
     return out
 
 
-def scale_of(control):
-    """A power of two ``2**e`` that brings ``max |control|`` to at most 1 when it is beyond 1e300, else 1."""
+def scale_exponent(control):
+    """``e`` such that ``ldexp(control, -e)`` has ``max |.| <= 1`` when ``max |control| > 1e300``, else 0.
+
+    Scaling by a power of two is exact; it keeps sums and differences of
+    control values near the largest float from overflowing on the way to a
+    result that is itself representable.
+    """
     top = float(np.max(np.abs(control), initial=0.0))
-    if not top > _HUGE:
-        return 1.0
-    return float(np.ldexp(1.0, int(np.frexp(top)[1])))
+    return int(np.frexp(top)[1]) if top > _HUGE else 0
 
 
 def derivative_control(knots, order, control, d):

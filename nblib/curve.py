@@ -367,10 +367,13 @@ class ControlPolygon:
             if len(cells) != len(header):
                 raise ValueError(f"CSV line {number} has {len(cells)} cells; the header has {len(header)}")
             writer.writerow(cells[: at + 1] + ["0"] + cells[at + 1 :])
+        lines = [table[0][0]] + [number for number, _ in table[1:]]   # rebuilt line k+1 is the text's lines[k]
         try:
             net = ControlNet.from_csv(buffer.getvalue())
         except (TypeError, ValueError) as exc:
-            raise _as_polygon_message(exc) from None
+            text = re.sub(r"CSV line (\d+)", lambda m: f"CSV line {lines[int(m.group(1)) - 1]}"
+                          if 0 < int(m.group(1)) <= len(lines) else m.group(0), str(exc))
+            raise _as_polygon_message(type(exc)(text)) from None
         return cls._from_net(net)
 
 
@@ -397,9 +400,9 @@ class Hodograph(Frozen):
         knots = np.asarray(self.knots, dtype=np.float64)
         t = _spline.params(t, "t", *parameter_range(knots, self.order))
         control = np.stack([self.control[f] for f in FIELDS], axis=1)
-        scale = _spline.scale_of(control)
+        e = _spline.scale_exponent(control)             # exact power-of-two scaling near the largest float
         with np.errstate(over="ignore", invalid="ignore"):
-            values = _spline.evaluate(t, knots, self.order, control / scale) * scale
+            values = np.ldexp(_spline.evaluate(t, knots, self.order, np.ldexp(control, -e)), e)
         _check_finite(values, "Hodograph.evaluate")
         return CurvePoints(t=t, **dict(zip(FIELDS, values)))
 
@@ -574,9 +577,9 @@ class NBSplineCurve:
         if rational:
             w = self._weights / np.max(self._weights)        # scale-free quotient; keeps w * P finite
             P = np.concatenate([P * w[:, None], w[:, None]], axis=1)
-        scale = _spline.scale_of(P[:, :5])                   # a power of two (exact); 1 unless near overflow
-        if scale != 1.0:
-            P[:, :5] /= scale
+        e = _spline.scale_exponent(P[:, :5])                 # a power of two (exact); 0 unless near overflow
+        if e:
+            P[:, :5] = np.ldexp(P[:, :5], -e)
         with np.errstate(over="ignore", invalid="ignore"):
             if not rational:
                 values = self._span_values(t, P, derivative)
@@ -588,9 +591,9 @@ class NBSplineCurve:
                     value = parts[d][:-1] - sum(comb(d, a) * parts[a][-1] * C[d - a] for a in range(1, d + 1))
                     C.append(value / parts[0][-1])
                 values = C[derivative]
-            if scale != 1.0:
-                values = values * scale
-        if derivative == 0 and scale != 1.0:
+            if e:
+                values = np.ldexp(values, e)
+        if derivative == 0 and e:
             # a value is a convex combination of the control values: only rounding can pass them
             Pf = self._polygon.as_array()
             values = np.clip(values, Pf.min(axis=0)[:, None], Pf.max(axis=0)[:, None])
@@ -687,10 +690,10 @@ class NBSplineCurve:
         if self._weights is not None:
             raise ValueError("hodograph() is for non-rational curves; use evaluate(t, derivative=1) for a rational one")
         P = self._polygon.as_array()
-        scale = _spline.scale_of(P)                      # exact power of two; 1 unless near overflow
-        result = _refine.hodograph(self._knots, self._order, P / scale if scale != 1.0 else P)
-        with np.errstate(over="ignore"):
-            control = np.asarray(result.control, dtype=np.float64) * scale
+        e = _spline.scale_exponent(P)                    # exact power of two; 0 unless near overflow
+        result = _refine.hodograph(self._knots, self._order, np.ldexp(P, -e))
+        with np.errstate(over="ignore", invalid="ignore"):
+            control = np.ldexp(np.asarray(result.control, dtype=np.float64), e)
         _check_finite(control.T, "hodograph")
         return Hodograph(knots=np.asarray(result.knots, dtype=np.float64), order=self._order - 1,
                          control={f: control[:, a] for a, f in enumerate(FIELDS)})

@@ -179,17 +179,46 @@ def _prepare(knots, order, control, weights, extra=(), exact_extra=True):
     else:
         knots, ctrl = checked_knots.tolist(), checked_ctrl.reshape(n_ctrl, -1)
         w = None if w is None else checked_w / np.max(checked_w)  # scale-free; keeps w * P finite
+    e = 0
+    if not exact:
+        e = _spline.scale_exponent(ctrl)   # near the largest float: work on ctrl / 2**e (exact), see _finish
+        if e:
+            ctrl = np.ldexp(ctrl, -e)
     if w is not None:
         ctrl = np.concatenate([ctrl * w[:, None], w[:, None]], axis=1)
-    return knots, order, ctrl, squeeze, exact, w is not None
+    return knots, order, ctrl, squeeze, exact, _Form(w is not None, e)
 
 
-def _finish(knots, ctrl, squeeze, exact, has_weights):
-    """Back from working form: knots array, control (de-homogenised), weights; all frozen."""
+class _Form(tuple):
+    """How the working control values relate to the caller's: ``(rational, exponent)``."""
+
+    def __new__(cls, rational, exponent=0):
+        return super().__new__(cls, (bool(rational), int(exponent)))
+
+
+def _finish(knots, ctrl, squeeze, exact, form, convex=True):
+    """Back from working form: knots array, control (de-homogenised, unscaled), weights; all frozen.
+
+    ``convex``: the new values are convex combinations of the old ones, so
+    undoing the scaling can only pass the largest float by rounding (clipped);
+    otherwise (the hodograph) an overflow is a ``ValueError``.
+    """
+    rational, e = form if isinstance(form, tuple) else (bool(form), 0)
     weights = None
-    if has_weights:
+    if rational:
         weights = ctrl[:, -1].copy()
         ctrl = ctrl[:, :-1] / weights[:, None]
+    if e:
+        with np.errstate(over="ignore"):
+            ctrl = np.ldexp(ctrl, e)
+        if convex:
+            top = np.finfo(float).max
+            ctrl = np.clip(ctrl, -top, top)
+    if not exact and not np.isfinite(ctrl).all():
+        raise ValueError(
+            "the new control values overflow the float range (their true values are larger than 1.8e308); "
+            "rescale the control values or the knots"
+        )
     if squeeze:
         ctrl = ctrl[:, 0]
     knots = np.array(knots, dtype=object if exact else np.float64)
@@ -514,23 +543,24 @@ def hodograph(knots, order, control):
     >>> [str(v) for v in d.knots], [str(v) for v in d.control]
     (['0', '0', '1', '1'], ['6', '-6'])
     """
-    knots, order, ctrl, squeeze, exact, _ = _prepare(knots, order, control, None)
+    knots, order, ctrl, squeeze, exact, form = _prepare(knots, order, control, None)
     if order < 2:
         raise ValueError(f"order = {order}; the hodograph needs order >= 2 (a piecewise constant has none)")
     degree = order - 1
     n_ctrl = ctrl.shape[0]
     inner = knots[1:-1]
-    rows, keep = [], list(range(len(inner)))
-    for i in range(n_ctrl - 1):
-        gap = knots[i + order] - knots[i + 1]
-        if gap > 0:
-            rows.append(degree * (ctrl[i + 1] - ctrl[i]) / gap)
-        else:
-            # N_{i+1, order-1} has an empty support (a knot of multiplicity `order`):
+    rows, keep = [], []
+    with np.errstate(over="ignore", invalid="ignore"):   # an overflow is reported by _finish
+        for i in range(n_ctrl - 1):
+            gap = knots[i + order] - knots[i + 1]
+            if gap > 0:
+                rows.append(degree * (ctrl[i + 1] - ctrl[i]) / gap)
+                keep.append(i)
+            # else N_{i+1, order-1} has an empty support (a knot of multiplicity `order`):
             # drop it and one copy of that knot, which leaves the other functions unchanged
-            keep.remove(i)
+    keep += list(range(n_ctrl - 1, len(inner)))
     q = np.array(rows, dtype=ctrl.dtype).reshape(len(rows), ctrl.shape[1])
-    return _finish([inner[i] for i in keep], q, squeeze, exact, False)
+    return _finish([inner[i] for i in keep], q, squeeze, exact, form, convex=False)
 
 
 # ---------------------------------------------------------------------------

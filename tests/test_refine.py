@@ -8,6 +8,8 @@ and evaluation of the unrefined object.
 """
 from __future__ import annotations
 
+from fractions import Fraction
+
 import numpy as np
 import pytest
 from hypothesis import given
@@ -398,3 +400,101 @@ def test_max_errors_for_the_report():
     ele = elevate_degree(knots, 4, P, 2)
     assert np.abs(_evaluate(ins.knots, 4, ins.control, t) - base).max() < 1e-15
     assert np.abs(_evaluate(ele.knots, 6, ele.control, t) - base).max() < 1e-14
+
+
+# -- many knots at once (the Oslo / blossom form) and its exactness ---------------------------
+def _values_in_range(rng, knots, order, count):
+    """Insertion values on the knot grid (quarters, so repeats are exact) and off it, inside the range."""
+    lo, hi = float(knots[order - 1]), float(knots[len(knots) - order])
+    grid = [v / 8 for v in range(int(np.ceil(lo * 8)), int(np.floor(hi * 8)) + 1)]
+    out = [float(rng.choice(grid)) if rng.integers(2) else float(rng.uniform(lo, hi)) for _ in range(count)]
+    return out
+
+
+def _insert_one_by_one(knots, order, control, values, weights=None):
+    """The lesson's Boehm insertion, one value at a time (the reference for `refine`)."""
+    new = None
+    for v in sorted(values):
+        new = insert_knot(knots, order, control, v, weights=weights)
+        knots, control, weights = list(new.knots), np.asarray(new.control), new.weights
+    return new
+
+
+@FAST
+@given(knot_vectors(max_order=5), st.integers(0, 2**32 - 1), st.integers(1, 8))
+def test_refine_equals_boehm_one_by_one_exactly(kv, seed, count):
+    knots, order = kv
+    rng = np.random.default_rng(seed)
+    n_ctrl = len(knots) - order
+    exact_knots = [Fraction(v).limit_denominator(8) for v in knots]
+    P = [[Fraction(int(rng.integers(-9, 10)), int(rng.integers(1, 9))) for _ in range(2)] for _ in range(n_ctrl)]
+    values = [Fraction(v).limit_denominator(64) for v in _values_in_range(rng, knots, order, count)]
+    merged = sorted(exact_knots + values)
+    if max(merged.count(v) for v in merged) > order:
+        with pytest.raises(ValueError, match=r"values\[\d+\] = .* expected multiplicity <= order"):
+            refine(exact_knots, order, P, values)
+        return
+    ours = refine(exact_knots, order, P, values)
+    ref = _insert_one_by_one(exact_knots, order, np.array(P, dtype=object), values)
+    assert list(ours.knots) == list(ref.knots) == merged
+    assert (np.asarray(ours.control) == np.asarray(ref.control)).all()     # exact rationals, equal
+
+
+@FAST
+@given(knot_vectors(min_order=2, max_order=6), st.integers(0, 2**32 - 1), st.integers(1, 30))
+def test_refine_against_fitpack_one_by_one(kv, seed, count):
+    knots, order = kv
+    degree, n_ctrl = order - 1, len(knots) - order
+    rng = np.random.default_rng(seed)
+    c = rng.normal(size=n_ctrl)
+    values = sorted(_values_in_range(rng, knots, order, count))
+    merged = np.sort(np.concatenate([knots, values]))
+    if np.unique(merged, return_counts=True)[1].max() > degree:   # FITPACK needs multiplicity <= degree
+        return
+    tck = (knots, np.concatenate([c, np.zeros(order)]), degree)
+    for v in values:
+        tck = insert(v, tck)
+    ours = refine(knots, order, c, values)
+    assert np.array_equal(ours.knots, tck[0])
+    assert np.allclose(ours.control, tck[1][: n_ctrl + count], rtol=0, atol=1e-11 * (1 + np.abs(c).max()))
+
+
+@FAST
+@given(knot_vectors(max_order=5), st.integers(0, 2**32 - 1), st.integers(1, 3), st.booleans())
+def test_elevation_exact_on_any_knots(kv, seed, times, keep_range):
+    knots, order = kv
+    rng = np.random.default_rng(seed)
+    n_ctrl = len(knots) - order
+    exact_knots = [Fraction(v).limit_denominator(8) for v in knots]
+    P = [Fraction(int(rng.integers(-9, 10)), int(rng.integers(1, 9))) for _ in range(n_ctrl)]
+    new = elevate_degree(exact_knots, order, P, times, keep_range=keep_range)
+    lo, hi = exact_knots[order - 1], exact_knots[n_ctrl]
+    new_knots = list(new.knots)
+    if keep_range:                                   # the range stays
+        assert new_knots[order + times - 1] == lo and new_knots[len(new_knots) - order - times] == hi
+    # (without keep_range the elevated range is wider: at the old right end a knot of multiplicity
+    # `order` is then inside it, where the curve takes its right-hand piece; so hi only with keep_range)
+    ends = [lo, hi] if keep_range else [lo]
+    for t in ends + [lo + (hi - lo) * Fraction(int(a), 17) for a in rng.integers(0, 17, 6)]:
+        assert de_boor(new_knots, order + times, list(new.control), t).point == de_boor(exact_knots, order, P, t).point
+
+
+def test_refine_refuses_non_numbers_and_names_the_callers_index():
+    with pytest.raises(TypeError, match="values must be an ordered sequence of real numbers, got dict"):
+        refine([0, 0, 1, 1], 2, [0.0, 1.0], {0.5: "x"})
+    with pytest.raises(ValueError, match=r"^values\[0\] = 2\.0 is outside the parameter range"):
+        refine([0, 0, 1, 1], 2, [0.0, 1.0], [2.0, 0.5])           # sorted it would be position 1
+    with pytest.raises(TypeError, match="keep_range = 'no'"):
+        elevate_degree([0, 0, 1, 1], 2, [0.0, 1.0], keep_range="no")
+
+
+def test_refine_with_no_values_and_with_weights():
+    same = refine([0, 0, 1, 1], 2, [0.0, 1.0], [])
+    assert same.knots.tolist() == [0.0, 0.0, 1.0, 1.0] and same.control.tolist() == [0.0, 1.0]
+    w = [1.0, 2.0, 1.0]
+    ours = refine([0, 0, 0, 1, 1, 1], 3, [[0.0, 1.0], [1.0, 0.0], [2.0, 1.0]], [0.25, 0.5, 0.5], weights=w)
+    ref = _insert_one_by_one([0, 0, 0, 1, 1, 1], 3, np.array([[0.0, 1.0], [1.0, 0.0], [2.0, 1.0]]),
+                             [0.25, 0.5, 0.5], weights=w)
+    assert np.allclose(ours.control, ref.control, rtol=0, atol=1e-14)
+    # weights are scale-free (each step divides them by the largest): compare the ratios
+    assert np.allclose(ours.weights / ours.weights.max(), ref.weights / ref.weights.max(), rtol=0, atol=1e-14)
