@@ -145,12 +145,18 @@ def _plain(text):
     return re.sub(r"\s+", " ", text).strip()
 
 
-def _first_sentence(markdown):
+def _first_sentence(markdown, enough=60):
+    """The opening sentence of the first paragraph (two if the first is a short lead-in such as 'Here it is:')."""
     for block in re.split(r"\n\s*\n", markdown):
         block = block.strip()
         if block and not block.startswith(("#", "|", "```", "<", "$$", "---", "[")):
-            sentence = re.split(r"(?<=[.!?:])\s", _plain(block), maxsplit=1)[0]
-            return sentence
+            sentences = re.split(r"(?<=[.!?:])\s", _plain(block))
+            text = sentences[0]
+            for more in sentences[1:]:
+                if len(text) >= enough and not text.endswith(":"):
+                    break
+                text += " " + more
+            return text
     return ""
 
 
@@ -161,14 +167,14 @@ def image_alt(cell, heading="", before=""):
     ``image/png`` or at the top level); else the titles and axis labels set in
     the cell's source (``set_title``, ``title=``, ``set_xlabel`` ...) or the
     library function that draws it (``paper_figure(4`` is "Figure 4 of the
-    paper"); then the first sentence of the markdown cell before it, and the
-    section's heading.  Never empty.
+    paper"); then the section's heading and the first sentence of the
+    markdown cell before it.  Never empty; at most 300 characters.
 
     >>> import nbformat
     >>> cell = nbformat.v4.new_code_cell('ax.set_title("GCV score of the fit"); ax.set_xlabel("lambda")')
     >>> cell.outputs = [nbformat.v4.new_output("display_data", {"image/png": "iVBOR", "text/plain": "<Figure>"})]
     >>> image_alt(cell, "5. Smoothing", "The score falls, then rises.")
-    'Figure: GCV score of the fit (axes: lambda). The score falls, then rises. (Section: 5. Smoothing)'
+    'Figure: GCV score of the fit (axes: lambda). Section 5. Smoothing. The score falls, then rises.'
     """
     kind = "Figure"
     for output in cell.get("outputs", []):
@@ -189,16 +195,17 @@ def image_alt(cell, heading="", before=""):
         elif m.group("name") != "paper_figure":
             calls.append(m.group("name").replace("_", " "))
     calls = list(dict.fromkeys(calls))
-    what = "; ".join(t for t in titles if t) or "; ".join(calls)
-    text = f"{kind}: {what}" if what else kind
+    titles = [t for t in titles if len(re.sub(r"[^A-Za-z]", "", t)) >= 3]  # not an f-string's bare placeholders
+    what = "; ".join(titles) or "; ".join(calls)
+    text = what if what.startswith("Figure") and kind == "Figure" else f"{kind}: {what}" if what else kind
     if labels:
         text += f" (axes: {', '.join(l for l in labels if l)})"
     text += "."
+    if heading:
+        text += f" Section {_plain(heading)}."
     sentence = _first_sentence(before)
     if sentence:
         text += f" {sentence}"
-    if heading:
-        text += f" (Section: {_plain(heading)})"
     text = text.replace("..", ".").strip()
     return text if len(text) <= ALT_MAX else text[:ALT_MAX - 1].rstrip() + "…"
 
