@@ -174,7 +174,7 @@ def image_alt(cell, heading="", before=""):
     >>> cell = nbformat.v4.new_code_cell('ax.set_title("GCV score of the fit"); ax.set_xlabel("lambda")')
     >>> cell.outputs = [nbformat.v4.new_output("display_data", {"image/png": "iVBOR", "text/plain": "<Figure>"})]
     >>> image_alt(cell, "5. Smoothing", "The score falls, then rises.")
-    'Figure: GCV score of the fit (axes: lambda). Section 5. Smoothing. The score falls, then rises.'
+    'Figure: GCV score of the fit (axes: lambda). In section “5. Smoothing”. The score falls, then rises.'
     """
     kind = "Figure"
     for output in cell.get("outputs", []):
@@ -202,7 +202,7 @@ def image_alt(cell, heading="", before=""):
         text += f" (axes: {', '.join(l for l in labels if l)})"
     text += "."
     if heading:
-        text += f" Section {_plain(heading)}."
+        text += f" In section “{_plain(heading)}”."
     sentence = _first_sentence(before)
     if sentence:
         text += f" {sentence}"
