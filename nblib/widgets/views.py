@@ -69,27 +69,11 @@ _NET_GREY = "#737373"  # style.NET_COLOR "0.45" as hex, for plotly
 
 
 def _figure_widget(*args, **kwargs):
-    """A plotly ``FigureWidget`` that tolerates the browser's echo of an array it was sent.
+    """A plotly ``FigureWidget`` behind nblib's loader (:mod:`nblib.widgets._frontend`): plotly's bundle is
+    loaded once per page without anywidget's 2 s deadline, and the browser's echo of an array is tolerated."""
+    from ._frontend import _figure_widget_class
 
-    After some updates plotly's browser side reports a data array back as a
-    mapping (``{"0": ..., "1": ...}``) where Python holds a numpy array, and
-    plotly's Python side then fails comparing the two (a ValueError inside a
-    comm handler: a kernel error, nothing on screen).  Such echoes carry no
-    new information; they are dropped before plotly compares.
-    """
-    import plotly.graph_objects as go
-    from plotly.basewidget import BaseFigureWidget
-
-    class FigureWidget(go.FigureWidget):
-        @staticmethod
-        def _remove_overlapping_props(input_data, delta_data, prop_path=()):
-            if isinstance(input_data, dict) and isinstance(delta_data, dict):
-                for key in [k for k, v in delta_data.items()
-                            if isinstance(v, dict) and isinstance(input_data.get(k), (np.ndarray, list, tuple))]:
-                    delta_data.pop(key)
-            return BaseFigureWidget._remove_overlapping_props(input_data, delta_data, prop_path)
-
-    return FigureWidget(*args, **kwargs)
+    return _figure_widget_class()(*args, **kwargs)
 
 
 def _plotly_color(c):
@@ -461,11 +445,23 @@ def _with_png(bundle, png):
 
 
 class LiveBox(widgets.VBox):
-    """A ``VBox`` whose display bundle carries a static PNG beside the live widget.
+    """A ``VBox`` whose display bundle carries a static PNG beside the live widget, and that never stays blank.
 
     ``png`` is a callable returning PNG bytes (e.g. a view's
     :meth:`MembershipView.static_png`); it is called when the box is
     displayed, so the stored picture shows the starting state.
+
+    When the box is displayed in a kernel, a watchdog (:class:`_LiveWatch`)
+    checks that every plotly view inside it really came up: the view's first
+    report from the browser must carry the number of the kernel's latest
+    update (plotly numbers them, ``_last_trace_edit_id``).  A view whose
+    browser side renders but stays behind (anywidget dropped the kernel's
+    messages) or never reports is rebuilt once (a new front-end model with
+    the current data; plotly's bundle is then already loaded in the page).
+    If that fails too, the view is replaced by the stored picture of the
+    current state and one line with a button, "retry the live view", which
+    rebuilds it again.  Seconds are counted only while the kernel is idle, so
+    a long Run All is not mistaken for a dead view.
 
     Examples
     --------
@@ -477,10 +473,197 @@ class LiveBox(widgets.VBox):
     def __init__(self, children=(), png=None, **kwargs):
         super().__init__(children, **kwargs)
         self._png = png
+        self._live = None
 
     def _repr_mimebundle_(self, **kwargs):
         bundle = super()._repr_mimebundle_(**kwargs)
+        if self._live is None:
+            self._live = _LiveWatch(self)
+        self._live.arm()
         return _with_png(bundle, self._png) if self._png is not None else bundle
+
+    @property
+    def live_status(self):
+        """``{k: status}`` of the k-th plotly view inside: ``"live"``, ``"waiting"``, ``"rebuilt"`` or ``"picture"``
+        (the stored picture and the retry line are shown instead)."""
+        return self._live.status() if self._live is not None else {}
+
+
+_ACTIVITY = {"running": False, "last": 0.0, "hooked": False}
+
+
+def _kernel():
+    """The running ipykernel (or None: plain Python, a test, a kernel without an IOLoop)."""
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover
+        return None
+    ip = get_ipython()
+    kernel = getattr(ip, "kernel", None)
+    if kernel is None or getattr(kernel, "io_loop", None) is None:
+        return None
+    if not _ACTIVITY["hooked"]:
+        import time
+
+        def pre(*_a, **_k):
+            _ACTIVITY["running"] = True
+
+        def post(*_a, **_k):
+            _ACTIVITY["running"], _ACTIVITY["last"] = False, time.monotonic()
+
+        ip.events.register("pre_run_cell", pre)
+        ip.events.register("post_run_cell", post)
+        _ACTIVITY["hooked"] = True
+        _ACTIVITY["running"] = True  # called from inside a cell
+    return kernel
+
+
+def _reopen(fig):
+    """A new front-end model for ``fig`` holding its current data and layout (the old one is closed)."""
+    from copy import deepcopy
+
+    fig.close()
+    vars(fig).pop("_repr_mimebundle_", None)  # ipywidgets' close() blocks displaying the closed widget
+    fig._model_id = None
+    fig._widget_data = deepcopy(fig._data)
+    fig._widget_layout = deepcopy(fig._layout)
+    fig._trace_edit_in_process = fig._layout_edit_in_process = False
+    fig.open()
+
+
+class _LiveWatch:
+    """The watchdog of a :class:`LiveBox` (see there); one tick per second on the kernel's IOLoop."""
+
+    IDLE_S = 4.0       # idle-kernel seconds a rendered view may stay behind the kernel's updates
+    UNSEEN_S = 20.0    # idle-kernel seconds a displayed view may take to report at all
+    QUIET_S = 1.0      # the kernel counts as idle this long after a cell finished
+
+    def __init__(self, box):
+        self.box = box
+        self.state = {}
+        self.kernel = None
+        self.ticking = False
+
+    def figures(self):
+        """``[(figure, parent box), ...]`` for every plotly view inside the box."""
+        from plotly.basewidget import BaseFigureWidget
+
+        found = []
+
+        def walk(parent):
+            for child in parent.children:
+                if isinstance(child, BaseFigureWidget):
+                    found.append((child, parent))
+                elif isinstance(child, widgets.Box):
+                    walk(child)
+
+        walk(self.box)
+        return found
+
+    def status(self):
+        return {k: st["status"] for k, st in enumerate(self.state.values())}
+
+    def arm(self):
+        self.kernel = _kernel()
+        if self.kernel is None:
+            return
+        for fig, parent in self.figures():
+            st = self.state.get(id(fig))
+            if st is None:
+                st = self.state[id(fig)] = dict(fig=fig, parent=parent, rebuilt=0, status="waiting")
+                fig.observe(self._report, names="_js2py_traceDeltas")
+            if st["status"] in ("waiting", "rebuilt"):  # (again) on its way to the browser
+                st.update(seen=False, probed=False, idle=0.0)
+        self._schedule()
+
+    def _schedule(self):
+        if not self.ticking and any(st["status"] in ("waiting", "rebuilt") for st in self.state.values()):
+            self.ticking = True
+            self.kernel.io_loop.call_later(1.0, self._tick)
+
+    def _report(self, change):
+        msg, fig = change["new"], change["owner"]
+        st = self.state.get(id(fig))
+        if not msg or st is None or st["status"] in ("live", "picture"):
+            return
+        st["seen"] = True
+        if msg.get("trace_edit_id") == fig._last_trace_edit_id:
+            st["status"] = "live"
+        elif not st["probed"]:
+            self._probe(st)
+
+    def _probe(self, st):
+        """An empty restyle: a live view answers it with the new edit number."""
+        st["probed"], st["idle"] = True, 0.0
+        try:
+            st["fig"]._send_restyle_msg({}, trace_indexes=[0] if st["fig"].data else [])
+        except Exception:  # noqa: BLE001 -- the watchdog must never raise into the kernel
+            pass
+
+    def _tick(self):
+        import time
+
+        self.ticking = False
+        idle = not _ACTIVITY["running"] and time.monotonic() - _ACTIVITY["last"] >= self.QUIET_S
+        for st in list(self.state.values()):
+            if st["status"] not in ("waiting", "rebuilt") or not idle:
+                continue
+            st["idle"] += 1.0
+            if st["seen"] and not st["probed"]:
+                self._probe(st)
+            elif (st["seen"] and st["idle"] >= self.IDLE_S) or st["idle"] >= self.UNSEEN_S:
+                try:
+                    self._dead(st)
+                except Exception:  # noqa: BLE001 -- never raise into the kernel's loop
+                    st["status"] = "live"
+        self._schedule()
+
+    def _dead(self, st):
+        if st["rebuilt"] == 0:
+            st["rebuilt"] += 1
+            self._rebuild(st)
+            st["status"] = "rebuilt"
+        else:
+            self._picture(st)
+
+    def _rebuild(self, st):
+        fig, parent = st["fig"], st["parent"]
+        _reopen(fig)
+        kids = list(parent.children)
+        if fig not in kids and st.get("placeholder") in kids:
+            kids[kids.index(st["placeholder"])] = fig
+        parent.children = tuple(kids)
+        parent.send_state("children")  # the same Python object, a new model id
+        st.update(seen=False, probed=False, idle=0.0)
+
+    def _picture(self, st):
+        """The stored picture of the current state and one line back to the live view."""
+        st["status"] = "picture"
+        fig, parent = st["fig"], st["parent"]
+        try:
+            png = self.box._png() if self.box._png is not None else b""
+        except Exception:  # noqa: BLE001
+            png = b""
+        button = widgets.Button(description="retry the live view", icon="refresh",
+                                layout=widgets.Layout(width="auto"))
+        button.add_class("nblib-live-retry")
+        line = widgets.HBox([widgets.Label("The live view did not start in this browser; "
+                                           "the picture shows the current state."), button])
+        holder = widgets.VBox(([widgets.Image(value=png, format="png")] if png else []) + [line])
+        holder.add_class("nblib-live-fallback")
+        st["placeholder"] = holder
+        kids = list(parent.children)
+        if fig in kids:
+            kids[kids.index(fig)] = holder
+            parent.children = tuple(kids)
+
+        def retry(_button):
+            st["rebuilt"] = 1  # a failed retry shows the picture again
+            self._rebuild(st)
+            st["status"] = "rebuilt"
+            self._schedule()
+
+        button.on_click(retry)
 
 
 # --------------------------------------------------------------------------- 2-D: the curve editor's view

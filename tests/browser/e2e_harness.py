@@ -534,3 +534,132 @@ def e2e(tmp_path_factory):
         assert not left, f"processes left running after the browser tests: {left}"
         if killed:
             warnings.warn(f"browser tests had to SIGKILL: {killed}")
+
+
+# --------------------------------------------------------------------------- background load
+# The mixed load that made live views come up blank (issue 22): other JupyterLab servers, each with a
+# Chromium running notebooks at once, as on a shared lab machine or a small Binder. Busy loops alone did
+# not reproduce it. Each pair is a separate process (this file run as a script), bounded in runs and
+# seconds, stopped by PID; it stops its own server, kernels and browser (its own ProcessLedger).
+LOAD_NOTEBOOKS = ("09-*.ipynb", "07-*.ipynb", "13-*.ipynb")
+
+
+class BackgroundLoad:
+    """``pairs`` background Lab+Chromium pairs running notebooks in a loop; ``stop()`` ends them by PID."""
+
+    def __init__(self, pairs: int, seconds: float, log_dir: Path, notebooks=LOAD_NOTEBOOKS):
+        self.procs: list[subprocess.Popen] = []
+        self.logs: list[Path] = []
+        log_dir.mkdir(parents=True, exist_ok=True)
+        for k in range(pairs):
+            log = log_dir / f"load-{k}.log"
+            nb = notebooks[k % len(notebooks)]
+            argv = [sys.executable, str(Path(__file__).resolve()), "--load-worker", nb,
+                    "--seconds", str(seconds), "--runs", "50"]
+            out = open(log, "wb")
+            self.procs.append(subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out,
+                                               stderr=subprocess.STDOUT, cwd=REPO))
+            out.close()
+            self.logs.append(log)
+
+    def wait_busy(self, timeout_s: float = 90.0) -> int:
+        """Wait until every pair has started running a notebook; returns how many have."""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            started = sum("run 1 started" in p.read_text(errors="replace") for p in self.logs if p.exists())
+            if started == len(self.logs):
+                return started
+            time.sleep(0.5)
+        return sum("run 1 started" in p.read_text(errors="replace") for p in self.logs if p.exists())
+
+    def runs(self) -> list[int]:
+        """Notebook runs each pair has finished so far."""
+        return [p.read_text(errors="replace").count(" finished") for p in self.logs]
+
+    def stop(self, grace_s: float = 40.0):
+        for p in self.procs:
+            if p.poll() is None:
+                p.send_signal(signal.SIGTERM)
+        deadline = time.monotonic() + grace_s
+        for p in self.procs:
+            try:
+                p.wait(max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait(10)
+
+
+def _load_worker(pattern: str, seconds: float, runs: int):
+    """One background pair: a Lab server and a Chromium running ``pattern``'s notebook again and again."""
+    import tempfile
+
+    stop = {"now": False}
+
+    def on_term(*_):
+        stop["now"] = True
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, on_term)
+    base = Path(tempfile.mkdtemp(prefix="nblib-load-"))
+    ledger = ProcessLedger()
+    server = pw = browser = None
+    t_end = time.monotonic() + seconds
+    try:
+        server = LabServer(base, ledger, base / "jupyterlab.log")
+        nb = sorted(p.name for p in server.root.glob(pattern))[0]
+        from playwright.sync_api import sync_playwright
+
+        pw = sync_playwright().start()
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+        ledger.snapshot([server.proc.pid])
+        for k in range(1, runs + 1):
+            if stop["now"] or time.monotonic() > t_end:
+                break
+            print(f"run {k} started {nb}", flush=True)
+            ctx = browser.new_context(viewport={"width": 1400, "height": 1100})
+            ctx.set_default_timeout(90_000)
+            ctx.route("**/*", lambda r: r.continue_() if LOCAL_URL.match(r.request.url)
+                      or r.request.url.startswith(("data:", "blob:")) else r.abort())
+            page = ctx.new_page()
+            mon = PageMonitor(page)
+            t0 = time.monotonic()
+            try:
+                open_and_run_all(page, server, nb, mon)
+                page.wait_for_function(
+                    f"() => {{ const s = ({NOTEBOOK_STATE_JS})(); return s && s.pending === 0 && s.kernel === 'idle'; }}",
+                    timeout=max(1000, int(1000 * min(120, t_end - time.monotonic()))))
+                page.wait_for_timeout(1500)
+                print(f"run {k} finished in {time.monotonic() - t0:.1f}s", flush=True)
+            except KeyboardInterrupt:
+                raise
+            except Exception as e:  # noqa: BLE001 -- a load generator keeps going
+                print(f"run {k} gave up after {time.monotonic() - t0:.1f}s: {str(e)[:200]}", flush=True)
+            finally:
+                ctx.close()
+                ledger.snapshot([server.proc.pid])
+                server.delete_sessions()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)
+        for closer in (lambda: browser and browser.close(), lambda: pw and pw.stop(),
+                       lambda: server and server.stop()):
+            try:
+                closer()
+            except Exception:  # noqa: BLE001
+                pass
+        ledger.snapshot()
+        killed = ledger.reap(10)
+        shutil.rmtree(base, ignore_errors=True)
+        print(f"stopped; sigkilled {killed}", flush=True)
+
+
+if __name__ == "__main__":
+    import argparse
+
+    ap = argparse.ArgumentParser(description="a background Lab+Chromium pair running a notebook in a loop")
+    ap.add_argument("--load-worker", required=True, metavar="PATTERN")
+    ap.add_argument("--seconds", type=float, default=180)
+    ap.add_argument("--runs", type=int, default=50)
+    a = ap.parse_args()
+    _load_worker(a.load_worker, a.seconds, a.runs)
