@@ -18,7 +18,7 @@ One process, one BLAS thread, best of ``--repeat`` runs (CPU time).  Printed:
 * ``refine``: :meth:`NBSplineCurve.refine` with 1,000 / 2,000 (and 10^5) new
   knots; ``elevate``: :meth:`NBSplineCurve.elevate_degree` at 500 / 1,000 /
   2,000 control points.  Targets: doubling the size costs <= 2.5x; 10^5 new
-  knots in under a second.  scipy has no knot insertion of many knots at once
+  knots in under a second (the last row).  scipy has no knot insertion of many knots at once
   (``scipy.interpolate.insert`` is FITPACK's single-knot insert, one call per
   knot): its loop is shown as a reference where it is quick enough.
 * every nblib result is checked against scipy (values of the refined and
@@ -126,20 +126,21 @@ def scipy_insert_loop(curve, values):
     return tck
 
 
-def bench_refine(n_ctrl, sizes, order, repeat, scipy_upto):
+def bench_refine(n_ctrl, sizes, order, repeat, scipy_upto, big=0):
     print(f"\n## refine: {n_ctrl:,} control points, order {order}, new knots inserted at once")
     print(f"{'new knots':>10}{'nblib s':>10}{'x prev':>8}{'scipy loop s':>14}{'max diff':>11}")
     curve = make_curve(n_ctrl, order)
     previous = None
     rng = np.random.default_rng(3)
-    for size in sizes:
+    for size in sizes + ((big,) if big else ()):
         values = rng.uniform(0.0, 1.0, size)
         ours, new = best(lambda values=values: curve.refine(values), repeat)
         theirs = best(lambda values=values: scipy_insert_loop(curve, values), 1)[0] if size <= scipy_upto else None
-        ratio = f"{ours / previous:8.2f}" if previous else f"{'':>8}"
+        doubled = previous is not None and size == 2 * previous[0]
+        ratio = f"{ours / previous[1]:8.2f}" if doubled else f"{'':>8}"
         ref = f"{theirs:14.4f}" if theirs is not None else f"{'-':>14}"
         print(f"{size:>10,}{ours:>10.4f}{ratio}{ref}{check_same(curve, new):>11.2e}")
-        previous = ours
+        previous = (size, ours)
 
 
 def bench_elevate(sizes, order, repeat):
@@ -161,14 +162,13 @@ def main():
     parser.add_argument("--big", type=int, default=100_000, help="the large refinement (0: skip)")
     args = parser.parse_args()
     if args.quick:
-        bench_evaluate(1000, 20_000, 4, args.repeat)
+        bench_evaluate(1000, 20_000, 4, max(args.repeat, 10))
         bench_refine(200, (1000, 2000), 4, args.repeat, 2000)
         bench_elevate((250, 500, 1000), 4, args.repeat)
         return
-    bench_evaluate(1000, 20_000, 4, args.repeat)
-    sizes = (1000, 2000, 4000) + ((args.big,) if args.big else ())
-    bench_refine(200, sizes, 4, args.repeat, 4000)
-    bench_elevate((500, 1000, 2000, 4000), 4, args.repeat)
+    bench_evaluate(1000, 20_000, 4, max(args.repeat, 10))
+    bench_refine(200, (1000, 2000, 4000, 8000, 16_000, 32_000), 4, args.repeat, 4000, big=args.big)
+    bench_elevate((500, 1000, 2000, 4000, 8000, 16_000), 4, args.repeat)
 
 
 if __name__ == "__main__":

@@ -36,11 +36,45 @@ from .neutrosophic import FIELDS, MEMBERSHIP_NAMES
 __all__ = ["CurvePoints", "SurfaceGrid", "SurfacePoints", "MembershipPoints"]
 
 
+def _adopted(arr):
+    """A read-only view of an array the library has just made, without a copy.
+
+    The array's memory owner (an array nobody else holds) is made read-only
+    first, so the view's flag cannot be switched back
+    (``ValueError: cannot set WRITEABLE flag to True of this array``).
+    """
+    root = arr
+    while isinstance(root.base, np.ndarray):
+        root = root.base
+    root.flags.writeable = False
+    view = arr.view()
+    view.flags.writeable = False
+    return view
+
+
 class _Values(Frozen, Mapping):
-    """Base of the evaluation results: frozen arrays, one per field, also read by name."""
+    """Base of the evaluation results: frozen arrays, one per field, also read by name.
+
+    Built by the constructor, the arrays are frozen by :mod:`nblib._frozen`
+    (copied into immutable memory).  Evaluation builds its results with
+    :meth:`_adopt` instead: its output arrays are fresh and private, so they
+    are frozen where they are (read-only views of a read-only owner, no copy
+    of a grid that may be hundreds of MB); copies and pickles go through the
+    constructor.
+    """
 
     __slots__ = ()
     _NAMES = FIELDS
+
+    @classmethod
+    def _adopt(cls, **fields):
+        """The result over arrays the library has just made and holds nowhere else (no copy)."""
+        if set(fields) != set(cls.__dataclass_fields__):
+            raise TypeError(f"{cls.__name__} needs the fields {tuple(cls.__dataclass_fields__)}")
+        obj = cls.__new__(cls)
+        for name, value in fields.items():
+            object.__setattr__(obj, name, _adopted(value))
+        return obj
 
     def __getitem__(self, name):
         if name not in self._NAMES:

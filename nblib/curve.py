@@ -404,7 +404,7 @@ class Hodograph(Frozen):
         with np.errstate(over="ignore", invalid="ignore"):
             values = np.ldexp(_spline.evaluate(t, knots, self.order, np.ldexp(control, -e)), e)
         _check_finite(values, "Hodograph.evaluate")
-        return CurvePoints(t=t, **dict(zip(FIELDS, values)))
+        return CurvePoints._adopt(t=t, **dict(zip(FIELDS, values)))
 
 
 def _resolve_knots(knots, n_ctrl, order):
@@ -460,6 +460,14 @@ class NBSplineCurve:
 
     Notes
     -----
+    Evaluation is span by span, as for surfaces: at each parameter only the
+    ``order`` basis functions of its knot span are computed and combined with
+    their control points (no ``len(t) x (n+1)`` basis matrix; :meth:`basis`
+    still gives that matrix for the lesson).  Control values near the largest
+    float are rescaled by a power of two on the way, so finite input gives
+    finite values; a derivative whose true value is beyond the float range is
+    a ``ValueError``.
+
     Derivatives: ``evaluate(t, derivative=d)`` gives the d-th derivative of
     every field (rational curves too, by the quotient rule);
     :meth:`hodograph` gives the first derivative of a non-rational curve as a
@@ -568,7 +576,7 @@ class NBSplineCurve:
         derivative = _checks.integer(derivative, "derivative", minimum=0, maximum=self.degree)
         t = _spline.params(t, "t", *self.range)
         values = self._values(t, derivative)
-        return CurvePoints(t=t, **dict(zip(FIELDS, values)))
+        return CurvePoints._adopt(t=t, **dict(zip(FIELDS, values)))
 
     def _values(self, t, derivative):
         """``(5, len(t))`` values of every field (span by span; no dense basis matrix)."""

@@ -278,7 +278,7 @@ class NBSplineSurface(metaclass=_Frozen):
             out = _rows_times_band(Nv, first_u, B, rational=self.weights is not None)
         if du or dw or _near_overflow(stack):
             _check_finite(out, "evaluate")
-        return SurfaceGrid(u=u, w=w, **dict(zip(FIELDS, out)))
+        return SurfaceGrid._adopt(u=u, w=w, **dict(zip(FIELDS, out)))
 
     def evaluate_at(self, u, w):
         """All five fields at paired parameters ``(u[a], w[a])``, a :class:`SurfacePoints`.
@@ -294,7 +294,7 @@ class NBSplineSurface(metaclass=_Frozen):
             out = _paired_sum(Nv, first_u, Mv, first_w, stack, rational=self.weights is not None)
         if _near_overflow(stack):
             _check_finite(out, "evaluate_at")
-        return SurfacePoints(u=u, w=w, **dict(zip(FIELDS, out)))
+        return SurfacePoints._adopt(u=u, w=w, **dict(zip(FIELDS, out)))
 
     def _bands(self, u, w, du=0, dw=0):
         """Span-local bases: ``(Nv, first_u, Mv, first_w)``, ``Nv[a, r] = N_{first_u[a] + r}(u[a])``.

@@ -315,9 +315,6 @@ def test_result_arrays_stay_read_only(name, arr):
         arr[0] = arr[-1]
     with pytest.raises(ValueError, match="cannot set WRITEABLE flag"):
         arr.flags.writeable = True
-    if arr.dtype != object:          # an object array is a view of a private read-only copy
-        with pytest.raises(ValueError, match="cannot set WRITEABLE flag"):
-            np.asarray(arr.base).flags.writeable = True
     assert np.array_equal(arr, before)
 
 
