@@ -3,6 +3,7 @@
 Expected values are hand computed (exact fractions) or exact sympy integrals
 of the surface polynomials; nothing is copied from the code's own output.
 """
+import functools
 import re
 from fractions import Fraction
 
@@ -119,21 +120,39 @@ def test_score_surface_of_a_rational_surface():
 
 # -- region ranking against exact integrals -----------------------------------------------
 
-def _exact_region_means(surface, n_u, n_w):
-    u, w = sympy.symbols("u w")
-    polys = {f: surface_polynomials(surface, f, u, w) for f in nblib.MEMBERSHIP_NAMES}
+# The reference is computed once per module: the exact polynomial of each membership on every patch
+# of the worked example (nblib.symbolic, exact rationals), integrated once in sympy into an exact
+# antiderivative; a rectangle's mean is then four exact evaluations of it (cached per split).
+_U, _W = sympy.symbols("u w")
+
+
+@functools.lru_cache(maxsize=None)
+def _example_antiderivatives():
+    """``{field: {(interval_u, interval_w): F}}`` with ``F`` the exact antiderivative in u and w on the patch."""
+    surface = NBSplineSurface(paper_example(), 4, 3)
+    return {
+        f: {patch: sympy.Poly(expr, _U, _W).integrate(_U).integrate(_W)
+            for patch, expr in surface_polynomials(surface, f, _U, _W).items()}
+        for f in nblib.MEMBERSHIP_NAMES
+    }
+
+
+@functools.lru_cache(maxsize=None)
+def _exact_region_means(n_u, n_w):
+    """Exact means over the ``n_u x n_w`` split of the worked example (orders 4 and 3)."""
+    pieces_of = _example_antiderivatives()
     out = {}
     for a in range(n_u):
         for b in range(n_w):
             ua, ub = sympy.Rational(a, n_u), sympy.Rational(a + 1, n_u)
             wa, wb = sympy.Rational(b, n_w), sympy.Rational(b + 1, n_w)
             means = {}
-            for f, pieces in polys.items():
-                total = 0
-                for (iu, iw), expr in pieces.items():
+            for f, pieces in pieces_of.items():
+                total = sympy.Integer(0)
+                for (iu, iw), F in pieces.items():
                     lo_u, hi_u, lo_w, hi_w = max(iu[0], ua), min(iu[1], ub), max(iw[0], wa), min(iw[1], wb)
                     if lo_u < hi_u and lo_w < hi_w:
-                        total += sympy.integrate(expr, (u, lo_u, hi_u), (w, lo_w, hi_w))
+                        total += F(hi_u, hi_w) - F(lo_u, hi_w) - F(hi_u, lo_w) + F(lo_u, lo_w)
                 means[f] = total / ((ub - ua) * (wb - wa))
             means["score"] = (2 + means["truth"] - means["indeterminacy"] - means["falsity"]) / 3
             means["accuracy"] = means["truth"] - means["falsity"]
@@ -141,10 +160,20 @@ def _exact_region_means(surface, n_u, n_w):
     return out
 
 
+def test_exact_reference_by_hand():
+    # the whole domain of the worked example: mean truth = sum_ij P_ij * (int N_i)(int M_j); every cubic
+    # Bernstein function integrates to 1/4, the quadratic B-splines on [0,0,0,1/2,1,1,1] to 1/6, 1/3, 1/3, 1/6
+    net = paper_example()
+    int_n = [Fraction(1, 4)] * 4
+    int_m = [Fraction(1, 6), Fraction(1, 3), Fraction(1, 3), Fraction(1, 6)]
+    expected = sum(Fraction(repr(float(net.truth[i, j]))) * int_n[i] * int_m[j] for i in range(4) for j in range(4))
+    assert _exact_region_means(1, 1)[(0, 0)]["truth"] == sympy.Rational(expected.numerator, expected.denominator)
+
+
 @pytest.mark.parametrize("n_regions", [(2, 2), (4, 4), (1, 2)])
 def test_rank_regions_matches_exact_means(n_regions):
     s = NBSplineSurface(paper_example(), 4, 3)  # polynomial of degree 3 x 2 per patch: Gauss is exact
-    exact = _exact_region_means(s, *n_regions)
+    exact = _exact_region_means(*n_regions)
     for key, other in (("score", "accuracy"), ("accuracy", "score")):
         ranking = rank_regions(s, n_regions=n_regions, key=key)
         expected_order = sorted(exact, key=lambda ab: (-exact[ab][key], -exact[ab][other], -exact[ab]["truth"]))
@@ -163,7 +192,7 @@ def test_rank_regions_matches_exact_means(n_regions):
 def test_score_and_accuracy_rankings_differ_on_the_worked_example():
     # from the exact means on a 4 x 4 split: region (2, 0) is 5th by accuracy but 12th by score
     s = NBSplineSurface(paper_example(), 4, 3)
-    exact = _exact_region_means(s, 4, 4)
+    exact = _exact_region_means(4, 4)
     by_score = rank_regions(s, (4, 4), key="score").order()
     by_accuracy = rank_regions(s, (4, 4), key="accuracy").order()
     assert by_score != by_accuracy
