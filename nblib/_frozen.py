@@ -23,7 +23,8 @@ by :func:`freeze` of it:
 * anything else (numbers, strings, tuples, other immutable objects) is kept.
 
 Setting or deleting an attribute raises ``dataclasses.FrozenInstanceError``
-(an ``AttributeError``) saying ``"<Type> is immutable: cannot set 'name'"``.  ``copy.copy``, ``copy.deepcopy`` and ``pickle`` go
+(an ``AttributeError``) saying ``"<Type> is immutable: cannot set 'name'"``.
+``copy.copy``, ``copy.deepcopy`` and ``pickle`` go
 through the constructor (:meth:`Frozen.__reduce__`), so a copy is checked and
 frozen like the original.  A subclass with its own ``__post_init__`` (for
 validation) calls ``super().__post_init__()`` at its end.

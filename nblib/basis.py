@@ -12,8 +12,6 @@ so the basis sums to one on the whole closed range.
 """
 from __future__ import annotations
 
-import numpy as np
-
 from . import _checks
 from ._kernels import basis_matrix_fast as _basis_matrix_fast
 from ._kernels import check_in_range as _check_in_range

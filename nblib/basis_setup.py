@@ -5,13 +5,18 @@ the explorer in :mod:`nblib.widgets` only draws what it returns.
 """
 from __future__ import annotations
 
-
 import numpy as np
 
 from . import _checks
 from . import knots as _knots
 from ._frozen import Frozen, frozen
-from .knots import clamped_knots, knots_of_kind, parameter_range, validate_knots, validate_order
+from .knots import (
+    clamped_knots,
+    knots_of_kind,
+    parameter_range,
+    validate_knots,
+    validate_order,
+)
 
 __all__ = ["KNOT_KINDS", "BasisState", "basis_state", "default_interior"]
 

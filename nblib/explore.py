@@ -6,7 +6,6 @@ that nbval checks the numbers.
 """
 from __future__ import annotations
 
-
 import numpy as np
 
 from . import _checks

@@ -76,7 +76,13 @@ from ._kernels import basis_matrix_fast, check_in_range, range_fast
 from .basis import as_params, basis_matrix, support
 from .knots import validate_knots
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
-from .surface import MatrixForm, NBSplineSurface, SurfaceGrid, SurfacePoints, tensor_product
+from .surface import (
+    MatrixForm,
+    NBSplineSurface,
+    SurfaceGrid,
+    SurfacePoints,
+    tensor_product,
+)
 
 __all__ = [
     "interpolate_surface",

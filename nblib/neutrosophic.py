@@ -78,7 +78,9 @@ def _membership_order(order, name="order"):
         items = list(order)
         for i, it in enumerate(items):
             if not isinstance(it, str):
-                raise TypeError(f"{name}[{i}] = {_checks._describe(it)} is not a string; expected 'T', 'I', 'F' or a name")
+                raise TypeError(
+                    f"{name}[{i}] = {_checks._describe(it)} is not a string; expected 'T', 'I', 'F' or a name"
+                )
     else:
         raise TypeError(
             f"{name} = {_checks._describe(order)} ({type(order).__name__}); "

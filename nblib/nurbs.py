@@ -30,7 +30,6 @@ This module adds what the notebooks need on top of
 """
 from __future__ import annotations
 
-
 import numpy as np
 
 from . import _checks
@@ -294,7 +293,7 @@ def rational_basis(knots_u, order_u, knots_w, order_w, weights, u, w):
         Nu = [p.as_expr() for p in pu.polynomials]
         for pw in basis_pieces(knots_w, order_w, w):
             Mw = [p.as_expr() for p in pw.polynomials]
-            terms = sympy.Matrix(n_u, n_w, lambda i, j: W[i, j] * Nu[i] * Mw[j])
+            terms = sympy.Matrix(n_u, n_w, lambda i, j, Nu=Nu, Mw=Mw: W[i, j] * Nu[i] * Mw[j])
             den = sympy.expand(sum(terms))
-            out[(pu.interval, pw.interval)] = terms.applyfunc(lambda t: sympy.cancel(t / den))
+            out[(pu.interval, pw.interval)] = terms.applyfunc(lambda t, den=den: sympy.cancel(t / den))
     return out

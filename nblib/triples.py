@@ -6,7 +6,6 @@ membership check of :mod:`nblib.neutrosophic`.
 """
 from __future__ import annotations
 
-
 from ._frozen import Frozen, frozen
 from .neutrosophic import check_membership
 

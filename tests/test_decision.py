@@ -12,9 +12,16 @@ import pytest
 import sympy
 
 import nblib
-from nblib import NBSplineSurface, accuracy, basis_matrix, certainty, paper_example, rank_regions, score
+from nblib import (
+    NBSplineSurface,
+    accuracy,
+    basis_matrix,
+    certainty,
+    paper_example,
+    rank_regions,
+    score,
+)
 from nblib.symbolic import surface_polynomials
-
 
 # -- hand-computed values -----------------------------------------------------------------
 
@@ -126,7 +133,7 @@ def test_score_surface_of_a_rational_surface():
 _U, _W = sympy.symbols("u w")
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _example_antiderivatives():
     """``{field: {(interval_u, interval_w): F}}`` with ``F`` the exact antiderivative in u and w on the patch."""
     surface = NBSplineSurface(paper_example(), 4, 3)
@@ -137,7 +144,7 @@ def _example_antiderivatives():
     }
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _exact_region_means(n_u, n_w):
     """Exact means over the ``n_u x n_w`` split of the worked example (orders 4 and 3)."""
     pieces_of = _example_antiderivatives()

@@ -173,7 +173,8 @@ def test_rounding_level_excursions_are_not_violations():
     [
         (lambda d: interpolate_surface({"x": 1}, 3, 3), TypeError, "data must be a ControlNet"),
         (lambda d: interpolate_surface(d, 1, 3), ValueError, r"order_u = 1; .*2 <= order_u <= 5"),
-        (lambda d: interpolate_surface(d, 3, 5), ValueError, r"order_w = 5; expected 2 <= order_w <= 4 \(the number of data points along w\)"),
+        (lambda d: interpolate_surface(d, 3, 5), ValueError,
+             r"order_w = 5; expected 2 <= order_w <= 4 \(the number of data points along w\)"),
         (lambda d: interpolate_surface(d, 3.0, 3), TypeError, r"order_u = 3.0 \(float\) is not an integer"),
         (lambda d: interpolate_surface(d, 3, True), TypeError, "order_w = True is a bool"),
         (lambda d: interpolate_surface(d, 3, 3, parameterization="arc"), ValueError, "parameterization = 'arc'"),
