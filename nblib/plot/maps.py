@@ -10,7 +10,7 @@ import numpy as np
 from .. import _checks
 from ..geodata import MEMBERSHIP_NAMES, elevation_grid, sea_memberships  # noqa: F401 (doctests)
 
-__all__ = ["membership_cmap", "plot_heights", "plot_field", "plot_rule"]
+__all__ = ["membership_cmap", "plot_heights", "plot_classes", "plot_field", "plot_rule"]
 
 
 def membership_cmap(name):
@@ -85,6 +85,45 @@ def plot_heights(grid, ax=None, coastline=True, colorbar=True, **options):
         ax.contour(grid.x, grid.y, h, levels=[0.0], colors="k", linewidths=0.8)
     if colorbar:
         ax.figure.colorbar(mesh, ax=ax, shrink=0.85, label="height (m)")
+    _km_labels(ax, grid)
+    return ax
+
+
+def plot_classes(grid, flag_value=-1.0, ax=None, legend=True):
+    """Grid points by kind: sea below the flag value, the flag value itself, 0 m, land; with a legend.
+
+    A look at a file before a rule reads it: ``topobathy.npz`` holds exactly
+    -1 m at about one point in six, a band along the shores and the whole of
+    the narrow inlets.  Each point is drawn as its grid cell; the black line
+    is the 0 m contour of the grid's linear interpolant.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> g = elevation_grid([0.0, 0.1, 0.2], [0.0, 0.1], [[-50.0, -1.0, 90.0], [-80.0, -1.0, 0.0]])
+    >>> ax = plot_classes(g)
+    >>> [t.get_text() for t in ax.get_legend().get_texts()]
+    ['sea below -1 m: 2 points', 'exactly -1 m: 2', 'exactly 0 m: 1', 'land: 1']
+    >>> plt.close(ax.figure)
+    """
+    from matplotlib.colors import BoundaryNorm, ListedColormap
+    from matplotlib.patches import Patch
+
+    ax = _axes(ax, (7, 4.6))
+    h = grid.height
+    flag = _checks.real(flag_value, "flag_value")
+    kinds = np.select([h == flag, h == 0, h < 0, h > 0], [1, 2, 0, 3])
+    colours = ["#1f4e8c", "#8fd3e8", "#000000", "#e8d8a8"]
+    ax.pcolormesh(grid.x, grid.y, kinds, cmap=ListedColormap(colours), norm=BoundaryNorm([-0.5, 0.5, 1.5, 2.5, 3.5], 4),
+                  shading="nearest", rasterized=True)
+    if h.min() < 0 < h.max():
+        ax.contour(grid.x, grid.y, h, levels=[0.0], colors="k", linewidths=0.6)
+    if legend:
+        counts = [int(np.sum(kinds == k)) for k in range(4)]
+        labels = [f"sea below {flag:g} m: {counts[0]} points", f"exactly {flag:g} m: {counts[1]}",
+                  f"exactly 0 m: {counts[2]}", f"land: {counts[3]}"]
+        ax.legend([Patch(facecolor=c, edgecolor="0.3") for c in colours], labels, loc="upper right", fontsize=8,
+                  framealpha=0.9)
     _km_labels(ax, grid)
     return ax
 
