@@ -21,7 +21,8 @@ beyond the inputs does not grow with ``N``.  One matrix ``H = G + lambda R``
 is factorised (Cholesky) for all three memberships.
 
 * **Validity by construction.** The bounds are imposed by solving the
-  box-constrained problem exactly (scipy's bounded-variable least squares):
+  box-constrained problem exactly (an active-set method whose every result
+  carries a KKT certificate, scipy's bounded-variable least squares otherwise):
   a bound is only active where the optimality (KKT) conditions ask for it,
   which is *not* the same as clipping the unconstrained solution.  Since a
   B-spline surface lies in the convex hull of its control values, a fitted
@@ -53,6 +54,7 @@ True
 >>> s.bbox == ((float(x.min()), float(x.max())), (float(y.min()), float(y.max())))
 True
 """
+
 from __future__ import annotations
 
 import numbers
@@ -125,15 +127,34 @@ class FittedSurface(NBSplineSurface):
     of read-only arrays.
     """
 
-    def __init__(self, net, order_u, order_w, knots_u, knots_w, *, bbox, n_points, smoothing, penalty,
-                 gcv=None, residuals=None, rms, max_abs, unconstrained, active):
+    def __init__(
+        self,
+        net,
+        order_u,
+        order_w,
+        knots_u,
+        knots_w,
+        *,
+        bbox,
+        n_points,
+        smoothing,
+        penalty,
+        gcv=None,
+        residuals=None,
+        rms,
+        max_abs,
+        unconstrained,
+        active,
+    ):
         super().__init__(net, order_u, order_w, knots_u, knots_w)
         self.bbox = tuple(tuple(float(v) for v in pair) for pair in bbox)
         self.n_points = _checks.integer(n_points, "n_points", minimum=1)
         self.smoothing = _checks.real(smoothing, "smoothing", minimum=0)
         self.penalty = _checks.choice(penalty, "penalty", PENALTIES)
         self.gcv = gcv
-        self.residuals = None if residuals is None else _frozen_mapping(residuals, "residuals")
+        self.residuals = (
+            None if residuals is None else _frozen_mapping(residuals, "residuals")
+        )
         self.rms = _frozen_mapping(rms, "rms")
         self.max_abs = _frozen_mapping(max_abs, "max_abs")
         self.unconstrained = _frozen_mapping(unconstrained, "unconstrained")
@@ -148,12 +169,16 @@ class FittedSurface(NBSplineSurface):
         x = _as_vector(x, "x")
         y = _as_vector(y, "y")
         if x.size != y.size:
-            raise ValueError(f"y has {y.size} values but x has {x.size}; expected one y per x")
+            raise ValueError(
+                f"y has {y.size} values but x has {x.size}; expected one y per x"
+            )
         chunk_size = _checks.integer(chunk_size, "chunk_size", minimum=1)
         _check_in_range(x, self.knots_u, self.order_u, "x")
         _check_in_range(y, self.knots_w, self.order_w, "y")
         out = {name: np.empty(x.size) for name in MEMBERSHIP_NAMES}
-        coef = np.stack([np.asarray(self.net.field(n)) for n in MEMBERSHIP_NAMES], axis=-1)
+        coef = np.stack(
+            [np.asarray(self.net.field(n)) for n in MEMBERSHIP_NAMES], axis=-1
+        )
         for start in range(0, x.size, chunk_size):
             sl = slice(start, start + chunk_size)
             vals = _evaluate_chunk(self, coef, x[sl], y[sl])
@@ -171,6 +196,7 @@ class FittedSurface(NBSplineSurface):
 
 # ---------------------------------------------------------------- input checks
 
+
 def _frozen_mapping(values, name):
     """A read-only mapping; array values are copied and made read-only."""
     out = {}
@@ -186,11 +212,15 @@ def _as_vector(values, name):
     """A 1-D float64 array; a float64 array is used as it is (no copy of millions of samples)."""
     if isinstance(values, np.ndarray) and values.dtype.kind in "iuf":
         if values.ndim != 1:
-            raise ValueError(f"{name} must be one-dimensional (one value per sample), got shape {values.shape}")
+            raise ValueError(
+                f"{name} must be one-dimensional (one value per sample), got shape {values.shape}"
+            )
         return values.astype(np.float64, copy=False)
     arr = _checks.reals(values, name, ndim=1, finite=False)
     if np.ndim(values) == 0:
-        raise ValueError(f"{name} must be one-dimensional (one value per sample), got a scalar")
+        raise ValueError(
+            f"{name} must be one-dimensional (one value per sample), got a scalar"
+        )
     return arr
 
 
@@ -204,12 +234,20 @@ def _first_bad(arr, test, chunk):
 
 
 def _check_samples(x, y, truth, indeterminacy, falsity, chunk):
-    arrays = {"x": x, "y": y, "truth": truth, "indeterminacy": indeterminacy, "falsity": falsity}
+    arrays = {
+        "x": x,
+        "y": y,
+        "truth": truth,
+        "indeterminacy": indeterminacy,
+        "falsity": falsity,
+    }
     arrays = {name: _as_vector(v, name) for name, v in arrays.items()}
     n = arrays["x"].size
     for name, arr in arrays.items():
         if arr.size != n:
-            raise ValueError(f"{name} has {arr.size} values but x has {n}; expected one value per sample")
+            raise ValueError(
+                f"{name} has {arr.size} values but x has {n}; expected one value per sample"
+            )
     if n == 0:
         raise ValueError("no samples: x is empty")
     for name, arr in arrays.items():
@@ -217,7 +255,9 @@ def _check_samples(x, y, truth, indeterminacy, falsity, chunk):
         lo, hi = float(np.min(arr)), float(np.max(arr))
         if not (np.isfinite(lo) and np.isfinite(hi)):
             a = _first_bad(arr, np.isfinite, chunk)
-            raise ValueError(f"{name}[{a}] = {float(arr[a])!r} is not finite; expected finite numbers")
+            raise ValueError(
+                f"{name}[{a}] = {float(arr[a])!r} is not finite; expected finite numbers"
+            )
         if name in MEMBERSHIP_NAMES and (lo < 0 or hi > 1):
             a = _first_bad(arr, lambda v: (v >= 0) & (v <= 1), chunk)
             raise ValueError(
@@ -230,8 +270,14 @@ def _check_samples(x, y, truth, indeterminacy, falsity, chunk):
 def _pair(value, name):
     if isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_)):
         return int(value), int(value)
-    if isinstance(value, (str, bytes, set, frozenset, dict)) or not hasattr(value, "__len__") or len(value) != 2:
-        raise TypeError(f"{name} must be an integer or a pair (along u, along w), got {value!r}")
+    if (
+        isinstance(value, (str, bytes, set, frozenset, dict))
+        or not hasattr(value, "__len__")
+        or len(value) != 2
+    ):
+        raise TypeError(
+            f"{name} must be an integer or a pair (along u, along w), got {value!r}"
+        )
     a, b = (_checks.integer(v, f"{name}[{k}]") for k, v in enumerate(value))
     return a, b
 
@@ -239,15 +285,23 @@ def _pair(value, name):
 def _resolve_knots(knots, n_u, n_w, order_u, order_w, bbox):
     if isinstance(knots, str):
         if knots not in KNOT_KINDS:
-            raise ValueError(f"knots = {knots!r}; expected one of {KNOT_KINDS} or a pair of knot vectors")
-        return knots_of_kind(knots, n_u, order_u, bbox[0]), knots_of_kind(knots, n_w, order_w, bbox[1])
+            raise ValueError(
+                f"knots = {knots!r}; expected one of {KNOT_KINDS} or a pair of knot vectors"
+            )
+        return knots_of_kind(knots, n_u, order_u, bbox[0]), knots_of_kind(
+            knots, n_w, order_w, bbox[1]
+        )
     try:
         knots_u, knots_w = knots
     except (TypeError, ValueError):
-        raise TypeError("knots must be 'clamped', 'uniform' or a pair (knots_u, knots_w)") from None
+        raise TypeError(
+            "knots must be 'clamped', 'uniform' or a pair (knots_u, knots_w)"
+        ) from None
     out = []
-    for direction, kn, n, order, (lo, hi) in (("u", knots_u, n_u, order_u, bbox[0]),
-                                               ("w", knots_w, n_w, order_w, bbox[1])):
+    for direction, kn, n, order, (lo, hi) in (
+        ("u", knots_u, n_u, order_u, bbox[0]),
+        ("w", knots_w, n_w, order_w, bbox[1]),
+    ):
         kn = validate_knots(kn, n, order, name=f"knots_{direction}")
         a, b = float(kn[order - 1]), float(kn[n])
         if a > lo or b < hi:
@@ -261,6 +315,7 @@ def _resolve_knots(knots, n_u, n_w, order_u, order_w, bbox):
 
 
 # ---------------------------------------------------------------- assembly
+
 
 def _local_rows(knots_u, order_u, knots_w, order_w, xc, yc):
     """Span indices and the ``order_u * order_w`` non-zero design values of each point.
@@ -286,7 +341,9 @@ def _evaluate_chunk(surface, coef, xc, yc):
     n_w = coef.shape[1]
     su, sw, rows = _local_rows(surface.knots_u, ku, surface.knots_w, kw, xc, yc)
     base = (su - (ku - 1)) * n_w + (sw - (kw - 1))
-    cols = base[:, None] + (np.arange(ku)[:, None] * n_w + np.arange(kw)[None, :]).ravel()
+    cols = (
+        base[:, None] + (np.arange(ku)[:, None] * n_w + np.arange(kw)[None, :]).ravel()
+    )
     flat = coef.reshape(-1, coef.shape[-1])
     out = np.empty((xc.size, flat.shape[1]))
     for f in range(flat.shape[1]):
@@ -309,15 +366,18 @@ def _progress_reporter(progress, n):
             return
         state["last"] = now
         end = "\n" if done >= total else ""
-        print(f"\rfit_surface: {stage} {done:,}/{total:,} points ({now - state['t0']:.1f} s)",
-              end=end, file=sys.stderr, flush=True)
+        print(
+            f"\rfit_surface: {stage} {done:,}/{total:,} points ({now - state['t0']:.1f} s)",
+            end=end,
+            file=sys.stderr,
+            flush=True,
+        )
 
     return report
 
 
 def _accumulate(arrays, n, knots_u, knots_w, order_u, order_w, n_u, n_w, chunk, report):
     """Normal matrix, right-hand sides and sums of squares, accumulated chunk by chunk."""
-    kk = order_u * order_w
     n_spans_w = len(knots_w)
     cell_gram = {}
     cell_rhs = {}
@@ -359,6 +419,7 @@ def _accumulate(arrays, n, knots_u, knots_w, order_u, order_w, n_u, n_w, chunk, 
 
 
 # ---------------------------------------------------------------- roughness
+
 
 def _gram_1d(knots, order, derivative):
     """``G[i, j] = int N_i^(d) N_j^(d) dt`` over the parameter range (Gauss–Legendre, exact)."""
@@ -405,7 +466,11 @@ def roughness_matrix(knots_u, order_u, knots_w, order_w, penalty="curvature"):
         if order < need:
             raise ValueError(
                 f"{name} = {order}: penalty={penalty!r} needs order >= {need} in both directions"
-                + ("; use penalty='gradient' for order 2" if penalty == "curvature" else "")
+                + (
+                    "; use penalty='gradient' for order 2"
+                    if penalty == "curvature"
+                    else ""
+                )
             )
     unit = []
     for knots, order in ((knots_u, order_u), (knots_w, order_w)):
@@ -414,13 +479,18 @@ def roughness_matrix(knots_u, order_u, knots_w, order_w, penalty="curvature"):
         unit.append(((kn - lo) / (hi - lo), order))
     (tu, ou), (tw, ow) = unit
     if penalty == "curvature":
-        return (np.kron(_gram_1d(tu, ou, 2), _gram_1d(tw, ow, 0))
-                + 2 * np.kron(_gram_1d(tu, ou, 1), _gram_1d(tw, ow, 1))
-                + np.kron(_gram_1d(tu, ou, 0), _gram_1d(tw, ow, 2)))
-    return np.kron(_gram_1d(tu, ou, 1), _gram_1d(tw, ow, 0)) + np.kron(_gram_1d(tu, ou, 0), _gram_1d(tw, ow, 1))
+        return (
+            np.kron(_gram_1d(tu, ou, 2), _gram_1d(tw, ow, 0))
+            + 2 * np.kron(_gram_1d(tu, ou, 1), _gram_1d(tw, ow, 1))
+            + np.kron(_gram_1d(tu, ou, 0), _gram_1d(tw, ow, 2))
+        )
+    return np.kron(_gram_1d(tu, ou, 1), _gram_1d(tw, ow, 0)) + np.kron(
+        _gram_1d(tu, ou, 0), _gram_1d(tw, ow, 1)
+    )
 
 
 # ---------------------------------------------------------------- solvers
+
 
 @contextmanager
 def _small_dense_blas():
@@ -457,28 +527,144 @@ def _cholesky(H, what):
     return L
 
 
+def _solve_lower(L, B, transpose=False):
+    """``L^{-1} B`` (``L^{-T} B`` with ``transpose``) for a lower-triangular ``L``.
+
+    LAPACK's triangular solve through scipy when it is installed (a 1,200 x
+    1,200 ``L^{-1} R`` in 0.05 s on one thread), else numpy's general solver
+    (0.18 s: it factorises ``L`` again).
+    """
+    try:
+        from scipy.linalg import solve_triangular
+    except ImportError:
+        return np.linalg.solve(L.T if transpose else L, B)
+    return solve_triangular(
+        L, B, lower=True, trans=1 if transpose else 0, check_finite=False
+    )
+
+
 def _cho_solve(L, B):
-    return np.linalg.solve(L.T, np.linalg.solve(L, B))
+    return _solve_lower(L, _solve_lower(L, B), transpose=True)
 
 
-def _bounded_solve(L, b):
-    r"""Minimise ``0.5 c^T H c - b^T c`` subject to ``0 <= c <= 1``, with ``H = L L^T``.
+_KKT_TOL = 1e-12  # gradient tolerance, relative to max_i (sum_j |H_ij| + |b_i|), the gradient's size on the box
+_SNAP = 1e-12  # a free value this close to a bound is rounding: it is put on the bound
+
+
+def _bounded_solve(H, b, L=None, start=None):
+    r"""Minimise ``0.5 c^T H c - b^T c`` subject to ``0 <= c <= 1`` (``H`` symmetric positive definite).
 
     The same problem as the bounded least squares ``min ||L^T c - L^{-1} b||^2``
-    (they differ by a constant), solved by scipy's bounded-variable least
-    squares, ``scipy.optimize.lsq_linear(method="bvls")`` (Stark & Parker
-    1995), which ends at the exact KKT point.  Measured against the
-    hand-written primal active-set solver it replaced, on the 20 x 20 cubic
-    net of ``benchmarks/fit_bench.py`` with a step in the data so that the
-    bounds bind (1,000,000 points, 120-388 active bounds per membership, one
-    BLAS thread): the whole fit 1.04 s against 1.00 s CPU, 1.04x; the three
-    bounded solves alone about 1.25x.  Under the 1.5x the library accepts for
-    a well-kept solver.
+    with ``H = L L^T`` (they differ by a constant).  Solved by the active-set
+    method of :func:`_active_set_solve`, whose result is returned only with a
+    KKT certificate; without one (it has not happened on the benchmark or test
+    problems) by scipy's bounded-variable least squares,
+    ``scipy.optimize.lsq_linear(method="bvls")`` (Stark & Parker 1995), on the
+    Cholesky factor ``L`` (computed here if not given).
+
+    Chosen on ``benchmarks/fit_bench.py`` (one BLAS thread; the three
+    memberships' bounded solves on the same normal equations, time as a
+    multiple of bvls's; notebook 13's data with GCV as in the notebook;
+    saturating: the same heights, a rule saturating within 5 m):
+
+    ========================  ======  ==========  ====  ========  =====  =========
+    case (active bounds)      bvls    active-set  DAQP  quadprog  HiGHS  proxsuite
+    ========================  ======  ==========  ====  ========  =====  =========
+    1 M points 20x20 (899)    0.59 s  0.043       0.40  2.5       0.37   0.87
+    notebook 13 30x22 (1568)  2.1 s   0.040       0.52  3.4       0.30   0.49
+    notebook 13 40x30 (2909)  12 s    0.039       0.33  2.7       0.36   0.59
+    saturating 40x30 (2882)   21 s    0.057       0.48  3.5       0.41   0.59
+    ========================  ======  ==========  ====  ========  =====  =========
+
+    Objectives agree with bvls's to 6e-16 relative (DAQP, quadprog, proxsuite
+    to 5e-15; HiGHS only to 6e-8 at tolerances 1e-10).  The whole 40 x 30 fit
+    of notebook 13's data takes 0.077x the time of bvls alone on its normal
+    equations (0.92 s against 12 s on the busy 2-core machine).
     """
+    c = _active_set_solve(H, b, start)
+    if c is not None:
+        return c
     from scipy.optimize import lsq_linear
 
-    result = lsq_linear(L.T, np.linalg.solve(L, b), bounds=(0.0, 1.0), method="bvls", tol=1e-14)
-    return result.x
+    if L is None:
+        L = np.linalg.cholesky(H)
+    result = lsq_linear(
+        L.T, _solve_lower(L, b), bounds=(0.0, 1.0), method="bvls", tol=1e-14
+    )
+    return _snap(np.clip(result.x, 0.0, 1.0))
+
+
+def _snap(c):
+    """Values within ``_SNAP`` of a bound put on it (rounding; it makes ``active`` well defined)."""
+    c[c <= _SNAP] = 0.0
+    c[c >= 1.0 - _SNAP] = 1.0
+    return c
+
+
+def _active_set_solve(H, b, start=None, max_iter=100):
+    r"""The box-constrained minimiser by primal-dual active-set iterations, or ``None`` if not certified.
+
+    Hintermueller, Ito & Kunisch (2003), for ``0 <= c <= 1``: guess which
+    variables sit at 0 and at 1 (first from the unconstrained minimiser
+    ``start``), solve ``H_FF c_F = b_F - H_FA c_A`` on the free ones, and move
+    every free value outside the box onto its bound and every bound whose
+    multiplier (the gradient ``g = H c - b``) has the wrong sign off it, all at
+    once, until the guess repeats itself.  Each step is one dense solve on the
+    free variables, so many active bounds make it cheaper; it usually settles in
+    10-20 steps even with thousands of active bounds.  It can cycle on general
+    positive definite ``H``: a repeated guess or ``max_iter`` steps give ``None``.
+
+    The result is certified by the KKT conditions, checked on the returned
+    point itself: ``0 <= c <= 1``, ``|g_i| <= tol`` where ``0 < c_i < 1``,
+    ``g_i >= -tol`` where ``c_i = 0``, ``g_i <= tol`` where ``c_i = 1``, with
+    ``tol`` = ``_KKT_TOL`` times the largest gradient possible on the box.
+    Then ``f(c) - f(c*) <= n * tol`` for the exact minimiser ``c*`` of the
+    ``n`` unknowns (convexity: ``f(c*) >= f(c) + g^T (c* - c)``, and every
+    term of ``g^T (c* - c)`` is ``>= -tol`` under those conditions).
+    """
+    if start is None:
+        start = np.linalg.solve(H, b)
+    tol = _KKT_TOL * float(np.abs(H).sum(axis=1).max() + np.abs(b).max())
+    lo, hi = start < 0.0, start > 1.0
+    seen = set()
+    for _ in range(max_iter):
+        free = ~(lo | hi)
+        idx = np.flatnonzero(free)
+        c = hi.astype(np.float64)
+        if idx.size:
+            rhs = b[idx] - H[np.ix_(idx, np.flatnonzero(hi))].sum(axis=1)
+            try:
+                c[idx] = np.linalg.solve(H[np.ix_(idx, idx)], rhs)
+            except np.linalg.LinAlgError:
+                return None
+        g = H @ c - b
+        new_lo = (free & (c < 0.0)) | (lo & (g >= -tol))
+        new_hi = (free & (c > 1.0)) | (hi & (g <= tol))
+        if np.array_equal(new_lo, lo) and np.array_equal(new_hi, hi):
+            break
+        key = np.packbits(np.concatenate([new_lo, new_hi])).tobytes()
+        if key in seen:
+            return None
+        seen.add(key)
+        lo, hi = new_lo, new_hi
+    else:
+        return None
+    c = _snap(c)
+    return c if _kkt_holds(H, b, c, tol) else None
+
+
+def _kkt_holds(H, b, c, tol):
+    """The certificate: feasibility, stationarity on free values, multiplier signs on bounds."""
+    if not (np.all(np.isfinite(c)) and c.min() >= 0.0 and c.max() <= 1.0):
+        return False
+    g = H @ c - b
+    at_lo, at_hi = c == 0.0, c == 1.0
+    free = ~(at_lo | at_hi)
+    return bool(
+        np.all(np.abs(g[free]) <= tol)
+        and np.all(g[at_lo] >= -tol)
+        and np.all(g[at_hi] <= tol)
+    )
 
 
 def _gcv(gram, rhs, zz, R, n, candidates):
@@ -497,14 +683,13 @@ def _gcv(gram, rhs, zz, R, n, candidates):
     except np.linalg.LinAlgError:
         L = None
     if L is not None:
-        Linv = np.linalg.solve(L, np.eye(L.shape[0]))
-        K = Linv @ R @ Linv.T
+        K = _solve_lower(L, _solve_lower(L, R).T)  # L^-1 R L^-T
         s, U = np.linalg.eigh((K + K.T) / 2)
         s = np.maximum(s, 0.0)
-        q2 = (U.T @ (Linv @ rhs)) ** 2                       # (n_ctrl, 3)
-        d = 1.0 / (1.0 + candidates[:, None] * s[None, :])   # (n_candidates, n_ctrl)
+        q2 = (U.T @ _solve_lower(L, rhs)) ** 2  # (n_ctrl, 3)
+        d = 1.0 / (1.0 + candidates[:, None] * s[None, :])  # (n_candidates, n_ctrl)
         dof = d.sum(axis=1)
-        rss = zz[None, :] - (2 * d - d**2) @ q2               # (n_candidates, 3)
+        rss = zz[None, :] - (2 * d - d**2) @ q2  # (n_candidates, 3)
         rss = np.maximum(rss.sum(axis=1) / 3, 0.0)
         with np.errstate(divide="ignore", invalid="ignore"):
             scores = np.where(dof < n, rss / (1 - dof / n) ** 2, np.inf)
@@ -518,20 +703,48 @@ def _gcv(gram, rhs, zz, R, n, candidates):
                 dof.append(np.nan)
                 continue
             C = _cho_solve(Lh, rhs)
-            rss = zz - 2 * np.einsum("if,if->f", C, rhs) + np.einsum("if,if->f", C, gram @ C)
+            rss = (
+                zz
+                - 2 * np.einsum("if,if->f", C, rhs)
+                + np.einsum("if,if->f", C, gram @ C)
+            )
             trace = float(np.trace(_cho_solve(Lh, gram)))
-            scores.append(max(float(rss.sum()) / 3, 0.0) / (1 - trace / n) ** 2 if trace < n else np.inf)
+            scores.append(
+                max(float(rss.sum()) / 3, 0.0) / (1 - trace / n) ** 2
+                if trace < n
+                else np.inf
+            )
             dof.append(trace)
         scores, dof = np.array(scores), np.array(dof)
     best = float(candidates[int(np.argmin(scores))])
-    return GCVResult(candidates=candidates, scores=np.asarray(scores, dtype=np.float64), dof=np.asarray(dof), best=best)
+    return GCVResult(
+        candidates=candidates,
+        scores=np.asarray(scores, dtype=np.float64),
+        dof=np.asarray(dof),
+        best=best,
+    )
 
 
 # ---------------------------------------------------------------- the fit
 
-def fit_surface(x, y, truth, indeterminacy, falsity, n_ctrl=(8, 8), order=(4, 4), smoothing=0.0, *,
-                knots="clamped", penalty="curvature", smoothing_candidates=None, chunk_size=100_000,
-                progress=None, keep_residuals=True):
+
+def fit_surface(
+    x,
+    y,
+    truth,
+    indeterminacy,
+    falsity,
+    n_ctrl=(8, 8),
+    order=(4, 4),
+    smoothing=0.0,
+    *,
+    knots="clamped",
+    penalty="curvature",
+    smoothing_candidates=None,
+    chunk_size=100_000,
+    progress=None,
+    keep_residuals=True,
+):
     r"""Fit a neutrosophic B-spline surface to scattered samples by bounded least squares.
 
     Parameters
@@ -614,7 +827,10 @@ def fit_surface(x, y, truth, indeterminacy, falsity, n_ctrl=(8, 8), order=(4, 4)
             )
         with np.errstate(over="ignore"):
             width = hi - lo
-        if not np.isfinite(width) or width / max(n_u if name == "x" else n_w, 1) < np.finfo(float).tiny:
+        if (
+            not np.isfinite(width)
+            or width / max(n_u if name == "x" else n_w, 1) < np.finfo(float).tiny
+        ):
             raise ValueError(
                 f"{name} spans [{lo!r}, {hi!r}]: its width {width!r} is {'too large' if width > 1 else 'too small'} "
                 f"for float knots; rescale {name} (e.g. to [0, 1])"
@@ -623,27 +839,67 @@ def fit_surface(x, y, truth, indeterminacy, falsity, n_ctrl=(8, 8), order=(4, 4)
     bbox = tuple(bbox)
     if isinstance(smoothing, str):
         if smoothing != "gcv":
-            raise ValueError(f"smoothing = {smoothing!r}; expected a number >= 0 or 'gcv'")
+            raise ValueError(
+                f"smoothing = {smoothing!r}; expected a number >= 0 or 'gcv'"
+            )
     else:
         smoothing = _checks.real(smoothing, "smoothing")
         if not smoothing >= 0:
-            raise ValueError(f"smoothing = {smoothing!r}; expected a finite number >= 0 or 'gcv'")
+            raise ValueError(
+                f"smoothing = {smoothing!r}; expected a finite number >= 0 or 'gcv'"
+            )
     _checks.choice(penalty, "penalty", PENALTIES)
     if smoothing_candidates is not None:  # checked before the pass over the data
-        smoothing_candidates = _checks.reals(smoothing_candidates, "smoothing_candidates", ndim=None).ravel()
+        smoothing_candidates = _checks.reals(
+            smoothing_candidates, "smoothing_candidates", ndim=None
+        ).ravel()
         if smoothing_candidates.size == 0 or not np.all(smoothing_candidates >= 0):
-            raise ValueError("smoothing_candidates must be a non-empty list of finite numbers >= 0")
+            raise ValueError(
+                "smoothing_candidates must be a non-empty list of finite numbers >= 0"
+            )
     knots_u, knots_w = _resolve_knots(knots, n_u, n_w, order_u, order_w, bbox)
     report = _progress_reporter(progress, n)
     with _small_dense_blas():
-        return _fit(arrays, n, bbox, n_u, n_w, order_u, order_w, knots_u, knots_w, smoothing, penalty,
-                    smoothing_candidates, chunk, report, keep_residuals)
+        return _fit(
+            arrays,
+            n,
+            bbox,
+            n_u,
+            n_w,
+            order_u,
+            order_w,
+            knots_u,
+            knots_w,
+            smoothing,
+            penalty,
+            smoothing_candidates,
+            chunk,
+            report,
+            keep_residuals,
+        )
 
 
-def _fit(arrays, n, bbox, n_u, n_w, order_u, order_w, knots_u, knots_w, smoothing, penalty,
-         smoothing_candidates, chunk, report, keep_residuals):
+def _fit(
+    arrays,
+    n,
+    bbox,
+    n_u,
+    n_w,
+    order_u,
+    order_w,
+    knots_u,
+    knots_w,
+    smoothing,
+    penalty,
+    smoothing_candidates,
+    chunk,
+    report,
+    keep_residuals,
+):
     """The checked part of :func:`fit_surface`: accumulate, choose smoothing, solve, residuals."""
-    gram, rhs, zz = _accumulate(arrays, n, knots_u, knots_w, order_u, order_w, n_u, n_w, chunk, report)
+    gram, rhs, zz = _accumulate(
+        arrays, n, knots_u, knots_w, order_u, order_w, n_u, n_w, chunk, report
+    )
 
     gcv = None
     R = None
@@ -664,7 +920,10 @@ def _fit(arrays, n, bbox, n_u, n_w, order_u, order_w, knots_u, knots_w, smoothin
         empty = np.flatnonzero(np.diag(gram) == 0)
         if empty.size:
             i, j = divmod(int(empty[0]), n_w)
-            (x0, x1), (y0, y1) = _support(knots_u, order_u, i), _support(knots_w, order_w, j)
+            (x0, x1), (y0, y1) = (
+                _support(knots_u, order_u, i),
+                _support(knots_w, order_w, j),
+            )
             raise ValueError(
                 f"control point [{i}, {j}] has no data in its support x in [{x0:.6g}, {x1:.6g}], "
                 f"y in [{y0:.6g}, {y1:.6g}] ({empty.size} such control points): its value is undetermined; "
@@ -683,18 +942,23 @@ def _fit(arrays, n, bbox, n_u, n_w, order_u, order_w, knots_u, knots_w, smoothin
         if np.all((c0 >= 0) & (c0 <= 1)):
             c = c0
         else:
-            c = _bounded_solve(L, rhs[:, m])
-        c = np.clip(c, 0.0, 1.0)  # rounding only: the solver's iterate is feasible
+            c = _bounded_solve(H, rhs[:, m], L=L, start=c0)
         control[name] = c.reshape(n_u, n_w)
         active[name] = int(np.sum(((c == 0.0) | (c == 1.0)) & (c != c0)))
 
     gx, gw = greville(knots_u, order_u), greville(knots_w, order_w)
-    net = ControlNet(np.repeat(gx[:, None], n_w, axis=1), np.repeat(gw[None, :], n_u, axis=0), **control)
+    net = ControlNet(
+        np.repeat(gx[:, None], n_w, axis=1),
+        np.repeat(gw[None, :], n_u, axis=0),
+        **control,
+    )
     probe = NBSplineSurface(net, order_u, order_w, knots_u, knots_w)
 
     # second pass: residuals per membership
     coef = np.stack([control[name] for name in MEMBERSHIP_NAMES], axis=-1)
-    residuals = {name: np.empty(n) for name in MEMBERSHIP_NAMES} if keep_residuals else None
+    residuals = (
+        {name: np.empty(n) for name in MEMBERSHIP_NAMES} if keep_residuals else None
+    )
     sq = np.zeros(3)
     mx = np.zeros(3)
     memberships = [arrays[name] for name in MEMBERSHIP_NAMES]
@@ -711,11 +975,23 @@ def _fit(arrays, n, bbox, n_u, n_w, order_u, order_w, knots_u, knots_w, smoothin
             report("residuals", min(start + chunk, n), n)
 
     return FittedSurface(
-        net, order_u, order_w, knots_u, knots_w,
-        bbox=bbox, n_points=n, smoothing=lam, penalty=penalty, gcv=gcv, residuals=residuals,
-        rms={name: float(np.sqrt(sq[m] / n)) for m, name in enumerate(MEMBERSHIP_NAMES)},
+        net,
+        order_u,
+        order_w,
+        knots_u,
+        knots_w,
+        bbox=bbox,
+        n_points=n,
+        smoothing=lam,
+        penalty=penalty,
+        gcv=gcv,
+        residuals=residuals,
+        rms={
+            name: float(np.sqrt(sq[m] / n)) for m, name in enumerate(MEMBERSHIP_NAMES)
+        },
         max_abs={name: float(mx[m]) for m, name in enumerate(MEMBERSHIP_NAMES)},
-        unconstrained=unconstrained, active=active,
+        unconstrained=unconstrained,
+        active=active,
     )
 
 
