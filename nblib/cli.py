@@ -22,6 +22,7 @@ Examples
 >>> args.variant, args.dpi, args.grid, args.formats
 ('printed-y', 100, 41, 'png,svg')
 """
+
 from __future__ import annotations
 
 import argparse
@@ -36,7 +37,12 @@ from pathlib import Path
 
 from . import _checks
 
-FIGURE_NAMES = {1: "figure-1-truth", 2: "figure-2-falsity", 3: "figure-3-indeterminacy", 4: "figure-4-all"}
+FIGURE_NAMES = {
+    1: "figure-1-truth",
+    2: "figure-2-falsity",
+    3: "figure-3-indeterminacy",
+    4: "figure-4-all",
+}
 FORMATS = ("png", "svg")
 VARIANTS = ("printed-y", "printed-label")
 
@@ -70,24 +76,51 @@ example:
 
 def build_parser():
     """The argument parser of ``python -m nblib``."""
-    parser = argparse.ArgumentParser(prog="python -m nblib", description=DESCRIPTION,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        prog="python -m nblib",
+        description=DESCRIPTION,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    fig = sub.add_parser("figures", help="write Figures 1-4 (PNG, SVG) and the example net (CSV, JSON)",
-                         description="Write Figures 1-4 of the worked example and its control net.",
-                         epilog=FIGURES_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    fig.add_argument("--out", required=True, metavar="DIR",
-                     help="output folder: new, empty or an earlier output of this command (replaced); "
-                          "created if missing")
-    fig.add_argument("--variant", choices=VARIANTS, default="printed-y",
-                     help="reading of the damaged third block of the printed net: 'printed-y' puts it at its "
-                          "printed y = -16 (column j = 3), 'printed-label' at its label j = 2 (y = -6); "
-                          "default %(default)s")
-    fig.add_argument("--dpi", type=int, default=150, help="resolution of the PNG files (default %(default)s)")
-    fig.add_argument("--grid", type=int, default=41,
-                     help="surface grid: points per parameter direction (default %(default)s)")
-    fig.add_argument("--formats", default="png,svg",
-                     help="comma-separated image formats from png, svg (default %(default)s)")
+    fig = sub.add_parser(
+        "figures",
+        help="write Figures 1-4 (PNG, SVG) and the example net (CSV, JSON)",
+        description="Write Figures 1-4 of the worked example and its control net.",
+        epilog=FIGURES_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    fig.add_argument(
+        "--out",
+        required=True,
+        metavar="DIR",
+        help="output folder: new, empty or an earlier output of this command (replaced); "
+        "created if missing",
+    )
+    fig.add_argument(
+        "--variant",
+        choices=VARIANTS,
+        default="printed-y",
+        help="reading of the damaged third block of the printed net: 'printed-y' puts it at its "
+        "printed y = -16 (column j = 3), 'printed-label' at its label j = 2 (y = -6); "
+        "default %(default)s",
+    )
+    fig.add_argument(
+        "--dpi",
+        type=int,
+        default=150,
+        help="resolution of the PNG files (default %(default)s)",
+    )
+    fig.add_argument(
+        "--grid",
+        type=int,
+        default=41,
+        help="surface grid: points per parameter direction (default %(default)s)",
+    )
+    fig.add_argument(
+        "--formats",
+        default="png,svg",
+        help="comma-separated image formats from png, svg (default %(default)s)",
+    )
     return parser
 
 
@@ -95,7 +128,9 @@ def _formats(text):
     items = [f.strip().lower() for f in text.split(",") if f.strip()]
     bad = [f for f in items if f not in FORMATS]
     if bad or not items:
-        raise ValueError(f"--formats {text!r}; expected a comma-separated list from {', '.join(FORMATS)}")
+        raise ValueError(
+            f"--formats {text!r}; expected a comma-separated list from {', '.join(FORMATS)}"
+        )
     return tuple(dict.fromkeys(items))
 
 
@@ -151,22 +186,38 @@ def write_figures(out, variant="printed-y", dpi=150, grid=41, formats=FORMATS):
     metadata = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
     staging = old = None
     try:
-        staging = Path(tempfile.mkdtemp(prefix=f".{out.name}.nblib-figures-new-", dir=out.parent))
+        staging = Path(
+            tempfile.mkdtemp(prefix=f".{out.name}.nblib-figures-new-", dir=out.parent)
+        )
         mask = os.umask(0o022)
         os.umask(mask)
-        os.chmod(staging, 0o777 & ~mask)  # a folder as mkdir makes it, not mkdtemp's 0700
-        with matplotlib.rc_context({"svg.hashsalt": "nblib-figures", "svg.fonttype": "path"}):
+        os.chmod(
+            staging, 0o777 & ~mask
+        )  # a folder as mkdir makes it, not mkdtemp's 0700
+        with matplotlib.rc_context(
+            {"svg.hashsalt": "nblib-figures", "svg.fonttype": "path"}
+        ):
             for number, name in FIGURE_NAMES.items():
                 ax = paper_figure(number, surface, n=grid)
                 try:
                     for fmt in formats:
-                        ax.figure.savefig(staging / f"{name}.{fmt}", format=fmt, dpi=dpi, metadata=metadata[fmt])
+                        ax.figure.savefig(
+                            staging / f"{name}.{fmt}",
+                            format=fmt,
+                            dpi=dpi,
+                            metadata=metadata[fmt],
+                        )
                 finally:
                     plt.close(ax.figure)
-        for name, text in (("example-net.csv", net.to_csv()), ("example-net.json", net.to_json() + "\n")):
+        for name, text in (
+            ("example-net.csv", net.to_csv()),
+            ("example-net.json", net.to_json() + "\n"),
+        ):
             (staging / name).write_text(text, encoding="utf-8", newline="\n")
         record = {"tool": OUT_TOOL, "dirs": [], "files": _inventory(staging)}
-        (staging / OUT_MARKER).write_text(json.dumps(record, indent=0, sort_keys=True) + "\n", encoding="utf-8")
+        (staging / OUT_MARKER).write_text(
+            json.dumps(record, indent=0, sort_keys=True) + "\n", encoding="utf-8"
+        )
         _check_out(out)  # nothing of the user's appeared there meanwhile
         if out.exists():  # every file is complete: swap the folders
             old = out.parent / f".{out.name}.nblib-figures-old-{secrets.token_hex(4)}"
@@ -182,7 +233,9 @@ def write_figures(out, variant="printed-y", dpi=150, grid=41, formats=FORMATS):
         for directory in reversed(created):
             shutil.rmtree(directory, ignore_errors=True)
         if isinstance(exc, OSError):
-            raise ValueError(f"--out {str(out)!r}: cannot write: {exc.strerror or exc}") from None
+            raise ValueError(
+                f"--out {str(out)!r}: cannot write: {exc.strerror or exc}"
+            ) from None
         raise
     if old is not None:
         shutil.rmtree(old, ignore_errors=True)
@@ -202,7 +255,10 @@ def _inventory(folder):
         if path.is_symlink() or not path.is_file():
             files[path.name] = [-1, "not a file"]
         else:
-            files[path.name] = [path.stat().st_size, hashlib.sha256(path.read_bytes()).hexdigest()]
+            files[path.name] = [
+                path.stat().st_size,
+                hashlib.sha256(path.read_bytes()).hexdigest(),
+            ]
     return files
 
 
@@ -210,12 +266,18 @@ def _protected():
     """``(folders never written nor contained, folders never written into)``."""
     package = Path(__file__).resolve().parent
     sources = [package]
-    if (package.parent / "pyproject.toml").exists():  # a checkout: the repository and its sources
-        sources += [package.parent / n for n in ("notebooks", "tools", "tests", "book", ".git")]
+    if (
+        package.parent / "pyproject.toml"
+    ).exists():  # a checkout: the repository and its sources
+        sources += [
+            package.parent / n for n in ("notebooks", "tools", "tests", "book", ".git")
+        ]
         never = [package.parent]
     else:
         never = []
-    return [p.resolve() for p in never + sources + [Path.home(), Path("/")]], [p.resolve() for p in sources]
+    return [p.resolve() for p in never + sources + [Path.home(), Path("/")]], [
+        p.resolve() for p in sources
+    ]
 
 
 def _check_out(out):
@@ -223,13 +285,19 @@ def _check_out(out):
     protected, sources = _protected()
     for folder in protected:
         if out == folder:
-            raise ValueError(f"--out {str(out)!r} is a source or home folder; expected a new folder such as "
-                             f"figures-out/")
+            raise ValueError(
+                f"--out {str(out)!r} is a source or home folder; expected a new folder such as "
+                f"figures-out/"
+            )
         if folder != Path("/") and folder.is_relative_to(out):
-            raise ValueError(f"--out {str(out)!r} contains {folder}; expected a new folder of its own")
+            raise ValueError(
+                f"--out {str(out)!r} contains {folder}; expected a new folder of its own"
+            )
     for folder in sources:
         if out.is_relative_to(folder):
-            raise ValueError(f"--out {str(out)!r} is inside the sources ({folder}); expected a folder outside them")
+            raise ValueError(
+                f"--out {str(out)!r} is inside the sources ({folder}); expected a folder outside them"
+            )
     if not out.is_dir():
         return
     entries = sorted(p.name for p in out.iterdir())
@@ -239,20 +307,30 @@ def _check_out(out):
     marker = out / OUT_MARKER
     if OUT_MARKER not in entries or marker.is_symlink() or not marker.is_file():
         shown = ", ".join(foreign[:3]) + (", ..." if len(foreign) > 3 else "")
-        raise ValueError(f"--out {str(out)!r} holds {len(foreign)} entr{'y' if len(foreign) == 1 else 'ies'} "
-                         f"({shown}) that {OUT_TOOL} did not write; choose a new or empty folder")
+        raise ValueError(
+            f"--out {str(out)!r} holds {len(foreign)} entr{'y' if len(foreign) == 1 else 'ies'} "
+            f"({shown}) that {OUT_TOOL} did not write; choose a new or empty folder"
+        )
     try:
         record = json.loads(marker.read_text(encoding="utf-8"))
         made_by, files = record["tool"], record["files"]
     except (ValueError, KeyError, TypeError, OSError):
-        raise ValueError(f"--out {str(out)!r}: its {OUT_MARKER} is unreadable; choose a new or empty folder") from None
+        raise ValueError(
+            f"--out {str(out)!r}: its {OUT_MARKER} is unreadable; choose a new or empty folder"
+        ) from None
     if made_by != OUT_TOOL:
-        raise ValueError(f"--out {str(out)!r} was made by {made_by}, not by {OUT_TOOL}; choose another folder")
-    changed = sorted(name for name, meta in _inventory(out).items() if files.get(name) != meta)
+        raise ValueError(
+            f"--out {str(out)!r} was made by {made_by}, not by {OUT_TOOL}; choose another folder"
+        )
+    changed = sorted(
+        name for name, meta in _inventory(out).items() if files.get(name) != meta
+    )
     if changed:
         shown = ", ".join(changed[:3]) + (", ..." if len(changed) > 3 else "")
-        raise ValueError(f"--out {str(out)!r} holds {len(changed)} entr{'y' if len(changed) == 1 else 'ies'} "
-                         f"({shown}) added or changed since {OUT_TOOL} wrote it; choose another folder")
+        raise ValueError(
+            f"--out {str(out)!r} holds {len(changed)} entr{'y' if len(changed) == 1 else 'ies'} "
+            f"({shown}) added or changed since {OUT_TOOL} wrote it; choose another folder"
+        )
 
 
 def _prepare_out(out):
@@ -264,7 +342,9 @@ def _prepare_out(out):
         raise ValueError("--out is empty; expected a directory")
     plain = Path(text.rstrip("/") or "/")
     if plain.is_symlink():
-        raise ValueError(f"--out {text!r} is a symbolic link; give the real folder (a link is never followed)")
+        raise ValueError(
+            f"--out {text!r} is a symbolic link; give the real folder (a link is never followed)"
+        )
     if plain.exists() and not plain.is_dir():
         raise ValueError(f"--out {text!r} exists and is not a directory")
     missing = []
@@ -273,20 +353,28 @@ def _prepare_out(out):
         missing.append(parent)
         parent = parent.parent
     if not parent.is_dir():
-        raise ValueError(f"--out {text!r} is below {str(parent)!r}, which is a file, not a directory")
+        raise ValueError(
+            f"--out {text!r} is below {str(parent)!r}, which is a file, not a directory"
+        )
     if not os.access(parent, os.W_OK | os.X_OK):
-        raise ValueError(f"--out {text!r}: the directory {str(parent)!r} is not writable")
+        raise ValueError(
+            f"--out {text!r}: the directory {str(parent)!r} is not writable"
+        )
     resolved = plain.resolve()
     _check_out(resolved)
     created = []
     try:
-        for directory in reversed(missing[1:]):  # the parents; out itself comes by the swap
+        for directory in reversed(
+            missing[1:]
+        ):  # the parents; out itself comes by the swap
             directory.mkdir()
             created.append(directory)
     except OSError as exc:
         for directory in reversed(created):
             shutil.rmtree(directory, ignore_errors=True)
-        raise ValueError(f"--out {text!r}: cannot create the directory: {exc.strerror or exc}") from None
+        raise ValueError(
+            f"--out {text!r}: cannot create the directory: {exc.strerror or exc}"
+        ) from None
     return resolved, created
 
 
@@ -297,7 +385,9 @@ def main(argv=None):
     if args.command == "figures":
         try:
             formats = _formats(args.formats)
-            written = write_figures(args.out, args.variant, args.dpi, args.grid, formats)
+            written = write_figures(
+                args.out, args.variant, args.dpi, args.grid, formats
+            )
         except (TypeError, ValueError) as exc:
             parser.exit(2, f"python -m nblib figures: error: {exc}\n")
         for path in written:

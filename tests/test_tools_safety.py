@@ -15,6 +15,7 @@ The book is built for real in tests/browser/test_book_e2e.py; here its
 Sphinx step is replaced by a stub that writes a two-file site, so the output
 folder's handling (the part under test) runs as in a real build, in seconds.
 """
+
 from __future__ import annotations
 
 import doctest
@@ -64,7 +65,11 @@ def tree(path, skip=()):
         elif entry.is_dir():
             found[rel] = ("dir",)
         else:
-            found[rel] = ("file", entry.stat().st_size, hashlib.sha256(entry.read_bytes()).hexdigest())
+            found[rel] = (
+                "file",
+                entry.stat().st_size,
+                hashlib.sha256(entry.read_bytes()).hexdigest(),
+            )
     return found
 
 
@@ -86,7 +91,9 @@ TOOL_CALLS = {  # each tool's main(), --out appended; returns its exit status
     "build_book": lambda out: build_book.main(["--out", out]),
     "build_book --pdf": lambda out: build_book.main(["--pdf", "05", "--out", out]),
     "nbtool student": lambda out: nbtool.main(["student", "--out", out]),
-    "nblib figures": lambda out: __import__("nblib.cli", fromlist=["main"]).main(FIGURE_ARGS + ["--out", out]),
+    "nblib figures": lambda out: __import__("nblib.cli", fromlist=["main"]).main(
+        FIGURE_ARGS + ["--out", out]
+    ),
 }
 PY = sys.executable
 TOOL_COMMANDS = {  # the same, as a user types them
@@ -151,7 +158,9 @@ def test_as_typed_a_users_folder_gets_one_line_and_status_2(tool, tmp_path):
     before = tree(tmp_path)
     proc = run(TOOL_COMMANDS[tool] + ["--out", str(user)])
     err = proc.stderr.strip()
-    assert proc.returncode == 2 and len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert (
+        proc.returncode == 2 and len(err.splitlines()) == 1 and "Traceback" not in err
+    ), err
     assert "main.tex" in err and "did not" in err
     assert tree(tmp_path) == before
 
@@ -169,7 +178,18 @@ def fake_repo(tmp_path, monkeypatch):
     return root
 
 
-SOURCES = ["notebooks", "nblib", ".", "tools", "tests", "book", ".git", "notebooks/new-folder", "nblib/sub", ".."]
+SOURCES = [
+    "notebooks",
+    "nblib",
+    ".",
+    "tools",
+    "tests",
+    "book",
+    ".git",
+    "notebooks/new-folder",
+    "nblib/sub",
+    "..",
+]
 
 
 @pytest.mark.parametrize("tool", ["build_book", "build_book --pdf", "nbtool student"])
@@ -178,7 +198,9 @@ def test_the_sources_are_never_an_output(tool, fake_repo, capsys):
     for rel in SOURCES:
         err = refused(capsys, tool, fake_repo / rel)
         assert any(w in err for w in ("source", "contains", "inside")), err
-        assert tree(fake_repo.parent) == before, f"{tool} --out {rel} changed the sources"
+        assert tree(fake_repo.parent) == before, (
+            f"{tool} --out {rel} changed the sources"
+        )
 
 
 def test_the_real_repository_is_what_the_tools_protect():
@@ -194,7 +216,9 @@ def test_figures_never_write_into_the_sources(capsys):
     watched = [REPO / "notebooks", REPO / "nblib", REPO / "tools"]
 
     def names():  # names and kinds: other engineers' edits to file contents do not make this flaky
-        return [{k: v[0] for k, v in tree(w, skip).items()} for w in watched] + [sorted(os.listdir(REPO))]
+        return [{k: v[0] for k, v in tree(w, skip).items()} for w in watched] + [
+            sorted(os.listdir(REPO))
+        ]
 
     before = names()
     for rel in SOURCES:
@@ -241,11 +265,18 @@ def test_book_replaces_its_own_earlier_output(tmp_path, monkeypatch):
     build_book.build(out, "instructor")
     assert (out / "index.html").read_text() == "<title>instructor</title>"
     assert tree(out).keys() == first.keys()
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["site"]  # no staging or old folder left beside it
-    assert oct(out.stat().st_mode & 0o777) == oct(0o777 & ~outdir._umask())  # as mkdir makes it, not 0700
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "site"
+    ]  # no staging or old folder left beside it
+    assert oct(out.stat().st_mode & 0o777) == oct(
+        0o777 & ~outdir._umask()
+    )  # as mkdir makes it, not 0700
 
 
-@pytest.mark.parametrize("touch", ["add a file", "change a file", "add a folder", "add a link", "break the marker"])
+@pytest.mark.parametrize(
+    "touch",
+    ["add a file", "change a file", "add a folder", "add a link", "break the marker"],
+)
 def test_an_earlier_output_touched_by_the_user_is_refused(tmp_path, monkeypatch, touch):
     monkeypatch.setattr(build_book, "render", fake_render)
     out = tmp_path / "site"
@@ -257,7 +288,9 @@ def test_an_earlier_output_touched_by_the_user_is_refused(tmp_path, monkeypatch,
     elif touch == "add a folder":
         (out / "drafts").mkdir()
     elif touch == "add a link":
-        (out / "thesis").symlink_to(users_folder(tmp_path / "u"), target_is_directory=True)
+        (out / "thesis").symlink_to(
+            users_folder(tmp_path / "u"), target_is_directory=True
+        )
     else:
         (out / outdir.MARKER).write_text("not json")
     before = tree(tmp_path)
@@ -279,7 +312,9 @@ def test_an_interrupted_build_loses_nothing(tmp_path, monkeypatch):
     monkeypatch.setattr(build_book, "render", interrupted)
     with pytest.raises(KeyboardInterrupt):
         build_book.build(out)
-    assert tree(tmp_path) == before  # the earlier site as it was, no half-built folder beside it
+    assert (
+        tree(tmp_path) == before
+    )  # the earlier site as it was, no half-built folder beside it
 
 
 def test_a_failing_build_into_a_new_nested_folder_leaves_nothing(tmp_path, monkeypatch):
@@ -293,7 +328,9 @@ def test_a_failing_build_into_a_new_nested_folder_leaves_nothing(tmp_path, monke
 
 
 def test_a_failed_swap_puts_the_earlier_output_back(tmp_path, monkeypatch):
-    out = outdir.replace_dir(tmp_path / "out", "demo", lambda d: (d / "v1").write_text("1"))
+    out = outdir.replace_dir(
+        tmp_path / "out", "demo", lambda d: (d / "v1").write_text("1")
+    )
     before = tree(tmp_path)
     real_rename = os.rename
     calls = []
@@ -311,20 +348,32 @@ def test_a_failed_swap_puts_the_earlier_output_back(tmp_path, monkeypatch):
     assert tree(tmp_path) == before
 
 
-def test_student_copies_replace_an_earlier_set_and_refuse_a_teachers_folder(tmp_path, capsys):
+def test_student_copies_replace_an_earlier_set_and_refuse_a_teachers_folder(
+    tmp_path, capsys
+):
     out = tmp_path / "student"
     assert TOOL_CALLS["nbtool student"](str(out)) == 0
     names = sorted(p.name for p in out.glob("*.ipynb"))
-    assert names == sorted(p.name for p in (REPO / "notebooks").glob("[0-9][0-9]-*.ipynb"))
+    assert names == sorted(
+        p.name for p in (REPO / "notebooks").glob("[0-9][0-9]-*.ipynb")
+    )
     copy = json.loads((out / names[1]).read_text(encoding="utf-8"))
     text = "".join("".join(c["source"]) for c in copy["cells"])
-    assert "### BEGIN SOLUTION" not in text and "BEGIN HIDDEN TESTS" not in text and "YOUR CODE HERE" in text
-    assert TOOL_CALLS["nbtool student"](str(out)) == 0          # its own earlier output: replaced
+    assert (
+        "### BEGIN SOLUTION" not in text
+        and "BEGIN HIDDEN TESTS" not in text
+        and "YOUR CODE HERE" in text
+    )
+    assert (
+        TOOL_CALLS["nbtool student"](str(out)) == 0
+    )  # its own earlier output: replaced
     assert sorted(p.name for p in tmp_path.iterdir()) == ["student"]
     # a teacher's folder of notebooks (not made by the tool) is never overwritten
     teacher = tmp_path / "my-course"
     teacher.mkdir()
-    (teacher / names[1]).write_text((REPO / "notebooks" / names[1]).read_text(encoding="utf-8"), encoding="utf-8")
+    (teacher / names[1]).write_text(
+        (REPO / "notebooks" / names[1]).read_text(encoding="utf-8"), encoding="utf-8"
+    )
     before = tree(teacher)
     refused(capsys, "nbtool student", teacher, "did not make")
     assert tree(teacher) == before
@@ -341,8 +390,11 @@ def test_figures_replace_an_earlier_output(tmp_path):
 
 
 def test_pdf_options_are_checked_before_anything_is_built(tmp_path, capsys):
-    for args, words in ((["--pdf", "5x"], "'5x'"), (["--pdf", "05", "--site", str(tmp_path)], "not a built book"),
-                        (["--site", str(tmp_path)], "only used with --pdf")):
+    for args, words in (
+        (["--pdf", "5x"], "'5x'"),
+        (["--pdf", "05", "--site", str(tmp_path)], "not a built book"),
+        (["--site", str(tmp_path)], "only used with --pdf"),
+    ):
         with pytest.raises(SystemExit) as info:
             build_book.main([*args, "--out", str(tmp_path / "h")])
         err = capsys.readouterr().err.strip()
@@ -377,15 +429,23 @@ def test_nbtool_refuses_hostile_notebook_paths(command, tmp_path, capsys):
         with pytest.raises(SystemExit) as info:
             nbtool.main([command, str(good), str(path)])
         err = capsys.readouterr().err.strip()
-        assert info.value.code == 2 and len(err.splitlines()) == 1 and "Traceback" not in err, err
+        assert (
+            info.value.code == 2
+            and len(err.splitlines()) == 1
+            and "Traceback" not in err
+        ), err
         assert f"nbtool {command}: error: {path}" in err and words in err, err
     assert tree(tmp_path) == before
 
 
 def test_nbtool_as_typed_a_missing_notebook(tmp_path):
-    proc = run([PY, str(TOOLS / "nbtool.py"), "execute", str(tmp_path / "missing.ipynb")])
+    proc = run(
+        [PY, str(TOOLS / "nbtool.py"), "execute", str(tmp_path / "missing.ipynb")]
+    )
     err = proc.stderr.strip()
-    assert proc.returncode == 2 and len(err.splitlines()) == 1 and "no such file" in err, err
+    assert (
+        proc.returncode == 2 and len(err.splitlines()) == 1 and "no such file" in err
+    ), err
 
 
 def test_outdir_doctests():

@@ -36,6 +36,7 @@ Traceback (most recent call last):
 ...
 _outdir.OutDirError: --out ... holds 1 entry (thesis.tex) that demo did not make; choose a new or empty folder
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -48,7 +49,16 @@ from pathlib import Path
 
 MARKER = ".nblib-build"
 ROOT = Path(__file__).resolve().parent.parent
-SOURCES = ("notebooks", "nblib", "tools", "tests", "book", "benchmarks", "binder", ".git")
+SOURCES = (
+    "notebooks",
+    "nblib",
+    "tools",
+    "tests",
+    "book",
+    "benchmarks",
+    "binder",
+    ".git",
+)
 
 
 class OutDirError(ValueError):
@@ -87,7 +97,9 @@ def inventory(folder):
 def write_marker(folder, tool):
     """Record in ``folder/.nblib-build`` that ``tool`` made everything now in ``folder``."""
     record = {"tool": tool, **inventory(folder)}
-    (Path(folder) / MARKER).write_text(json.dumps(record, indent=0, sort_keys=True) + "\n", encoding="utf-8")
+    (Path(folder) / MARKER).write_text(
+        json.dumps(record, indent=0, sort_keys=True) + "\n", encoding="utf-8"
+    )
 
 
 def _umask():
@@ -104,7 +116,9 @@ def _protected(root=None):
 
 def _describe(names, total):
     shown = ", ".join(names[:3]) + (", ..." if total > 3 else "")
-    return f"{total} entr{'y' if total == 1 else 'ies'}" + (f" ({shown})" if shown else "")
+    return f"{total} entr{'y' if total == 1 else 'ies'}" + (
+        f" ({shown})" if shown else ""
+    )
 
 
 def check_out(out, tool, option="--out", root=None):
@@ -113,35 +127,51 @@ def check_out(out, tool, option="--out", root=None):
     Nothing is created or changed.
     """
     if not isinstance(out, (str, os.PathLike)):
-        raise TypeError(f"{option} must be a path (str or Path), got {type(out).__name__}")
+        raise TypeError(
+            f"{option} must be a path (str or Path), got {type(out).__name__}"
+        )
     text = os.fspath(out)
     if text.strip() == "":
         raise OutDirError(f"{option} is empty; expected a folder")
     plain = Path(text.rstrip("/") or "/")
     if plain.is_symlink():
-        raise OutDirError(f"{option} {text!r} is a symbolic link; give the real folder (a link is never followed "
-                          f"or replaced)")
+        raise OutDirError(
+            f"{option} {text!r} is a symbolic link; give the real folder (a link is never followed "
+            f"or replaced)"
+        )
     if plain.exists() and not plain.is_dir():
-        raise OutDirError(f"{option} {text!r} exists and is not a folder (a file is never overwritten)")
+        raise OutDirError(
+            f"{option} {text!r} exists and is not a folder (a file is never overwritten)"
+        )
     resolved = plain.resolve()
     root = ROOT if root is None else Path(root)
     sources = [p.resolve() for p in [root / name for name in SOURCES]]
     for source in _protected(root):
         if resolved == source:
-            raise OutDirError(f"{option} {text!r} is {source} itself, a source or home folder; "
-                              f"expected a new folder such as site/ or student/")
+            raise OutDirError(
+                f"{option} {text!r} is {source} itself, a source or home folder; "
+                f"expected a new folder such as site/ or student/"
+            )
         if source != Path("/") and source.is_relative_to(resolved):
-            raise OutDirError(f"{option} {text!r} contains {source}; expected a new folder of its own")
+            raise OutDirError(
+                f"{option} {text!r} contains {source}; expected a new folder of its own"
+            )
     for source in sources:
         if resolved.is_relative_to(source):
-            raise OutDirError(f"{option} {text!r} is inside the sources ({source}); expected a folder outside them")
+            raise OutDirError(
+                f"{option} {text!r} is inside the sources ({source}); expected a folder outside them"
+            )
     parent = resolved
     while not parent.exists():
         parent = parent.parent
     if not parent.is_dir():
-        raise OutDirError(f"{option} {text!r} is below {str(parent)!r}, which is a file, not a folder")
+        raise OutDirError(
+            f"{option} {text!r} is below {str(parent)!r}, which is a file, not a folder"
+        )
     if not os.access(parent, os.W_OK | os.X_OK):
-        raise OutDirError(f"{option} {text!r}: the folder {str(parent)!r} is not writable")
+        raise OutDirError(
+            f"{option} {text!r}: the folder {str(parent)!r} is not writable"
+        )
     if resolved.is_dir():
         _check_own(resolved, tool, option, text)
     return resolved
@@ -154,23 +184,31 @@ def _check_own(folder, tool, option, text):
     marker = folder / MARKER
     if MARKER not in entries or marker.is_symlink() or not marker.is_file():
         foreign = [e for e in entries if e != MARKER]
-        raise OutDirError(f"{option} {text!r} holds {_describe(foreign, len(foreign))} that {tool} did not make; "
-                          f"choose a new or empty folder")
+        raise OutDirError(
+            f"{option} {text!r} holds {_describe(foreign, len(foreign))} that {tool} did not make; "
+            f"choose a new or empty folder"
+        )
     try:
         record = json.loads(marker.read_text(encoding="utf-8"))
         made_by, dirs, files = record["tool"], set(record["dirs"]), record["files"]
     except (ValueError, KeyError, TypeError, OSError):
-        raise OutDirError(f"{option} {text!r}: its {MARKER} is unreadable, so what it holds may not be {tool}'s; "
-                          f"choose a new or empty folder") from None
+        raise OutDirError(
+            f"{option} {text!r}: its {MARKER} is unreadable, so what it holds may not be {tool}'s; "
+            f"choose a new or empty folder"
+        ) from None
     if made_by != tool:
-        raise OutDirError(f"{option} {text!r} was made by {made_by}, not by {tool}; choose another folder")
+        raise OutDirError(
+            f"{option} {text!r} was made by {made_by}, not by {tool}; choose another folder"
+        )
     now = inventory(folder)
     foreign = [d for d in now["dirs"] if d not in dirs]
     foreign += [f for f, meta in now["files"].items() if files.get(f) != meta]
     if foreign:
         foreign.sort()
-        raise OutDirError(f"{option} {text!r} holds {_describe(foreign, len(foreign))} added or changed since "
-                          f"{tool} wrote it; move them away or choose another folder")
+        raise OutDirError(
+            f"{option} {text!r} holds {_describe(foreign, len(foreign))} added or changed since "
+            f"{tool} wrote it; move them away or choose another folder"
+        )
 
 
 def replace_dir(out, tool, fill, option="--out", root=None):
@@ -195,10 +233,14 @@ def replace_dir(out, tool, fill, option="--out", root=None):
             created.append(folder)
         tag = tool.replace(" ", "-").replace("/", "-")
         tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.{tag}-new-", dir=out.parent))
-        os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp's 0700 would hide a site from its web server
+        os.chmod(
+            tmp, 0o777 & ~_umask()
+        )  # mkdtemp's 0700 would hide a site from its web server
         fill(tmp)
         write_marker(tmp, tool)
-        check_out(out, tool, option, root)  # nothing of the user's appeared there meanwhile
+        check_out(
+            out, tool, option, root
+        )  # nothing of the user's appeared there meanwhile
         if out.exists():
             old = out.parent / f".{out.name}.{tag}-old-{secrets.token_hex(4)}"
             os.rename(out, old)
@@ -213,7 +255,9 @@ def replace_dir(out, tool, fill, option="--out", root=None):
         for folder in reversed(created):
             shutil.rmtree(folder, ignore_errors=True)
         if isinstance(exc, OSError) and not isinstance(exc, OutDirError):
-            raise OutDirError(f"{option} {os.fspath(out)!r}: cannot write: {exc.strerror or exc}") from None
+            raise OutDirError(
+                f"{option} {os.fspath(out)!r}: cannot write: {exc.strerror or exc}"
+            ) from None
         raise
     if old is not None:
         shutil.rmtree(old, ignore_errors=True)

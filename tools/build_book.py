@@ -39,6 +39,7 @@ earlier build) and prints chapter NN with Debian's Chromium
 (book/static/nblib-book.css, ``@media print``) drops the sidebars and the
 header and wraps code lines instead of cutting them at the margin.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -64,10 +65,15 @@ TOOL = "build_book"
 CHROMIUM = os.environ.get("NBLIB_CHROMIUM", "/usr/bin/chromium")
 
 MATHJAX_VERSION = "3.2.2"
-MATHJAX_TARBALL = Path(sys.prefix) / "share" / "nblib-book" / f"mathjax-{MATHJAX_VERSION}.tgz"
+MATHJAX_TARBALL = (
+    Path(sys.prefix) / "share" / "nblib-book" / f"mathjax-{MATHJAX_VERSION}.tgz"
+)
 GROUPS = [  # (caption, first notebook number of the group)
-    ("Start here", 0), ("Curves first", 5), ("The surface of the paper", 8),
-    ("Beyond the paper", 11), ("The paper, read closely", 16),
+    ("Start here", 0),
+    ("Curves first", 5),
+    ("The surface of the paper", 8),
+    ("Beyond the paper", 11),
+    ("The paper, read closely", 16),
 ]
 TARGET_RE = re.compile(r"^(?P<target>[0-9][0-9]-[a-z0-9-]+\.ipynb)?#(?P<anchor>\S+)$")
 
@@ -87,38 +93,58 @@ def rewrite_links(source):
         while depth and k < len(source):
             depth += {"(": 1, ")": -1}.get(source[k], 0)
             k += 1
-        target = TARGET_RE.match(source[match.end():k - 1])
+        target = TARGET_RE.match(source[match.end() : k - 1])
         if target:
-            out.append(source[pos:match.end()])
-            out.append(f"{target.group('target') or ''}#{book_anchor(target.group('anchor'))})")
+            out.append(source[pos : match.end()])
+            out.append(
+                f"{target.group('target') or ''}#{book_anchor(target.group('anchor'))})"
+            )
             pos = k
     return "".join(out) + source[pos:]
 
 
-OUTPUT_LINK_RE = re.compile(r"(?P<stem>\b[0-9][0-9]-[a-z0-9-]+)\.ipynb(?:#(?P<anchor>[^)\s\"']+))?")
+OUTPUT_LINK_RE = re.compile(
+    r"(?P<stem>\b[0-9][0-9]-[a-z0-9-]+)\.ipynb(?:#(?P<anchor>[^)\s\"']+))?"
+)
 
 
 def rewrite_output_links(text):
     """In rendered outputs links are not resolved by Sphinx: point them at the pages directly."""
     return OUTPUT_LINK_RE.sub(
-        lambda m: f"{m.group('stem')}.html" + (f"#{book_anchor(m.group('anchor'))}" if m.group("anchor") else ""), text)
+        lambda m: (
+            f"{m.group('stem')}.html"
+            + (f"#{book_anchor(m.group('anchor'))}" if m.group("anchor") else "")
+        ),
+        text,
+    )
 
 
 EDITION_TEXT = {
-    "student": ["**Student edition.** The exercises appear as in your own copy: answer cells to fill in,",
-                "self-checks to run, no solutions. Work them in JupyterLab (`make lab`)."],
-    "instructor": ["**Instructor edition.** This edition prints the model solutions, the hidden tests and the",
-                   "model written answers. Do not publish it to students; `make book` builds the student edition."],
+    "student": [
+        "**Student edition.** The exercises appear as in your own copy: answer cells to fill in,",
+        "self-checks to run, no solutions. Work them in JupyterLab (`make lab`).",
+    ],
+    "instructor": [
+        "**Instructor edition.** This edition prints the model solutions, the hidden tests and the",
+        "model written answers. Do not publish it to students; `make book` builds the student edition.",
+    ],
 }
 
 
 def landing_page(paths, edition="student"):
-    lines = ["# nblib: neutrosophic B-spline surfaces", "", *EDITION_TEXT[edition], "",
-             "A Jupyter teaching collection on neutrosophic B-spline surface approximation (NB-sSA):",
-             "three membership surfaces (truth, indeterminacy, falsity) over one control net.",
-             "This book shows every chapter with its stored outputs; the interactive views appear as",
-             "still images — open the notebooks in JupyterLab to turn and change them.", "",
-             f"Start with [the index and concordance]({paths[0].stem}.ipynb).", ""]
+    lines = [
+        "# nblib: neutrosophic B-spline surfaces",
+        "",
+        *EDITION_TEXT[edition],
+        "",
+        "A Jupyter teaching collection on neutrosophic B-spline surface approximation (NB-sSA):",
+        "three membership surfaces (truth, indeterminacy, falsity) over one control net.",
+        "This book shows every chapter with its stored outputs; the interactive views appear as",
+        "still images — open the notebooks in JupyterLab to turn and change them.",
+        "",
+        f"Start with [the index and concordance]({paths[0].stem}.ipynb).",
+        "",
+    ]
     numbers = [int(p.name[:2]) for p in paths]
     for k, (caption, first) in enumerate(GROUPS):
         last = GROUPS[k + 1][1] if k + 1 < len(GROUPS) else 100
@@ -130,16 +156,24 @@ def landing_page(paths, edition="student"):
 
 
 ALT_MAX = 300
-TITLE_RE = re.compile(r"""(?:set_title|suptitle|\btitle)\s*[=(]\s*[rf]?(["'])(?P<text>.+?)\1""")
-LABEL_RE = re.compile(r"""(?:set_xlabel|set_ylabel|set_zlabel|\bxlabel|\bylabel)\s*[=(]\s*[rf]?(["'])(?P<text>.+?)\1""")
-CALL_RE = re.compile(r"\b(?P<name>paper_figure|plot_\w+|\w+_explorer|\w+_editor)\(\s*(?P<arg>\d+)?")
+TITLE_RE = re.compile(
+    r"""(?:set_title|suptitle|\btitle)\s*[=(]\s*[rf]?(["'])(?P<text>.+?)\1"""
+)
+LABEL_RE = re.compile(
+    r"""(?:set_xlabel|set_ylabel|set_zlabel|\bxlabel|\bylabel)\s*[=(]\s*[rf]?(["'])(?P<text>.+?)\1"""
+)
+CALL_RE = re.compile(
+    r"\b(?P<name>paper_figure|plot_\w+|\w+_explorer|\w+_editor)\(\s*(?P<arg>\d+)?"
+)
 
 
 def _plain(text):
     """Markdown/TeX/f-string residue out of a short text for a screen reader."""
     text = re.sub(r"\{[^{}]*\}", "…", text) if "{" in text and "$" not in text else text
-    text = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", text)            # links: their text
-    text = re.sub(r"\\(?:text|mathrm|mathbf|mathit|operatorname)\{([^{}]*)\}", r"\1", text)
+    text = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", text)  # links: their text
+    text = re.sub(
+        r"\\(?:text|mathrm|mathbf|mathit|operatorname)\{([^{}]*)\}", r"\1", text
+    )
     text = re.sub(r"\\([a-zA-Z]+)", r"\1", text).replace("{", "").replace("}", "")
     text = re.sub(r"[*_`#>$\\]", "", text)
     return re.sub(r"\s+", " ", text).strip()
@@ -181,13 +215,21 @@ def image_alt(cell, heading="", before=""):
         data, meta = output.get("data", {}), output.get("metadata", {})
         if "application/vnd.jupyter.widget-view+json" in data:
             kind = "Still picture of the interactive view"
-        for candidate in (meta.get("image/png", {}).get("alt") if isinstance(meta.get("image/png"), dict) else None,
-                          meta.get("alt")):
+        for candidate in (
+            meta.get("image/png", {}).get("alt")
+            if isinstance(meta.get("image/png"), dict)
+            else None,
+            meta.get("alt"),
+        ):
             if isinstance(candidate, str) and candidate.strip():
                 return _plain(candidate)[:ALT_MAX]
     source = cell.source
-    titles = list(dict.fromkeys(_plain(m.group("text")) for m in TITLE_RE.finditer(source)))
-    labels = list(dict.fromkeys(_plain(m.group("text")) for m in LABEL_RE.finditer(source)))
+    titles = list(
+        dict.fromkeys(_plain(m.group("text")) for m in TITLE_RE.finditer(source))
+    )
+    labels = list(
+        dict.fromkeys(_plain(m.group("text")) for m in LABEL_RE.finditer(source))
+    )
     calls = []
     for m in CALL_RE.finditer(source):
         if m.group("name") == "paper_figure" and m.group("arg"):
@@ -195,11 +237,19 @@ def image_alt(cell, heading="", before=""):
         elif m.group("name") != "paper_figure":
             calls.append(m.group("name").replace("_", " "))
     calls = list(dict.fromkeys(calls))
-    titles = [t for t in titles if len(re.sub(r"[^A-Za-z]", "", t)) >= 3]  # not an f-string's bare placeholders
+    titles = [
+        t for t in titles if len(re.sub(r"[^A-Za-z]", "", t)) >= 3
+    ]  # not an f-string's bare placeholders
     what = "; ".join(titles) or "; ".join(calls)
-    text = what if what.startswith("Figure") and kind == "Figure" else f"{kind}: {what}" if what else kind
+    text = (
+        what
+        if what.startswith("Figure") and kind == "Figure"
+        else f"{kind}: {what}"
+        if what
+        else kind
+    )
     if labels:
-        text += f" (axes: {', '.join(l for l in labels if l)})"
+        text += f" (axes: {', '.join(label for label in labels if label)})"
     text += "."
     if heading:
         text += f" In section “{_plain(heading)}”."
@@ -207,7 +257,7 @@ def image_alt(cell, heading="", before=""):
     if sentence:
         text += f" {sentence}"
     text = text.replace("..", ".").strip()
-    return text if len(text) <= ALT_MAX else text[:ALT_MAX - 1].rstrip() + "…"
+    return text if len(text) <= ALT_MAX else text[: ALT_MAX - 1].rstrip() + "…"
 
 
 def add_alt_texts(nb):
@@ -222,7 +272,11 @@ def add_alt_texts(nb):
             continue
         if cell.cell_type != "code":
             continue
-        if any(k.startswith("image/") for o in cell.get("outputs", []) for k in o.get("data", {})):
+        if any(
+            k.startswith("image/")
+            for o in cell.get("outputs", [])
+            for k in o.get("data", {})
+        ):
             image = cell.metadata.setdefault("mystnb", {}).setdefault("image", {})
             image.setdefault("alt", image_alt(cell, heading, before))
     return nb
@@ -242,11 +296,17 @@ def stage(src, edition="student"):
         for cell in nb.cells:
             if cell.cell_type == "markdown":
                 cell.source = rewrite_links(cell.source)
-            for output in cell.get("outputs", []):  # a table printed as Markdown/HTML links pages too
+            for output in cell.get(
+                "outputs", []
+            ):  # a table printed as Markdown/HTML links pages too
                 data = output.get("data", {})
                 for mime in ("text/markdown", "text/html"):
                     if mime in data:
-                        text = data[mime] if isinstance(data[mime], str) else "".join(data[mime])
+                        text = (
+                            data[mime]
+                            if isinstance(data[mime], str)
+                            else "".join(data[mime])
+                        )
                         data[mime] = rewrite_output_links(text)
         add_alt_texts(nb)
         nbformat.write(nb, src / path.name)
@@ -258,12 +318,18 @@ def stage(src, edition="student"):
     for static in (ROOT / "book" / "static").iterdir():
         shutil.copy2(static, src / "_static" / static.name)
     if not MATHJAX_TARBALL.exists():
-        raise FileNotFoundError(f"{MATHJAX_TARBALL} is missing; `make book` fetches it "
-                                f"(npm pack mathjax@{MATHJAX_VERSION})")
+        raise FileNotFoundError(
+            f"{MATHJAX_TARBALL} is missing; `make book` fetches it "
+            f"(npm pack mathjax@{MATHJAX_VERSION})"
+        )
     with tarfile.open(MATHJAX_TARBALL) as tar:
-        members = [m for m in tar.getmembers() if m.name.startswith("package/es5/") and m.isfile()]
+        members = [
+            m
+            for m in tar.getmembers()
+            if m.name.startswith("package/es5/") and m.isfile()
+        ]
         for m in members:
-            m.name = m.name[len("package/es5/"):]
+            m.name = m.name[len("package/es5/") :]
         tar.extractall(src / "_static" / "mathjax", members=members, filter="data")
     return paths
 
@@ -271,10 +337,26 @@ def stage(src, edition="student"):
 def render(dest, edition="student"):
     """Stage and run Sphinx; the site's files go into the empty folder ``dest``."""
     with tempfile.TemporaryDirectory(prefix="nblib-book-") as work:
-        src, html = Path(work) / "src", Path(work) / "html"  # myst-nb writes beside html/: keep that in work/
+        src, html = (
+            Path(work) / "src",
+            Path(work) / "html",
+        )  # myst-nb writes beside html/: keep that in work/
         paths = stage(src, edition)
-        cmd = [sys.executable, "-m", "sphinx", "-b", "html", "-q", "-j", "auto", str(src), str(html)]
-        subprocess.run(cmd, check=True, env={**os.environ, "NBLIB_BOOK_EDITION": edition})
+        cmd = [
+            sys.executable,
+            "-m",
+            "sphinx",
+            "-b",
+            "html",
+            "-q",
+            "-j",
+            "auto",
+            str(src),
+            str(html),
+        ]
+        subprocess.run(
+            cmd, check=True, env={**os.environ, "NBLIB_BOOK_EDITION": edition}
+        )
         shutil.rmtree(html / ".doctrees", ignore_errors=True)
         for entry in html.iterdir():
             shutil.move(str(entry), str(Path(dest) / entry.name))
@@ -288,11 +370,15 @@ def _shown(path):
 def build(out=None, edition="student"):
     """Build the ``edition`` of the book into ``out`` (default site/, site-instructor/); return its Path."""
     if edition not in EDITIONS:
-        raise ValueError(f"--edition {edition!r}; expected one of {', '.join(EDITIONS)}")
+        raise ValueError(
+            f"--edition {edition!r}; expected one of {', '.join(EDITIONS)}"
+        )
     out = DEFAULT_OUT[edition] if out is None else out
     count = []
     out = _outdir.replace_dir(out, TOOL, lambda tmp: count.extend(render(tmp, edition)))
-    print(f"book ({edition} edition): {len(count)} chapters -> {_shown(out)}/index.html")
+    print(
+        f"book ({edition} edition): {len(count)} chapters -> {_shown(out)}/index.html"
+    )
     return out
 
 
@@ -310,21 +396,38 @@ def chapter_page(site, number):
 def print_page(page, pdf, timeout=180):
     """Print one built page to ``pdf`` with headless Chromium (A4, print stylesheet, MathJax typeset)."""
     if not Path(CHROMIUM).exists():
-        raise FileNotFoundError(f"{CHROMIUM} not found: apt-get install -y --no-install-recommends chromium "
-                                f"(or set NBLIB_CHROMIUM)")
+        raise FileNotFoundError(
+            f"{CHROMIUM} not found: apt-get install -y --no-install-recommends chromium "
+            f"(or set NBLIB_CHROMIUM)"
+        )
     with tempfile.TemporaryDirectory(prefix="nblib-print-") as profile:
-        cmd = [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-               "--no-first-run", "--disable-background-networking", "--disable-component-update",
-               f"--user-data-dir={profile}", "--no-pdf-header-footer", "--run-all-compositor-stages-before-draw",
-               "--virtual-time-budget=30000", f"--print-to-pdf={pdf}", Path(page).resolve().as_uri()]
+        cmd = [
+            CHROMIUM,
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-dev-shm-usage",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            f"--user-data-dir={profile}",
+            "--no-pdf-header-footer",
+            "--run-all-compositor-stages-before-draw",
+            "--virtual-time-budget=30000",
+            f"--print-to-pdf={pdf}",
+            Path(page).resolve().as_uri(),
+        ]
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
     if proc.returncode != 0 or not Path(pdf).exists():
-        raise RuntimeError(f"chromium could not print {page}: {proc.stderr.strip()[-300:]}")
+        raise RuntimeError(
+            f"chromium could not print {page}: {proc.stderr.strip()[-300:]}"
+        )
     return Path(pdf)
 
 
 def print_chapters(numbers, out="handouts", site=None, edition="student"):
     """Print chapters to ``out/NN-name.pdf`` (``out`` replaced as a whole); return the PDFs' paths."""
+
     def fill(tmp):
         with tempfile.TemporaryDirectory(prefix="nblib-book-pdf-") as work:
             built = Path(site) if site is not None else Path(work)
@@ -339,7 +442,9 @@ def print_chapters(numbers, out="handouts", site=None, edition="student"):
         if not re.fullmatch(r"\d{1,2}", str(n)):
             raise ValueError(f"--pdf {str(n)!r}; expected a chapter number such as 05")
     if site is not None and not (Path(site) / "index.html").is_file():
-        raise ValueError(f"--site {str(site)!r} is not a built book (no index.html); run make book first")
+        raise ValueError(
+            f"--site {str(site)!r} is not a built book (no index.html); run make book first"
+        )
     written = []
     out = _outdir.replace_dir(out, TOOL + " pdf", fill)
     for name in written:
@@ -348,26 +453,53 @@ def print_chapters(numbers, out="handouts", site=None, edition="student"):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--edition", choices=EDITIONS, default="student",
-                        help="student (no solutions; the default, make book) or instructor (with solutions)")
-    parser.add_argument("--out", default=None,
-                        help="new, empty or earlier output folder of this tool (replaced), never the sources; "
-                             "default site/ (student), site-instructor/ (instructor), handouts/ (--pdf)")
-    parser.add_argument("--pdf", nargs="+", metavar="NN", help="print these chapters to PDF (handouts)")
-    parser.add_argument("--site", default=None, help="with --pdf: print from this built book instead of building")
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument(
+        "--edition",
+        choices=EDITIONS,
+        default="student",
+        help="student (no solutions; the default, make book) or instructor (with solutions)",
+    )
+    parser.add_argument(
+        "--out",
+        default=None,
+        help="new, empty or earlier output folder of this tool (replaced), never the sources; "
+        "default site/ (student), site-instructor/ (instructor), handouts/ (--pdf)",
+    )
+    parser.add_argument(
+        "--pdf", nargs="+", metavar="NN", help="print these chapters to PDF (handouts)"
+    )
+    parser.add_argument(
+        "--site",
+        default=None,
+        help="with --pdf: print from this built book instead of building",
+    )
     args = parser.parse_args(argv)
     try:
         if args.pdf:
-            print_chapters(args.pdf, ROOT / "handouts" if args.out is None else args.out, args.site, args.edition)
+            print_chapters(
+                args.pdf,
+                ROOT / "handouts" if args.out is None else args.out,
+                args.site,
+                args.edition,
+            )
         else:
             if args.site:
                 raise ValueError("--site is only used with --pdf")
             build(args.out, args.edition)
-    except (ValueError, FileNotFoundError, RuntimeError) as exc:  # OutDirError is a ValueError
+    except (
+        ValueError,
+        FileNotFoundError,
+        RuntimeError,
+    ) as exc:  # OutDirError is a ValueError
         parser.exit(2, f"build_book: error: {exc}\n")
     except subprocess.CalledProcessError as exc:
-        parser.exit(1, f"build_book: error: sphinx failed (exit status {exc.returncode}); nothing was replaced\n")
+        parser.exit(
+            1,
+            f"build_book: error: sphinx failed (exit status {exc.returncode}); nothing was replaced\n",
+        )
     return 0
 
 

@@ -19,6 +19,7 @@ an earlier ``student`` output, and is replaced by a swap, so a failed run
 leaves it as it was.  A path that is missing, a folder or not a notebook is
 refused before anything runs: one line on stderr, exit status 2.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -35,7 +36,13 @@ import _outdir  # noqa: E402  (safe output folders, shared with build_book.py)
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"
 NAME_RE = re.compile(r"^(\d\d)-[a-z0-9-]+\.ipynb$")
-REQUIRED_HEADINGS = ("## Goals", "## Prerequisites", "## Summary", "## Exercises", "## References")
+REQUIRED_HEADINGS = (
+    "## Goals",
+    "## Prerequisites",
+    "## Summary",
+    "## Exercises",
+    "## References",
+)
 # C0 controls other than newline; a tab too, since "\\tfrac" in a plain string becomes one
 CONTROL_RE = re.compile(r"[\x00-\x09\x0b-\x1f\x7f]")
 PLUMBING = ("NBVAL_", "add_class(", "ERRATA", "../shared", "nbval_sanitize")
@@ -65,8 +72,14 @@ NBGRADER_SCHEMA = 3
 
 
 def _nbgrader(grade_id, *, solution, grade, locked, points=None):
-    meta = {"grade": grade, "grade_id": grade_id, "locked": locked, "schema_version": NBGRADER_SCHEMA,
-            "solution": solution, "task": False}
+    meta = {
+        "grade": grade,
+        "grade_id": grade_id,
+        "locked": locked,
+        "schema_version": NBGRADER_SCHEMA,
+        "solution": solution,
+        "task": False,
+    }
     if points is not None:
         meta["points"] = points
     return meta
@@ -79,9 +92,13 @@ def answer_cell(source, grade_id):
     ``### END SOLUTION``; the student copy replaces it with ``pass  # YOUR CODE HERE``.
     """
     if "### BEGIN SOLUTION" not in source or "### END SOLUTION" not in source:
-        raise ValueError(f"{grade_id}: an answer cell needs ### BEGIN SOLUTION / ### END SOLUTION")
+        raise ValueError(
+            f"{grade_id}: an answer cell needs ### BEGIN SOLUTION / ### END SOLUTION"
+        )
     cell = nbformat.v4.new_code_cell(source)
-    cell.metadata["nbgrader"] = _nbgrader(grade_id, solution=True, grade=False, locked=False)
+    cell.metadata["nbgrader"] = _nbgrader(
+        grade_id, solution=True, grade=False, locked=False
+    )
     cell.metadata["tags"] = ["solution"]
     return cell
 
@@ -93,9 +110,13 @@ def written_answer_cell(source, grade_id, points=1):
     render as headings); the student copy replaces it with ``YOUR ANSWER HERE``.
     """
     if "### BEGIN SOLUTION" in source or "### END SOLUTION" in source:
-        raise ValueError(f"{grade_id}: a written answer is the whole cell; leave out the solution markers")
+        raise ValueError(
+            f"{grade_id}: a written answer is the whole cell; leave out the solution markers"
+        )
     cell = nbformat.v4.new_markdown_cell(source)
-    cell.metadata["nbgrader"] = _nbgrader(grade_id, solution=True, grade=True, locked=False, points=points)
+    cell.metadata["nbgrader"] = _nbgrader(
+        grade_id, solution=True, grade=True, locked=False, points=points
+    )
     cell.metadata["tags"] = ["solution"]
     return cell
 
@@ -110,7 +131,9 @@ def check_cell(source, grade_id, points=1):
     if "check(" not in source:
         raise ValueError(f"{grade_id}: a check cell must call nblib.selfcheck.check")
     cell = nbformat.v4.new_code_cell(source)
-    cell.metadata["nbgrader"] = _nbgrader(grade_id, solution=False, grade=True, locked=True, points=points)
+    cell.metadata["nbgrader"] = _nbgrader(
+        grade_id, solution=False, grade=True, locked=True, points=points
+    )
     cell.metadata["tags"] = ["nbval-check-output"]
     return cell
 
@@ -135,7 +158,11 @@ def is_answer(cell):
 
 def is_check(cell):
     meta = nbgrader_meta(cell)
-    return bool(meta.get("grade")) and not meta.get("solution") and cell.cell_type == "code"
+    return (
+        bool(meta.get("grade"))
+        and not meta.get("solution")
+        and cell.cell_type == "code"
+    )
 
 
 def tidy(nb):
@@ -164,24 +191,37 @@ def execute(paths, timeout=600):
         path = Path(path).resolve()
         nb = nbformat.read(path, as_version=4)
         client = NotebookClient(
-            nb, timeout=timeout, kernel_name="python3", resources={"metadata": {"path": str(path.parent)}}
+            nb,
+            timeout=timeout,
+            kernel_name="python3",
+            resources={"metadata": {"path": str(path.parent)}},
         )
         client.execute()
         tidy(nb)
         nbformat.write(nb, path)
         errors = [
-            o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []) if o.output_type == "error"
+            o
+            for c in nb.cells
+            if c.cell_type == "code"
+            for o in c.get("outputs", [])
+            if o.output_type == "error"
         ]
-        print(f"executed {path.relative_to(ROOT)}: {len(nb.cells)} cells, {len(errors)} errors")
+        print(
+            f"executed {path.relative_to(ROOT)}: {len(nb.cells)} cells, {len(errors)} errors"
+        )
 
 
 def nav_line(paths, k):
     parts = []
     if k > 0:
-        parts.append(f"[← {title(nbformat.read(paths[k - 1], 4))}]({paths[k - 1].name})")
+        parts.append(
+            f"[← {title(nbformat.read(paths[k - 1], 4))}]({paths[k - 1].name})"
+        )
     parts.append(f"[Contents]({paths[0].name})")
     if k + 1 < len(paths):
-        parts.append(f"[{title(nbformat.read(paths[k + 1], 4))} →]({paths[k + 1].name})")
+        parts.append(
+            f"[{title(nbformat.read(paths[k + 1], 4))} →]({paths[k + 1].name})"
+        )
     return " | ".join(parts)
 
 
@@ -219,13 +259,21 @@ def student_copy(nb, keep_outputs=False):
     before the Exercises heading are kept and every output from that heading
     on is cleared, as a student sees the exercises before running them.
     """
-    from nbgrader.preprocessors import CheckCellMetadata, ClearHiddenTests, ClearOutput, ClearSolutions, LockCells
+    from nbgrader.preprocessors import (
+        CheckCellMetadata,
+        ClearHiddenTests,
+        ClearOutput,
+        ClearSolutions,
+        LockCells,
+    )
 
     nb = nbformat.from_dict(nb)  # a copy
     resources = {}
     steps = [
         CheckCellMetadata(),
-        ClearSolutions(code_stub={"python": CODE_STUB}, text_stub=TEXT_STUB, enforce_metadata=True),
+        ClearSolutions(
+            code_stub={"python": CODE_STUB}, text_stub=TEXT_STUB, enforce_metadata=True
+        ),
         ClearHiddenTests(enforce_metadata=True),
         LockCells(lock_grade_cells=True, lock_solution_cells=False),
     ]
@@ -276,7 +324,9 @@ def exercise_problems(nb):
     start = exercise_start(nb)
     if start is None:
         return ["no '## Exercises' heading"]
-    if any(is_answer(c) or is_check(c) or "solution" in tags(c) for c in nb.cells[:start]):
+    if any(
+        is_answer(c) or is_check(c) or "solution" in tags(c) for c in nb.cells[:start]
+    ):
         problems.append("an answer or check cell comes before the Exercises heading")
     ids = [nbgrader_meta(c).get("grade_id") for c in nb.cells if nbgrader_meta(c)]
     if len(ids) != len(set(ids)):
@@ -284,31 +334,57 @@ def exercise_problems(nb):
     checks = [c for c in nb.cells if is_check(c)]
     if len(checks) < 4:
         problems.append(f"{len(checks)} check cells; expected at least 4 exercises")
-    prompts = "\n".join(c.source for c in nb.cells[start:] if c.cell_type == "markdown" and not is_answer(c))
-    missing = [kind for kind in EXERCISE_KINDS if not re.search(rf"\b{kind}\b", prompts)]
+    prompts = "\n".join(
+        c.source
+        for c in nb.cells[start:]
+        if c.cell_type == "markdown" and not is_answer(c)
+    )
+    missing = [
+        kind for kind in EXERCISE_KINDS if not re.search(rf"\b{kind}\b", prompts)
+    ]
     if missing:
-        problems.append(f"no exercise of kind {missing} (the sequence is Predict, Compute, Prove, Design)")
+        problems.append(
+            f"no exercise of kind {missing} (the sequence is Predict, Compute, Prove, Design)"
+        )
     pending = False  # an answer cell waiting for its check
     for c in nb.cells[start:]:
         if "solution" in tags(c) and not is_answer(c):
-            problems.append("a cell tagged 'solution' has no nbgrader metadata (use nbtool.answer_cell)")
+            problems.append(
+                "a cell tagged 'solution' has no nbgrader metadata (use nbtool.answer_cell)"
+            )
         if is_answer(c):
             marked = "### BEGIN SOLUTION" in c.source and "### END SOLUTION" in c.source
             if c.cell_type == "code" and not marked:
-                problems.append(f"answer cell {nbgrader_meta(c).get('grade_id')} has no solution markers")
-            if c.cell_type == "markdown" and "### " in c.source and "SOLUTION" in c.source:
-                problems.append(f"written answer {nbgrader_meta(c).get('grade_id')} carries solution markers")
+                problems.append(
+                    f"answer cell {nbgrader_meta(c).get('grade_id')} has no solution markers"
+                )
+            if (
+                c.cell_type == "markdown"
+                and "### " in c.source
+                and "SOLUTION" in c.source
+            ):
+                problems.append(
+                    f"written answer {nbgrader_meta(c).get('grade_id')} carries solution markers"
+                )
             pending = pending or c.cell_type == "code"
         elif is_check(c):
             if "check(" not in c.source:
-                problems.append(f"check cell {nbgrader_meta(c).get('grade_id')} does not call check(...)")
+                problems.append(
+                    f"check cell {nbgrader_meta(c).get('grade_id')} does not call check(...)"
+                )
             if not nbgrader_meta(c).get("locked"):
-                problems.append(f"check cell {nbgrader_meta(c).get('grade_id')} is not locked")
+                problems.append(
+                    f"check cell {nbgrader_meta(c).get('grade_id')} is not locked"
+                )
             if "nbval-check-output" not in tags(c):
-                problems.append(f"check cell {nbgrader_meta(c).get('grade_id')} is not compared by nbval")
+                problems.append(
+                    f"check cell {nbgrader_meta(c).get('grade_id')} is not compared by nbval"
+                )
             outputs = "".join(o.get("text", "") for o in c.get("outputs", []))
             if ": right" not in outputs or "not yet" in outputs:
-                problems.append(f"check cell {nbgrader_meta(c).get('grade_id')} does not report 'right'")
+                problems.append(
+                    f"check cell {nbgrader_meta(c).get('grade_id')} does not report 'right'"
+                )
             pending = False
         elif c.cell_type == "markdown" and re.match(r"#{2,3} ", c.source) and pending:
             problems.append("an exercise's answer cell has no check cell after it")
@@ -321,7 +397,11 @@ def check(nb, name):
     problems = []
     md = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
     code = [c for c in nb.cells if c.cell_type == "code"]
-    if not nb.cells or nb.cells[0].cell_type != "markdown" or not nb.cells[0].source.startswith("# "):
+    if (
+        not nb.cells
+        or nb.cells[0].cell_type != "markdown"
+        or not nb.cells[0].source.startswith("# ")
+    ):
         problems.append("first cell is not the '# NN · Title' heading")
     if not any("nav" in tags(c) for c in nb.cells[:3]):
         problems.append("no nav cell (tag 'nav') among the first three cells")
@@ -336,18 +416,28 @@ def check(nb, name):
     for c in nb.cells:
         bad = CONTROL_RE.search(c.source)
         if bad:
-            problems.append(f"control character {bad.group(0)!r} in a cell source (LaTeX in a non-raw string?)")
+            problems.append(
+                f"control character {bad.group(0)!r} in a cell source (LaTeX in a non-raw string?)"
+            )
         for word in PLUMBING:
             if word in c.source:
-                problems.append(f"test plumbing or an outside file in a cell students read: {word!r}")
+                problems.append(
+                    f"test plumbing or an outside file in a cell students read: {word!r}"
+                )
         if ABSOLUTE_PATH_RE.search(c.source):
-            problems.append(f"absolute path in a cell source: {ABSOLUTE_PATH_RE.search(c.source).group(0)}")
+            problems.append(
+                f"absolute path in a cell source: {ABSOLUTE_PATH_RE.search(c.source).group(0)}"
+            )
         for o in c.get("outputs", []) if c.cell_type == "code" else []:
             text = o.get("text", "") + str(o.get("data", {}).get("text/plain", ""))
             if ABSOLUTE_PATH_RE.search(text):
                 problems.append("absolute path in an output")
-            for value in [o.get("text", "")] + [v for v in o.get("data", {}).values() if isinstance(v, str)]:
-                bad = CONTROL_RE.search("".join(value) if isinstance(value, list) else value)
+            for value in [o.get("text", "")] + [
+                v for v in o.get("data", {}).values() if isinstance(v, str)
+            ]:
+                bad = CONTROL_RE.search(
+                    "".join(value) if isinstance(value, list) else value
+                )
                 if bad and not o.get("output_type") == "error":
                     problems.append(f"control character {bad.group(0)!r} in an output")
     if name.startswith("00-"):
@@ -357,15 +447,21 @@ def check(nb, name):
             problems.append(f"missing heading {heading!r}")
     problems.extend(exercise_problems(nb))
     first_image = next(
-        (k for k, c in enumerate(nb.cells) if c.cell_type == "code"
-         and any("image/png" in o.get("data", {}) for o in c.get("outputs", []))),
+        (
+            k
+            for k, c in enumerate(nb.cells)
+            if c.cell_type == "code"
+            and any("image/png" in o.get("data", {}) for o in c.get("outputs", []))
+        ),
         None,
     )
     if first_image is None:
         problems.append("no picture (stored image/png output)")
     elif first_image > len(nb.cells) // 2:
         problems.append(f"first picture only at cell {first_image} of {len(nb.cells)}")
-    if "Note on the paper" not in md and not name.startswith(("11-", "12-", "13-", "14-", "15-")):
+    if "Note on the paper" not in md and not name.startswith(
+        ("11-", "12-", "13-", "14-", "15-")
+    ):
         problems.append("no 'Note on the paper' box")
     return problems
 
@@ -382,22 +478,35 @@ def notebook_paths(paths):
         try:
             nbformat.read(path, as_version=4)
         except Exception as exc:  # nbformat raises several kinds: not JSON, not a notebook, not readable
-            reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-            raise ValueError(f"{text}: not a Jupyter notebook ({reason[:120]})") from None
+            reason = (
+                str(exc).strip().splitlines()[0]
+                if str(exc).strip()
+                else type(exc).__name__
+            )
+            raise ValueError(
+                f"{text}: not a Jupyter notebook ({reason[:120]})"
+            ) from None
         checked.append(path)
     return checked
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     sub = parser.add_subparsers(dest="cmd", required=True)
     p = sub.add_parser("execute", help="run notebooks in place and store their outputs")
     p.add_argument("paths", nargs="+")
     p.add_argument("--timeout", type=int, default=600)
     sub.add_parser("nav", help="rewrite every notebook's navigation line")
-    p = sub.add_parser("student", help="write student copies (solutions removed) into a new folder")
-    p.add_argument("--out", default="student",
-                   help="new, empty or earlier student folder (replaced); never the sources (default %(default)s)")
+    p = sub.add_parser(
+        "student", help="write student copies (solutions removed) into a new folder"
+    )
+    p.add_argument(
+        "--out",
+        default="student",
+        help="new, empty or earlier student folder (replaced); never the sources (default %(default)s)",
+    )
     p = sub.add_parser("check", help="lint the notebooks against the house anatomy")
     p.add_argument("paths", nargs="*")
     args = parser.parse_args(argv)

@@ -21,6 +21,7 @@ display equations and code scroll inside their box and no page is wider than
 the screen.  A chapter prints to PDF (``build_book.py --pdf``) with the print
 stylesheet: no sidebars, code wrapped, the chapter's title in the file.
 """
+
 from __future__ import annotations
 
 import html.parser
@@ -28,7 +29,6 @@ import importlib.util
 import re
 import shutil
 import subprocess
-import sys
 import threading
 from functools import partial
 from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
@@ -36,14 +36,15 @@ from pathlib import Path
 from urllib.parse import unquote, urldefrag, urlsplit
 
 import pytest
-
 from e2e_harness import CHROMIUM, CHROMIUM_ARGS, REPO, check_tools
 
 pytestmark = pytest.mark.browser
 
 
 def _load_builder():
-    spec = importlib.util.spec_from_file_location("build_book", REPO / "tools" / "build_book.py")
+    spec = importlib.util.spec_from_file_location(
+        "build_book", REPO / "tools" / "build_book.py"
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -74,7 +75,10 @@ def site(tmp_path_factory):
     check_tools()
     builder = _load_builder()
     if not builder.MATHJAX_TARBALL.exists():
-        pytest.fail(f"{builder.MATHJAX_TARBALL} missing: run `make book` (or `make venv-test`) first", pytrace=False)
+        pytest.fail(
+            f"{builder.MATHJAX_TARBALL} missing: run `make book` (or `make venv-test`) first",
+            pytrace=False,
+        )
     out = builder.build(tmp_path_factory.mktemp("book") / "site")
     server = ThreadingHTTPServer(("127.0.0.1", 0), partial(_Quiet, directory=str(out)))
     thread = threading.Thread(target=server.serve_forever, daemon=True)
@@ -97,7 +101,9 @@ def test_book_has_every_chapter_in_reading_order(site):
     assert [Path(p).stem for p in _pages(out)[1:-1]] == notebooks
     index = (out / "index.html").read_text(encoding="utf-8")
     positions = [index.find(f'href="{name}.html"') for name in notebooks]
-    assert all(p >= 0 for p in positions) and positions == sorted(positions), "table of contents out of order"
+    assert all(p >= 0 for p in positions) and positions == sorted(positions), (
+        "table of contents out of order"
+    )
 
 
 def test_links_inside_the_site_resolve(site):
@@ -138,7 +144,9 @@ def test_every_page_renders_offline(site):
     out, base = site
     problems = []
     with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+        browser = pw.chromium.launch(
+            executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True
+        )
         try:
             context = browser.new_context()
             outside = []
@@ -154,20 +162,30 @@ def test_every_page_renders_offline(site):
             context.route("**/*", route)
             page = context.new_page()
             errors = []
-            page.on("console", lambda m: errors.append(f"console {m.type}: {m.text}") if m.type == "error" else None)
+            page.on(
+                "console",
+                lambda m: (
+                    errors.append(f"console {m.type}: {m.text}")
+                    if m.type == "error"
+                    else None
+                ),
+            )
             page.on("pageerror", lambda e: errors.append(f"page error: {e}"))
             for name in _pages(out):
                 outside.clear()
                 errors.clear()
                 page.goto(f"{base}/{name}", wait_until="load")
                 if page.evaluate("() => document.querySelectorAll('.math').length"):
-                    page.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise",
-                                           timeout=30_000)
+                    page.wait_for_function(
+                        "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
+                        timeout=30_000,
+                    )
                     page.evaluate("() => MathJax.startup.promise")
                 state = page.evaluate("""() => {
                     const main = document.querySelector('main') || document.body;
                     const clone = main.cloneNode(true);
-                    clone.querySelectorAll('pre, code, script, style, mjx-container, .MathJax').forEach(e => e.remove());
+                    clone.querySelectorAll('pre, code, script, style, mjx-container, .MathJax')
+                        .forEach(e => e.remove());
                     const imgs = [...document.images].filter(i => !i.closest('.sidebar-primary-items__start'));
                     const fileName = /\\.(png|svg|jpe?g|gif|webp)$/i;
                     const noAlt = [...document.images].filter(i => {
@@ -194,9 +212,13 @@ def test_every_page_renders_offline(site):
                 if state["broken"]:
                     problems.append(f"{name}: images not shown: {state['broken'][:3]}")
                 if state["noAlt"]:
-                    problems.append(f"{name}: {len(state['noAlt'])} images without alt text: {state['noAlt'][:3]}")
+                    problems.append(
+                        f"{name}: {len(state['noAlt'])} images without alt text: {state['noAlt'][:3]}"
+                    )
                 if outside:
-                    problems.append(f"{name}: requests to other hosts: {sorted(set(outside))[:3]}")
+                    problems.append(
+                        f"{name}: requests to other hosts: {sorted(set(outside))[:3]}"
+                    )
                 if errors:
                     problems.append(f"{name}: {errors[:3]}")
                 if name.startswith(("0", "1")) and not state["images"]:
@@ -208,27 +230,41 @@ def test_every_page_renders_offline(site):
 
 # -- the student edition ------------------------------------------------------------------------------
 class _Text(html.parser.HTMLParser):
-    """The text of a page (scripts and styles left out), whitespace collapsed."""
+    """The text of a page (scripts and styles left out), whitespace collapsed; and of its <pre> and <p> blocks."""
 
     def __init__(self):
         super().__init__()
-        self.parts, self._skip = [], 0
+        self.parts, self._skip, self.blocks, self._open = (
+            [],
+            0,
+            {"pre": [], "p": []},
+            [],
+        )
 
     def handle_starttag(self, tag, attrs):
         self._skip += tag in ("script", "style")
+        if tag in self.blocks:
+            self._open.append((tag, len(self.parts)))
 
     def handle_endtag(self, tag):
         self._skip -= tag in ("script", "style") and self._skip > 0
+        if self._open and self._open[-1][0] == tag:
+            _, start = self._open.pop()
+            self.blocks[tag].append(" ".join("".join(self.parts[start:]).split()))
 
     def handle_data(self, data):
         if not self._skip:
             self.parts.append(data)
 
     @classmethod
-    def of(cls, path):
+    def parse(cls, path):
         parser = cls()
         parser.feed(Path(path).read_text(encoding="utf-8"))
-        return " ".join("".join(parser.parts).split())
+        return parser
+
+    @classmethod
+    def of(cls, path):
+        return " ".join("".join(cls.parse(path).parts).split())
 
 
 def _between(source, begin, end):
@@ -251,20 +287,37 @@ def _secrets(path, nbtool):
     import nbformat
 
     nb = nbformat.read(path, as_version=4)
-    student = " ".join(" ".join(c.source.split()) for c in nbtool.student_copy(nb).cells)
+    student = " ".join(
+        " ".join(c.source.split()) for c in nbtool.student_copy(nb).cells
+    )
     found = []
     for cell in nb.cells:
         meta = cell.metadata.get("nbgrader", {})
         if meta.get("solution") and cell.cell_type == "code":
-            found += [("solution", line) for line in _between(cell.source, "### BEGIN SOLUTION", "### END SOLUTION")]
+            found += [
+                ("solution", line)
+                for line in _between(
+                    cell.source, "### BEGIN SOLUTION", "### END SOLUTION"
+                )
+            ]
         elif meta.get("solution") and cell.cell_type == "markdown":
             sentences = re.split(r"(?<=[.;:])\s+", " ".join(cell.source.split()))
-            found += [("written answer", s) for s in sentences if not re.search(r"[$\\*_`\[\]|#<>]", s)]
+            found += [
+                ("written answer", s)
+                for s in sentences
+                if not re.search(r"[$\\*_`\[\]|#<>]", s)
+            ]
         elif meta.get("grade") and cell.cell_type == "code":
-            found += [("hidden test", line)
-                      for line in _between(cell.source, "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS")]
+            found += [
+                ("hidden test", line)
+                for line in _between(
+                    cell.source, "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
+                )
+            ]
     found = [(kind, " ".join(text.split())) for kind, text in found]
-    return [(kind, text) for kind, text in found if len(text) >= 16 and text not in student]
+    return [
+        (kind, text) for kind, text in found if len(text) >= 16 and text not in student
+    ]
 
 
 def _leaks(site_dir, nbtool):
@@ -282,18 +335,31 @@ def test_the_book_is_the_student_edition(site):
     out, _ = site
     builder = _load_builder()
     leaks, checked = _leaks(out, builder.nbtool)
-    assert checked > 100, "too few model lines found to compare: the test would see nothing"
+    assert checked > 100, (
+        "too few model lines found to compare: the test would see nothing"
+    )
     assert leaks == [], "\n".join(leaks[:20])
     import nbformat
 
+    code_stub = " ".join(builder.nbtool.CODE_STUB.split())
     for path in builder.nbtool.collection():
         nb = nbformat.read(path, as_version=4)
-        answers = [c for c in nb.cells if c.metadata.get("nbgrader", {}).get("solution")]
-        text = _Text.of(out / f"{path.stem}.html")
+        answers = [
+            c for c in nb.cells if c.metadata.get("nbgrader", {}).get("solution")
+        ]
+        page = _Text.parse(out / f"{path.stem}.html")
         code = sum(c.cell_type == "code" for c in answers)
-        assert text.count("YOUR CODE HERE") == code, path.stem           # answer cells as the student sees them
-        assert text.count("YOUR ANSWER HERE") == len(answers) - code, path.stem
-        assert "Student edition" in text, f"{path.stem}: the page does not say which edition it is"
+        # answer cells as the student sees them: the stub in the code, the written answer's placeholder alone
+        assert sum(code_stub in block for block in page.blocks["pre"]) == code, (
+            path.stem
+        )
+        assert (
+            page.blocks["p"].count(builder.nbtool.TEXT_STUB) == len(answers) - code
+        ), path.stem
+        text = " ".join("".join(page.parts).split())
+        assert "Student edition" in text, (
+            f"{path.stem}: the page does not say which edition it is"
+        )
     landing = _Text.of(out / "index.html")
     assert "Student edition." in landing and "Instructor edition" not in landing
 
@@ -304,15 +370,26 @@ def test_the_instructor_edition_is_separate_and_says_so(tmp_path, monkeypatch):
 
     builder = _load_builder()
     if not builder.MATHJAX_TARBALL.exists():
-        pytest.fail(f"{builder.MATHJAX_TARBALL} missing: run `make book` first", pytrace=False)
+        pytest.fail(
+            f"{builder.MATHJAX_TARBALL} missing: run `make book` first", pytrace=False
+        )
     paths = builder.stage(tmp_path / "src", "instructor")
-    staged = "".join((tmp_path / "src" / p.name).read_text(encoding="utf-8") for p in paths)
-    assert staged.count("### BEGIN SOLUTION") > 30 and "### BEGIN HIDDEN TESTS" in staged
-    assert "Instructor edition" in (tmp_path / "src" / "index.md").read_text(encoding="utf-8")
+    staged = "".join(
+        (tmp_path / "src" / p.name).read_text(encoding="utf-8") for p in paths
+    )
+    assert (
+        staged.count("### BEGIN SOLUTION") > 30 and "### BEGIN HIDDEN TESTS" in staged
+    )
+    assert "Instructor edition" in (tmp_path / "src" / "index.md").read_text(
+        encoding="utf-8"
+    )
     assert builder.DEFAULT_OUT["instructor"] != builder.DEFAULT_OUT["student"]
     monkeypatch.setenv("NBLIB_BOOK_EDITION", "instructor")
     conf = runpy.run_path(str(REPO / "book" / "conf.py"))
-    assert "instructor edition" in conf["html_title"] and "Instructor edition" in conf["html_theme_options"]["extra_footer"]
+    assert (
+        "instructor edition" in conf["html_title"]
+        and "Instructor edition" in conf["html_theme_options"]["extra_footer"]
+    )
     # the same check that passes on the student book finds the solutions in the instructor's sources
     import html as html_lib
 
@@ -321,13 +398,20 @@ def test_the_instructor_edition_is_separate_and_says_so(tmp_path, monkeypatch):
     for p in paths:
         nb = nbformat.read(tmp_path / "src" / p.name, as_version=4)
         text = html_lib.escape("\n".join(c.source for c in nb.cells))
-        (tmp_path / "src" / f"{p.stem}.html").write_text(f"<pre>{text}</pre>", encoding="utf-8")
+        (tmp_path / "src" / f"{p.stem}.html").write_text(
+            f"<pre>{text}</pre>", encoding="utf-8"
+        )
     leaks, _ = _leaks(tmp_path / "src", builder.nbtool)
     assert len(leaks) > 100
 
 
 # -- a phone --------------------------------------------------------------------------------------------
-PHONE = {"viewport": {"width": 390, "height": 844}, "device_scale_factor": 2, "is_mobile": True, "has_touch": True}
+PHONE = {
+    "viewport": {"width": 390, "height": 844},
+    "device_scale_factor": 2,
+    "is_mobile": True,
+    "has_touch": True,
+}
 
 
 @pytest.fixture(scope="module")
@@ -337,7 +421,9 @@ def chromium(site):
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+        browser = pw.chromium.launch(
+            executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True
+        )
         try:
             yield browser
         finally:
@@ -346,7 +432,9 @@ def chromium(site):
 
 def _context(browser, base, **options):
     context = browser.new_context(**options)
-    context.route("**/*", lambda r: r.continue_() if r.request.url.startswith(base) else r.abort())
+    context.route(
+        "**/*", lambda r: r.continue_() if r.request.url.startswith(base) else r.abort()
+    )
     return context
 
 
@@ -361,22 +449,39 @@ def phone(site, chromium):
 def test_both_sidebar_buttons_open_their_sidebar_on_a_phone(phone):
     page, base = phone
     page.goto(f"{base}/05-neutrosophic-curves.html", wait_until="load")
-    for kind, dialog, link in (("primary", "#pst-primary-sidebar-modal", 'a[href="06-de-boor-and-knot-insertion.html"]'),
-                               ("secondary", "#pst-secondary-sidebar-modal", 'a[href="#goals"]')):
+    for kind, dialog, link in (
+        (
+            "primary",
+            "#pst-primary-sidebar-modal",
+            'a[href="06-de-boor-and-knot-insertion.html"]',
+        ),
+        ("secondary", "#pst-secondary-sidebar-modal", 'a[href="#goals"]'),
+    ):
         button = page.locator(f".{kind}-toggle:visible")
         assert button.count() == 1, f"{kind}: {button.count()} visible toggle buttons"
         assert not page.evaluate(f"() => document.querySelector('{dialog}').open")
         button.tap()
-        page.wait_for_function(f"() => document.querySelector('{dialog}').open", timeout=10_000)
+        page.wait_for_function(
+            f"() => document.querySelector('{dialog}').open", timeout=10_000
+        )
         target = page.locator(f"{dialog} {link}")
         target.wait_for(state="visible", timeout=10_000)
         box = target.bounding_box()
-        assert box and 0 <= box["x"] and box["x"] + box["width"] <= 390 and box["y"] + box["height"] <= 844, box
+        assert (
+            box
+            and 0 <= box["x"]
+            and box["x"] + box["width"] <= 390
+            and box["y"] + box["height"] <= 844
+        ), box
         page.keyboard.press("Escape")
-        page.wait_for_function(f"() => !document.querySelector('{dialog}').open", timeout=10_000)
+        page.wait_for_function(
+            f"() => !document.querySelector('{dialog}').open", timeout=10_000
+        )
     # and the navigation works: open the sidebar, follow a chapter link
     page.locator(".primary-toggle:visible").tap()
-    page.locator('#pst-primary-sidebar-modal a[href="06-de-boor-and-knot-insertion.html"]').tap()
+    page.locator(
+        '#pst-primary-sidebar-modal a[href="06-de-boor-and-knot-insertion.html"]'
+    ).tap()
     page.wait_for_url("**/06-de-boor-and-knot-insertion.html", timeout=10_000)
 
 
@@ -388,7 +493,10 @@ def test_equations_and_code_scroll_and_no_page_is_wider_than_a_phone(phone, site
     for name in _pages(out)[:-1]:
         page.goto(f"{base}/{name}", wait_until="load")
         if page.evaluate("() => document.querySelectorAll('.math').length"):
-            page.wait_for_function("() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30_000)
+            page.wait_for_function(
+                "() => window.MathJax && MathJax.startup && MathJax.startup.promise",
+                timeout=30_000,
+            )
             page.evaluate("() => MathJax.startup.promise")
         state = page.evaluate("""() => {
             const W = window.innerWidth;
@@ -398,28 +506,37 @@ def test_equations_and_code_scroll_and_no_page_is_wider_than_a_phone(phone, site
                         right: r.right, width: r.width};
             });
             return {W, page: document.documentElement.scrollWidth,
-                    equations: look('mjx-container[display="true"]'), code: look('div.highlight pre, .cell_output pre')};
+                    equations: look('mjx-container[display="true"]'),
+                    code: look('div.highlight pre, .cell_output pre')};
         }""")
         if state["page"] > state["W"]:
-            problems.append(f"{name}: the page is {state['page']} px wide on a {state['W']} px screen")
+            problems.append(
+                f"{name}: the page is {state['page']} px wide on a {state['W']} px screen"
+            )
         for what, items in (("equation", state["equations"]), ("code", state["code"])):
             for item in items:
                 if item["wide"] and item["overflow"] not in ("auto", "scroll"):
-                    problems.append(f"{name}: a wide {what} is cut (overflow-x {item['overflow']})")
+                    problems.append(
+                        f"{name}: a wide {what} is cut (overflow-x {item['overflow']})"
+                    )
                 if item["right"] > state["W"] + 1:
-                    problems.append(f"{name}: a {what} runs off the screen (right edge {item['right']:.0f} px)")
+                    problems.append(
+                        f"{name}: a {what} runs off the screen (right edge {item['right']:.0f} px)"
+                    )
             wide = sum(item["wide"] for item in items)
             if what == "equation":
                 wide_equations += wide
             else:
                 wide_code += wide
     assert not problems, "\n".join(problems[:20])
-    assert wide_equations > 0 and wide_code > 0, "nothing wider than a phone was seen: the test would test nothing"
+    assert wide_equations > 0 and wide_code > 0, (
+        "nothing wider than a phone was seen: the test would test nothing"
+    )
 
 
 def test_every_output_picture_opens_full_size(phone):
     page, base = phone
-    page.goto(f"{base}/13-real-data-the-salish-sea.html", wait_until="load")
+    page.goto(f"{base}/09-the-worked-example.html", wait_until="load")
     pictures = page.evaluate("""() => [...document.querySelectorAll('.cell_output img')].map(i => ({
         src: i.src, link: i.closest('a.nblib-image-link') ? i.closest('a').href : null}))""")
     assert pictures and all(p["link"] == p["src"] for p in pictures), pictures[:3]
@@ -428,19 +545,28 @@ def test_every_output_picture_opens_full_size(phone):
 # -- print ----------------------------------------------------------------------------------------------
 def test_print_stylesheet_drops_the_sidebars_and_wraps_code(site, chromium):
     _, base = site
-    context = _context(chromium, base, viewport={"width": 794, "height": 1123})  # A4 at 96 dpi
+    context = _context(
+        chromium, base, viewport={"width": 794, "height": 1123}
+    )  # A4 at 96 dpi
     try:
         page = context.new_page()
         page.emulate_media(media="print")
         page.goto(f"{base}/05-neutrosophic-curves.html", wait_until="load")
         state = page.evaluate("""() => ({
             shown: ['.bd-sidebar-primary', '.bd-sidebar-secondary', '.bd-header', '.bd-header-article']
-                .filter(s => { const e = document.querySelector(s); return e && getComputedStyle(e).display !== 'none'; }),
+                .filter(s => {
+                    const e = document.querySelector(s);
+                    return e && getComputedStyle(e).display !== 'none';
+                }),
             clipped: [...document.querySelectorAll('pre')].filter(p => p.scrollWidth > p.clientWidth + 1).length,
             code: document.querySelectorAll('pre').length,
         })""")
-        page.emulate_media(media="screen")  # the same page on screen does have code wider than its box
-        screen = page.evaluate("() => [...document.querySelectorAll('pre')].filter(p => p.scrollWidth > p.clientWidth + 1).length")
+        page.emulate_media(
+            media="screen"
+        )  # the same page on screen does have code wider than its box
+        screen = page.evaluate(
+            "() => [...document.querySelectorAll('pre')].filter(p => p.scrollWidth > p.clientWidth + 1).length"
+        )
     finally:
         context.close()
     assert state["shown"] == [] and state["code"] > 10 and state["clipped"] == 0, state
@@ -455,15 +581,23 @@ def test_a_chapter_prints_to_pdf(site, tmp_path):
     [pdf] = builder.print_chapters(["05"], tmp_path / "handouts", site=out)
     data = pdf.read_bytes()
     assert data.startswith(b"%PDF-") and len(data) > 50_000
-    title = builder.nbtool.title(nbformat.read(REPO / "notebooks" / f"{pdf.stem}.ipynb", as_version=4))
+    title = builder.nbtool.title(
+        nbformat.read(REPO / "notebooks" / f"{pdf.stem}.ipynb", as_version=4)
+    )
     if shutil.which("pdfinfo") and shutil.which("pdftotext"):
-        info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True, check=True).stdout
+        info = subprocess.run(
+            ["pdfinfo", str(pdf)], capture_output=True, text=True, check=True
+        ).stdout
         pages = int(re.search(r"^Pages:\s+(\d+)", info, re.M).group(1))
-        text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True, check=True).stdout
+        text = subprocess.run(
+            ["pdftotext", str(pdf), "-"], capture_output=True, text=True, check=True
+        ).stdout
         text = " ".join(text.split())
         assert title in text and "Exercises" in text and "YOUR CODE HERE" in text
     else:  # without poppler: Chromium's page objects and the document title it stores
         pages = len(re.findall(rb"/Type\s*/Page(?!s)", data))
         stored = re.search(rb"/Title\s*<FEFF([0-9A-Fa-f]*)>", data)
-        assert stored and title in bytes.fromhex(stored.group(1).decode()).decode("utf-16-be")
+        assert stored and title in bytes.fromhex(stored.group(1).decode()).decode(
+            "utf-16-be"
+        )
     assert pages >= 5, f"{pages} pages"
