@@ -54,15 +54,10 @@ def find_spans(params, knots, order, name="params"):
     >>> find_spans([0.0, 0.25, 0.5, 1.0], [0, 0, 0, 0.5, 1, 1, 1], 3).tolist()
     [2, 2, 3, 3]
     """
-    knots, order = _checked_knots(knots, order)
+    knots, order = validate_knots_for_order(knots, order)
     t = as_params(params, name)
     _check_in_range(t, knots, order, name)
     return _find_spans_fast(t, knots, order)
-
-
-def _checked_knots(knots, order):
-    """``(validated float knots, int order)`` for a basis whose size follows from ``len(knots)``."""
-    return validate_knots_for_order(knots, order)
 
 
 def basis_matrix(params, knots, order, derivative=0, name="params"):
@@ -110,7 +105,7 @@ def basis_matrix(params, knots, order, derivative=0, name="params"):
     >>> N[0, 2:5].tolist()
     [0.125, 0.75, 0.125]
     """
-    knots, order = _checked_knots(knots, order)
+    knots, order = validate_knots_for_order(knots, order)
     derivative = _checks.integer(derivative, "derivative")
     if not 0 <= derivative <= order - 1:
         raise ValueError(
@@ -134,7 +129,7 @@ def support(knots, order, i):
     >>> support([0, 0, 0, 0.5, 1, 1, 1], 3, 2)
     (0.0, 1.0)
     """
-    t, order = _checked_knots(knots, order)
+    t, order = validate_knots_for_order(knots, order)
     i = _checks.index(i, "i", t.size - order)
     lo, hi = _range_fast(t, order)
     return max(float(t[i]), lo), min(float(t[i + order]), hi)
@@ -190,7 +185,7 @@ def nonzero_basis(params, knots, order, name="params"):
     >>> bool(np.allclose(dense, basis_matrix(t, clamped_knots(5, 3), 3)))
     True
     """
-    knots, order = _checked_knots(knots, order)
+    knots, order = validate_knots_for_order(knots, order)
     t = as_params(params, name)
     _check_in_range(t, knots, order, name)
     return _nonzero_basis_fast(t, knots, order)

@@ -69,19 +69,8 @@ __all__ = [
 _ROUNDING = 1e-12  # evaluated memberships may overshoot [0, 1] by rounding only
 
 
-def _membership_array(value, name):
-    """A float array in [0, 1] (any shape, scalars too); one TypeError/ValueError naming the first bad entry."""
-    if isinstance(value, (bool, np.bool_)):
-        raise TypeError(f"{name} = {value!r} is not a real number (bool); expected a number in [0, 1]")
-    if isinstance(value, (str, bytes)):
-        raise TypeError(f"{name} = {value!r} is a string; expected a number in [0, 1]")
-    if isinstance(value, np.ndarray) and value.dtype.kind in "iu":
-        value = value.astype(np.float64)
-    return _checks.memberships(value, name, ndim=None)
-
-
 def _triple(truth, indeterminacy, falsity):
-    arrays = [_membership_array(v, n) for v, n in zip((truth, indeterminacy, falsity), MEMBERSHIP_NAMES)]
+    arrays = [_checks.memberships(v, n, ndim=None) for v, n in zip((truth, indeterminacy, falsity), MEMBERSHIP_NAMES)]
     try:
         return np.broadcast_arrays(*arrays)
     except ValueError:

@@ -23,7 +23,6 @@ __all__ = [
     "validate_order",
     "parameter_range",
     "greville",
-    "as_knots",
     "KNOT_KINDS",
     "knots_of_kind",
 ]
@@ -138,18 +137,6 @@ def uniform_knots(n_ctrl, order, domain=(0.0, 1.0)):
             "rescale the domain (the basis does not change under an affine map of the knots)"
         )
     return _knot_vector(knots, n_ctrl, order)
-
-
-def as_knots(knots):
-    """Convert a sequence of real numbers to a float64 knot array (no other checks).
-
-    Examples
-    --------
-    >>> from fractions import Fraction
-    >>> as_knots([0, Fraction(1, 2), 1.0]).tolist()
-    [0.0, 0.5, 1.0]
-    """
-    return _knot_array(knots, "knots")
 
 
 def validate_knots(knots, n_ctrl, order, name="knots"):

@@ -159,11 +159,6 @@ def _parse_number(text, where):
         raise ValueError(f"{where}: {text!r} is not a number") from None
 
 
-def _as_real_array(values, name, shape=None):
-    """A float64 copy of ``values``; one clear error for ragged / non-numeric / bool input."""
-    return _checks.reals(values, name, ndim=2, shape=shape, finite=False)
-
-
 @frozen(eq=False, repr=False)
 class ControlNet(Frozen):
     """The neutrosophic control net relation (NCNR): a grid of neutrosophic points.
@@ -213,13 +208,13 @@ class ControlNet(Frozen):
     provenance: types.MappingProxyType | None = None
 
     def __post_init__(self):
-        data = {"x": _as_real_array(self.x, "x")}
+        data = {"x": _checks.reals(self.x, "x", ndim=2, finite=False)}
         shape = data["x"].shape
         if 0 in shape:
             raise ValueError(f"x has shape {shape}; a control net needs at least one point")
-        data["y"] = _as_real_array(self.y, "y", shape)
+        data["y"] = _checks.reals(self.y, "y", ndim=2, shape=shape, finite=False)
         for name in MEMBERSHIP_NAMES:
-            data[name] = _as_real_array(getattr(self, name), name, shape)
+            data[name] = _checks.reals(getattr(self, name), name, ndim=2, shape=shape, finite=False)
         for name in FIELDS:
             arr = data[name]
             bad = np.argwhere(~np.isfinite(arr))

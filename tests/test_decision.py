@@ -82,7 +82,7 @@ def test_indeterminacy_changes_the_score_ranking_but_not_the_accuracy():
         ((True, 0.1, 0.1), TypeError, "truth = True is not a real number (bool)"),
         (([0.5, True], 0.1, 0.1), TypeError, "truth[1] = True is not a real number (bool)"),
         ((np.array([True, False]), 0.1, 0.1), TypeError, "truth[0] = True is not a real number (bool)"),
-        ((0.1, "0.5", 0.1), TypeError, "indeterminacy = '0.5' is a string"),
+        ((0.1, "0.5", 0.1), TypeError, "indeterminacy must be real numbers, got a string '0.5'"),
         ((0.1, 0.1, None), TypeError, "falsity = None is not a real number (NoneType)"),
         ((0.1, 0.1, 0.5j), TypeError, "falsity = 0.5j is not a real number (complex)"),
         (([[0.1], [0.1, 0.2]], 0.1, 0.1), ValueError, "truth is ragged"),
