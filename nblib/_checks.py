@@ -40,8 +40,8 @@ goes into the message, e.g. ``knots_u[3]``):
     a string when the options are strings).
 ``order(value, n_ctrl, name="order", minimum=1, along=None)``
     ``(order, n_ctrl)`` as ints with ``minimum <= order <= n_ctrl``.
-``positive(value, name)``
-    a finite real number ``> 0``, as a float.
+``positive(value, name, finite=True)``
+    a real number ``> 0`` (finite unless ``finite=False``), as a float.
 ``weights(values, name="weights", shape=None)``
     rational weights: finite, ``> 0``, with ratios a float can carry.
 ``in_range(t, lo, hi, name, detail="")``
@@ -327,8 +327,8 @@ def order(value, n_ctrl, name="order", minimum=1, along=None, what="control poin
     return value, n_ctrl
 
 
-def positive(value, name):
-    """``float(value)`` for a finite real number ``> 0`` (the one "must be positive" check).
+def positive(value, name, finite=True):
+    """``float(value)`` for a real number ``> 0``, finite unless ``finite=False`` (the one "must be positive" check).
 
     Examples
     --------
@@ -339,9 +339,9 @@ def positive(value, name):
     ...
     ValueError: radius = 0.0; expected a finite number > 0
     """
-    out = real(value, name)
-    if not out > 0:
-        raise ValueError(f"{name} = {out!r}; expected a finite number > 0")
+    out = real(value, name, finite=finite)
+    if not out > 0:  # NaN fails too
+        raise ValueError(f"{name} = {out!r}; expected a {'finite ' if finite else ''}number > 0")
     return out
 
 
