@@ -64,7 +64,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-__all__ = ["Frozen", "frozen", "freeze", "readonly", "is_frozen_array"]
+__all__ = ["Frozen", "frozen", "freeze", "readonly", "adopt", "is_frozen_array"]
 
 
 def is_frozen_array(value):
@@ -103,6 +103,33 @@ def readonly(value, dtype=None):
         out = np.frombuffer(np.ascontiguousarray(arr).tobytes(), dtype=arr.dtype).reshape(arr.shape)
     out.flags.writeable = False
     return out
+
+
+def adopt(array):
+    """A read-only view of an array the library has just made and holds nowhere else, without a copy.
+
+    The no-copy entry of this mechanism, for large fresh outputs (evaluation
+    grids) where the copy of :func:`readonly` would cost time and memory:
+    the memory owner is made read-only first, so ``flags.writeable = True``
+    on the view raises.  Weaker than :func:`readonly` (the owner, reachable
+    through ``.base``, could be switched back deliberately), so only for
+    arrays no caller has seen; :func:`freeze` copies such an array again.
+
+    Examples
+    --------
+    >>> v = adopt(np.zeros(3))
+    >>> v.flags.writeable = True
+    Traceback (most recent call last):
+    ...
+    ValueError: cannot set WRITEABLE flag to True of this array
+    """
+    root = array
+    while isinstance(root.base, np.ndarray):
+        root = root.base
+    root.flags.writeable = False
+    view = array.view()
+    view.flags.writeable = False
+    return view
 
 
 def freeze(value):
