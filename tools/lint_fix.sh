@@ -22,7 +22,7 @@ if [ "${FORCE:-0}" != 1 ] && [ -n "$(git status --porcelain --untracked-files=no
     exit 2
 fi
 "$RUFF" --version
-"$RUFF" check --fix-only --quiet .   # safe fixes only (import order, unused imports, pyupgrade, whitespace)
+"$RUFF" check --fix-only --quiet .   # safe fixes only: import order, pyupgrade, whitespace (F401 is left to review)
 "$RUFF" format .
 echo
 echo "What is left for a hand (ruff check --statistics; 'ruff check .' shows where):"
