@@ -56,6 +56,7 @@ from .neutrosophic import MEMBERSHIP_NAMES
 from .surface import SurfaceGrid
 
 __all__ = [
+    "RANKING_KEYS",
     "score",
     "accuracy",
     "certainty",
@@ -66,6 +67,8 @@ __all__ = [
     "rank_regions",
 ]
 
+RANKING_KEYS = ("score", "accuracy")
+"""The crisp values a ranking can be led by (the other one breaks ties, then truth)."""
 _ROUNDING = 1e-12  # evaluated memberships may overshoot [0, 1] by rounding only
 
 
@@ -352,7 +355,7 @@ def rank_regions(surface, n_regions=(4, 4), key="score", samples=6):
     2071.0
     """
     _check_surface(surface)
-    _checks.choice(key, "key", ("score", "accuracy"))
+    _checks.choice(key, "key", RANKING_KEYS)
     if isinstance(n_regions, numbers.Integral) and not isinstance(n_regions, (bool, np.bool_)):
         n_regions = (n_regions, n_regions)
     if isinstance(n_regions, (str, bytes, set, frozenset, dict)) or not hasattr(n_regions, "__len__") \

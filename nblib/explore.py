@@ -311,13 +311,13 @@ def decision_state(surface=None, i=0, j=1, indeterminacy=None, key="score", n_re
     ...
     ValueError: indeterminacy[0, 1] = 1.5 is outside [0, 1]; a membership degree must satisfy 0 <= value <= 1
     """
-    from .decision import rank_regions
+    from .decision import RANKING_KEYS, rank_regions
 
     if surface is None:
         surface = NBSplineSurface(paper_example(), EXAMPLE_ORDERS["order_u"], EXAMPLE_ORDERS["order_w"])
     if not isinstance(surface, NBSplineSurface):
         raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
-    key = _checks.choice(key, "key", ("score", "accuracy"))
+    key = _checks.choice(key, "key", RANKING_KEYS)
     net = surface.net
     i, j = _point(i, j, net.shape)
     if indeterminacy is not None:
