@@ -1,13 +1,13 @@
 # Two commands do all the set-up on a fresh clone:
-#   make lab    create/refresh the virtual environment and open the collection in JupyterLab
+#   make lab    create/refresh the virtual environment and open the student copies (no solutions) in JupyterLab
 #   make test   create/refresh the same environment and run every test
-# Other targets: make unit (the fast loop: no notebooks, no browser, no npm), make student (student copies), make book (static site in site/), make figures, make bench.
+# Other targets: make unit (the fast loop: no notebooks, no browser, no npm), make lint (ruff, mypy), make student (student copies), make lab-instructor (the sources, with solutions), make course (an nbgrader course), make book (static site in site/), make figures, make bench.
 PYTHON ?= python3
 VENV   ?= .venv
 PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip install -q --disable-pip-version-check
 
-.PHONY: lab test unit lint student book figures bench clean venv venv-teach venv-book venv-test venv-unit
+.PHONY: lab lab-instructor course test unit lint student book figures bench clean venv venv-teach venv-book venv-test venv-unit
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -30,12 +30,12 @@ $(VENV)/.stamp-book: requirements.txt requirements-book.txt pyproject.toml $(MAT
 	$(PIP) -r requirements-book.txt
 	touch $@ $(VENV)/.stamp-lab
 
-$(VENV)/.stamp-test: requirements.txt requirements-teach.txt requirements-book.txt requirements-test.txt pyproject.toml $(MATHJAX) | $(PY)
+$(VENV)/.stamp-test: requirements.txt requirements-teach.txt requirements-book.txt requirements-test.txt requirements-lint.txt pyproject.toml $(MATHJAX) | $(PY)
 	$(PIP) -r requirements-test.txt
 	touch $@ $(VENV)/.stamp-teach $(VENV)/.stamp-book $(VENV)/.stamp-lab
 
 # the unit loop needs no npm: the test packages without the book's MathJax tarball
-$(VENV)/.stamp-unit: requirements.txt requirements-teach.txt requirements-book.txt requirements-test.txt pyproject.toml | $(PY)
+$(VENV)/.stamp-unit: requirements.txt requirements-teach.txt requirements-book.txt requirements-test.txt requirements-lint.txt pyproject.toml | $(PY)
 	$(PIP) -r requirements-test.txt
 	touch $@
 
@@ -58,7 +58,13 @@ lint: venv $(VENV)/.stamp-lint
 # as root (containers, CI boxes) JupyterLab refuses to start without --allow-root
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root)
 
-lab: venv
+# make lab opens the student copies in student/ (made on first use and then kept: a student's work is never
+# replaced; `make student` rebuilds them). The instructor's sources, with solutions and hidden tests: make lab-instructor.
+lab: venv-teach
+	test -d student || $(PY) tools/nbtool.py student --out student
+	$(VENV)/bin/jupyter lab --notebook-dir=student $(ROOT_FLAG) $(LAB_ARGS)
+
+lab-instructor: venv-teach
 	$(VENV)/bin/jupyter lab --notebook-dir=notebooks $(ROOT_FLAG) $(LAB_ARGS)
 
 test: venv-test
@@ -72,6 +78,10 @@ unit: venv-unit
 
 student: venv-teach
 	$(PY) tools/nbtool.py student --out student
+
+# an nbgrader course directory in course/ (config + one assignment per chapter; CHAPTERS="01 05" for some)
+course: venv-teach
+	$(PY) tools/course.py --out course $(CHAPTERS)
 
 figures: venv
 	$(PY) -m nblib figures --out figures-out
