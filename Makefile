@@ -7,7 +7,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 PIP    := $(PY) -m pip install -q --disable-pip-version-check
 
-.PHONY: lab lab-instructor course test unit lint student book figures bench clean venv venv-teach venv-book venv-test venv-unit
+.PHONY: lab lab-instructor course test unit lint student book book-instructor handout figures bench clean venv venv-teach venv-book venv-test venv-unit
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -89,8 +89,16 @@ figures: venv
 book: venv-book
 	$(PY) tools/build_book.py --out site
 
+# the edition with the model solutions, for instructors only (do not publish it to students)
+book-instructor: venv-book
+	$(PY) tools/build_book.py --edition instructor --out site-instructor
+
+# a chapter as a PDF handout, e.g. make handout CHAPTER=05 (needs make book first)
+handout: venv-book
+	$(PY) tools/build_book.py --pdf $(CHAPTER) --out handouts
+
 bench: venv-test
 	$(PY) benchmarks/run.py
 
 clean:
-	rm -rf student figures-out e2e-artifacts .pytest_cache site build
+	rm -rf student figures-out e2e-artifacts .pytest_cache site site-instructor handouts build
