@@ -22,8 +22,8 @@ EDITION_NOTE = {
     "instructor": "Instructor edition: contains the model solutions and hidden tests. Do not publish to students.",
 }[EDITION]
 project = "nblib: neutrosophic B-spline surfaces"
-author = "the nblib authors"
-copyright = "2026, the nblib authors"
+author = "nblib developers"
+copyright = "2026, nblib developers"
 
 extensions = ["myst_nb"]
 root_doc = "index"
@@ -56,7 +56,9 @@ html_theme_options = {
     "use_fullscreen_button": False,
     "home_page_in_toc": True,
     "show_toc_level": 2,
-    "extra_footer": f'<p class="nblib-edition">{EDITION_NOTE}</p>',
+    "extra_footer": f'<p class="nblib-edition">{EDITION_NOTE}</p>'
+    '<p class="nblib-licence">Code: BSD 3-Clause licence. Text and figures: Creative Commons '
+    'Attribution 4.0 International (CC BY 4.0).</p>',
 }
 html_last_updated_fmt = None
 html_show_sourcelink = False
