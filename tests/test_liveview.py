@@ -69,11 +69,11 @@ def test_a_view_that_reports_the_latest_update_is_live(box):
 
 def test_a_view_behind_the_kernel_is_rebuilt_then_falls_back_to_the_picture_with_a_retry(box):
     b, fig, loop = box
-    stale = fig._last_trace_edit_id - 1
+    latest = fig._last_trace_edit_id
+    assert latest > 0  # set_surface sent updates after the model opened (with number 0)
     first_id = fig.model_id
-    report(fig, stale)  # rendered, but the kernel's updates never arrived
-    probe_id = fig._last_trace_edit_id
-    assert probe_id == stale + 2  # a probe (empty restyle) was sent
+    report(fig, 0)  # rendered, but none of the kernel's updates arrived: it reports what it opened with
+    assert fig._last_trace_edit_id == latest + 1  # a probe (empty restyle) was sent
     loop.run(views._LiveWatch.IDLE_S + 2)
     assert list(b.live_status.values()) == ["rebuilt"]
     assert fig.model_id != first_id and fig in b.children  # a new front-end model, same Python object
@@ -89,6 +89,12 @@ def test_a_view_behind_the_kernel_is_rebuilt_then_falls_back_to_the_picture_with
     button.click()
     assert fig in b.children and fig.model_id != before
     report(fig, fig._last_trace_edit_id)  # the retried view comes up
+    assert list(b.live_status.values()) == ["live"]
+
+
+def test_a_view_behind_but_applying_updates_is_live(box):
+    b, fig, loop = box
+    report(fig, 1)  # an older update than the latest, but one sent after the model opened
     assert list(b.live_status.values()) == ["live"]
 
 

@@ -64,6 +64,18 @@ PLOTLY_MARKERS = {"truth": "circle", "indeterminacy": "square", "falsity": "diam
 VIEW_CONFIG = {"displaylogo": False, "plotGlPixelRatio": 1}
 """plotly config of the views: WebGL at the screen's CSS resolution (plotly's default renders 2x2 pixels
 per pixel, four times the work per frame of a drag; under software WebGL that is what limits the frame rate)."""
+_TOOLBAR_T = 36  # pixels plotly's toolbar (modebar) takes at the top right of a figure
+_LEGEND = dict(orientation="h", x=0.0, xanchor="left", y=0.0, yanchor="top", bgcolor="rgba(255,255,255,0.7)")
+"""Legends of the 3-D views: one row under the scene, outside it.  Inside the scene (top left, as before) a
+rotated view drew its z-axis label under the legend."""
+_LEGEND_B = 56  # bottom margin that holds that legend (two rows when the entries do not fit one)
+
+
+def _title(text):
+    """A 3-D view's title: left-aligned, so a long one does not run under the toolbar on the right."""
+    return dict(text=text, font=dict(size=14), x=0.01, xanchor="left", y=0.985, yanchor="top")
+
+
 _DASH = {"-": "solid", "--": "dash", "-.": "dashdot", ":": "dot"}
 _NET_GREY = "#737373"  # style.NET_COLOR "0.45" as hex, for plotly
 
@@ -275,10 +287,9 @@ class MembershipView:
                      hovermode=False)
         self.figure = _figure_widget(
             data=[layer.trace() for layer in self.layers],
-            layout=dict(template="plotly_white", height=height, margin=dict(l=0, r=0, t=40, b=0), hovermode=False,
-                        title=dict(text=title, font=dict(size=14)), scene=scene, uirevision="keep",
-                        legend=dict(x=0.0, y=1.0, bgcolor="rgba(255,255,255,0.7)", itemclick="toggle",
-                                    groupclick="togglegroup")))
+            layout=dict(template="plotly_white", height=height, margin=dict(l=0, r=0, t=50, b=_LEGEND_B),
+                        hovermode=False, title=_title(title), scene=scene, uirevision="keep",
+                        legend=dict(_LEGEND, itemclick="toggle", groupclick="togglegroup")))
         self.figure._config = dict(VIEW_CONFIG)
         self.figure.add_class("nblib-plot")
         self.figure.add_class("nblib-view3d")
@@ -519,23 +530,34 @@ def _kernel():
 
 
 def _reopen(fig):
-    """A new front-end model for ``fig`` holding its current data and layout (the old one is closed)."""
+    """A new front-end model for ``fig`` holding its current data and layout.
+
+    The old comm is detached, not closed: a view of the old model that is still drawing would otherwise
+    raise "no comm channel defined" in the page when it reports back (its reports, if any, carry old
+    edit numbers, which plotly ignores).
+    """
     from copy import deepcopy
 
-    fig.close()
-    vars(fig).pop("_repr_mimebundle_", None)  # ipywidgets' close() blocks displaying the closed widget
+    from ipywidgets.widgets.widget import _instances
+
+    old = fig.comm
+    if old is not None:
+        _instances.pop(old.comm_id, None)
+        fig.__dict__.setdefault("_nblib_old_comms", []).append(old)
+        fig.comm = None
     fig._model_id = None
     fig._widget_data = deepcopy(fig._data)
     fig._widget_layout = deepcopy(fig._layout)
     fig._trace_edit_in_process = fig._layout_edit_in_process = False
+    fig._nblib_open_edit_id = fig._last_trace_edit_id  # what the new front-end model starts from
     fig.open()
 
 
 class _LiveWatch:
     """The watchdog of a :class:`LiveBox` (see there); one tick per second on the kernel's IOLoop."""
 
-    IDLE_S = 4.0       # idle-kernel seconds a rendered view may stay behind the kernel's updates
-    UNSEEN_S = 20.0    # idle-kernel seconds a displayed view may take to report at all
+    IDLE_S = 10.0      # idle-kernel seconds a rendered view may take to answer the probe
+    UNSEEN_S = 30.0    # idle-kernel seconds a displayed view may take to report at all
     QUIET_S = 1.0      # the kernel counts as idle this long after a cell finished
 
     def __init__(self, box):
@@ -587,7 +609,11 @@ class _LiveWatch:
         if not msg or st is None or st["status"] in ("live", "picture"):
             return
         st["seen"] = True
-        if msg.get("trace_edit_id") == fig._last_trace_edit_id:
+        edit = msg.get("trace_edit_id")
+        # the latest update, or any update the kernel sent after the model opened: the browser applies
+        # the kernel's messages (perhaps behind). A dead model only ever reports the number it opened with.
+        if edit == fig._last_trace_edit_id or (isinstance(edit, int)
+                                               and edit > getattr(fig, "_nblib_open_edit_id", 0)):
             st["status"] = "live"
         elif not st["probed"]:
             self._probe(st)
@@ -727,8 +753,9 @@ class CurveView:
         # trace's line and data together makes plotly's browser side send back arrays Python cannot read)
         fig.add_trace(go.Scatter(x=[], y=[], mode="lines", line=dict(color="#000000", width=3), showlegend=False,
                                  name="N of the moved point"), 2, 2)
+        # top margin: the panel titles sit below plotly's toolbar (at t=40 it covered the right-hand titles)
         fig.update_layout(template="plotly_white", height=height, hovermode=False, dragmode=False,
-                          margin=dict(l=40, r=10, t=40, b=30), uirevision="keep",
+                          margin=dict(l=40, r=10, t=_TOOLBAR_T + 30, b=30), uirevision="keep",
                           legend=dict(orientation="h", x=0.55, y=-0.06))
         fig.update_yaxes(scaleanchor="x", scaleratio=1, row=1, col=1)
         fig.update_yaxes(range=[-0.05, 1.05], title_text="membership", row=1, col=2)
@@ -856,8 +883,8 @@ class TripleView:
                      zaxis=dict(title=dict(text="falsity F"), range=[0, 1]), aspectmode="cube",
                      camera=dict(eye=camera_eye(elevation, azimuth, 2.0)), uirevision="keep", hovermode=False)
         self.figure = _figure_widget(data=traces, layout=dict(
-            template="plotly_white", height=height, margin=dict(l=0, r=0, t=40, b=0), hovermode=False,
-            scene=scene, uirevision="keep", legend=dict(x=0.0, y=1.0, bgcolor="rgba(255,255,255,0.7)")))
+            template="plotly_white", height=height, margin=dict(l=0, r=0, t=50, b=_LEGEND_B), hovermode=False,
+            scene=scene, uirevision="keep", legend=dict(_LEGEND)))
         self.figure._config = dict(VIEW_CONFIG)
         self.figure.add_class("nblib-plot")
         self.figure.add_class("nblib-view3d")
@@ -871,8 +898,7 @@ class TripleView:
         with self.figure.batch_update():
             self.figure.data[3].update(x=[t, t], y=[i, i], z=[0.0, f])
             self.figure.data[4].update(x=[t], y=[i], z=[f], marker=dict(color=color))
-            self.figure.layout.title = dict(text=f"({t:g}, {i:g}, {f:g}): " + ", ".join(report.kinds),
-                                            font=dict(size=14))
+            self.figure.layout.title = _title(f"({t:g}, {i:g}, {f:g}): " + ", ".join(report.kinds))
 
     @property
     def camera(self):

@@ -566,17 +566,50 @@ class BackgroundLoad:
         """Wait until every pair has started running a notebook; returns how many have."""
         deadline = time.monotonic() + timeout_s
         while time.monotonic() < deadline:
+            self.remember()
             started = sum("run 1 started" in p.read_text(errors="replace") for p in self.logs if p.exists())
             if started == len(self.logs):
                 return started
             time.sleep(0.5)
         return sum("run 1 started" in p.read_text(errors="replace") for p in self.logs if p.exists())
 
+    def remember(self):
+        """Note every process under the pairs (servers, kernels, browsers) by (pid, create time)."""
+        import psutil
+
+        self.seen = getattr(self, "seen", set())
+        for p in self.procs:
+            try:
+                root = psutil.Process(p.pid)
+                for q in [root, *root.children(recursive=True)]:
+                    self.seen.add((q.pid, q.create_time()))
+            except psutil.Error:
+                pass
+
+    def survivors(self) -> list[int]:
+        """PIDs of processes the pairs started that still run (after ``stop``: none expected)."""
+        import psutil
+
+        alive = []
+        for pid, ctime in getattr(self, "seen", ()):
+            try:
+                q = psutil.Process(pid)
+                if q.create_time() == ctime and q.status() != psutil.STATUS_ZOMBIE:
+                    alive.append(pid)
+            except psutil.Error:
+                pass
+        return alive
+
     def runs(self) -> list[int]:
         """Notebook runs each pair has finished so far."""
         return [p.read_text(errors="replace").count(" finished") for p in self.logs]
 
     def stop(self, grace_s: float = 40.0):
+        """SIGTERM each pair by PID (it stops its own server, kernels and browser), wait, then SIGKILL by
+        PID whatever it left running."""
+        import psutil
+
+        self.remember()
         for p in self.procs:
             if p.poll() is None:
                 p.send_signal(signal.SIGTERM)
@@ -587,6 +620,13 @@ class BackgroundLoad:
             except subprocess.TimeoutExpired:
                 p.kill()
                 p.wait(10)
+        left = self.survivors()
+        for pid in left:
+            try:
+                psutil.Process(pid).kill()
+            except psutil.Error:
+                pass
+        return left
 
 
 def _load_worker(pattern: str, seconds: float, runs: int):

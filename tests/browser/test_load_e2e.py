@@ -54,16 +54,19 @@ _VIEWS_JS = """(area) => {
 
 @pytest.fixture(scope="module")
 def load(e2e):
-    e2e.start()
-    bg = BackgroundLoad(PAIRS, LOAD_S, e2e.artifacts / "load")
+    from e2e_harness import check_tools
+
+    check_tools()  # a clear skip -- or a failure under NBLIB_REQUIRE_BROWSER=1 -- before any load starts
+    bg = BackgroundLoad(PAIRS, LOAD_S, e2e.artifacts / "load")  # they warm up while our server starts
     try:
+        e2e.start()
         busy = bg.wait_busy(120)
-        e2e.timings["load"] = {"pairs": PAIRS, "busy": busy}
+        e2e.timings["load"] = {"pairs": PAIRS, "busy": busy, "load_average": os.getloadavg()[0]}
         yield bg
     finally:
         e2e.timings.setdefault("load", {})["background_runs_finished"] = bg.runs()
-        bg.stop()
-        e2e.ledger.snapshot()
+        left = bg.stop()
+        assert not left, f"the background pairs left processes running (SIGKILLed by PID): {left}"
 
 
 def _open(e2e, pattern):
