@@ -20,7 +20,8 @@ def _hook(controls):
 
 
 def _message_widget():
-    msg = widgets.HTML(value="")
+    # its line is reserved (min_height): a refusal shown or cleared no longer moves the plot below it
+    msg = widgets.HTML(value="", layout=widgets.Layout(min_height="1.7em"))
     msg.add_class("nblib-message")
     return msg
 
