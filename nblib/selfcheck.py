@@ -35,6 +35,7 @@ True
 >>> fingerprint(Fraction(1, 3), digits=None) == fingerprint(Fraction(333333333, 10**9), digits=None)
 False
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -99,8 +100,15 @@ def exact(value, name=None):
     """
     where = f"{name}: " if name else ""
     if isinstance(value, (list, tuple)):
-        return [exact(v, f"{name}[{k}]" if name else f"entry {k}") for k, v in enumerate(value)]
-    if hasattr(value, "ndim") and hasattr(value, "tolist") and getattr(value, "ndim", 0) >= 1:
+        return [
+            exact(v, f"{name}[{k}]" if name else f"entry {k}")
+            for k, v in enumerate(value)
+        ]
+    if (
+        hasattr(value, "ndim")
+        and hasattr(value, "tolist")
+        and getattr(value, "ndim", 0) >= 1
+    ):
         return exact(value.tolist(), name)
     if value is None or value is Ellipsis:
         raise NotYet(f"{where}no answer yet")
@@ -191,8 +199,13 @@ def check(label, test, *args, **kwargs):
         elif result is None or result is Ellipsis:
             reason = "no answer yet"
         else:
-            reason = f"the check got a {_type_name(result)} where it expects True or False"
-    except (Exception, SystemExit) as exc:  # a self-check reports; it never stops the student's notebook
+            reason = (
+                f"the check got a {_type_name(result)} where it expects True or False"
+            )
+    except (
+        Exception,
+        SystemExit,
+    ) as exc:  # a self-check reports; it never stops the student's notebook
         reason = _reason(exc)
     if reason is None:
         print(f"{label}: right")
@@ -213,16 +226,26 @@ def _canonical(value, digits):
     if isinstance(value, str):
         return "s:" + value.strip().lower()
     if isinstance(value, bool) or value is None or value is Ellipsis:
-        raise TypeError(f"cannot fingerprint {value!r}: give a number, a word or a list of them")
+        raise TypeError(
+            f"cannot fingerprint {value!r}: give a number, a word or a list of them"
+        )
     if isinstance(value, dict):
-        items = sorted((_canonical(k, digits), _canonical(v, digits)) for k, v in value.items())
+        items = sorted(
+            (_canonical(k, digits), _canonical(v, digits)) for k, v in value.items()
+        )
         return "{" + ",".join(f"{k}={v}" for k, v in items) + "}"
-    if hasattr(value, "free_symbols") and not isinstance(value, Number):  # a sympy expression
+    if hasattr(value, "free_symbols") and not isinstance(
+        value, Number
+    ):  # a sympy expression
         if value.free_symbols:
-            raise TypeError(f"cannot fingerprint the expression {value}: it still contains {sorted(map(str, value.free_symbols))}")
+            raise TypeError(
+                f"cannot fingerprint the expression {value}: it still contains {sorted(map(str, value.free_symbols))}"
+            )
         value = value.evalf(30) if not getattr(value, "is_Rational", False) else value
     if hasattr(value, "tolist") and not isinstance(value, (list, tuple)):
-        value = value.tolist()  # numpy arrays (0-d ones give a scalar) and numpy scalars
+        value = (
+            value.tolist()
+        )  # numpy arrays (0-d ones give a scalar) and numpy scalars
         if isinstance(value, (bool, str)) or value is None:
             return _canonical(value, digits)
     if isinstance(value, (list, tuple)):
@@ -234,17 +257,23 @@ def _canonical(value, digits):
     if isinstance(value, Number) or getattr(value, "is_number", False):
         if isinstance(value, Integral) and not getattr(value, "is_Float", False):
             value = int(value)
-            if abs(value) >= 2**53:  # beyond exact floats (and 10**400 beyond floats at all): exact digits
+            if (
+                abs(value) >= 2**53
+            ):  # beyond exact floats (and 10**400 beyond floats at all): exact digits
                 return "i:" + str(value)
         try:
             x = float(value)
         except (OverflowError, TypeError) as exc:
             raise ValueError(f"cannot fingerprint {value!r}: {exc}") from None
         if not math.isfinite(x):
-            raise ValueError(f"cannot fingerprint {x!r}: a fingerprint needs a finite number")
+            raise ValueError(
+                f"cannot fingerprint {x!r}: a fingerprint needs a finite number"
+            )
         x = round(x, digits)
         return "n:" + repr(0.0 if x == 0 else x)
-    raise TypeError(f"cannot fingerprint a {_type_name(value)}: give a number, a word, or a list, tuple, dict or array of them")
+    raise TypeError(
+        f"cannot fingerprint a {_type_name(value)}: give a number, a word, or a list, tuple, dict or array of them"
+    )
 
 
 def fingerprint(value, digits=9):
@@ -285,6 +314,10 @@ def fingerprint(value, digits=9):
     >>> fingerprint(10**400) == fingerprint(10**400 + 1)
     False
     """
-    if digits is not None and (not isinstance(digits, Integral) or isinstance(digits, bool) or digits < 0):
-        raise ValueError(f"digits = {digits!r}; expected a non-negative integer or None (exact)")
+    if digits is not None and (
+        not isinstance(digits, Integral) or isinstance(digits, bool) or digits < 0
+    ):
+        raise ValueError(
+            f"digits = {digits!r}; expected a non-negative integer or None (exact)"
+        )
     return hashlib.sha256(_canonical(value, digits).encode()).hexdigest()[:16]

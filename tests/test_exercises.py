@@ -36,6 +36,7 @@ Run it on one notebook and see the table of verdicts::
 The first part of this file tests ``nblib.selfcheck`` itself against hostile
 predicates and values.
 """
+
 from __future__ import annotations
 
 import ast
@@ -61,7 +62,9 @@ PENDING = {"07", "08", "09", "10", "11", "12", "13", "14", "15", "16"}
 
 
 def _load_nbtool():
-    spec = importlib.util.spec_from_file_location("nbtool", ROOT / "tools" / "nbtool.py")
+    spec = importlib.util.spec_from_file_location(
+        "nbtool", ROOT / "tools" / "nbtool.py"
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -84,23 +87,63 @@ def _run_check(test, capsys, grading=False, monkeypatch=None):
 
 @pytest.mark.parametrize(
     "test",
-    [lambda: [False], lambda: (False,), lambda: [True], lambda: np.array([]), lambda: np.array([True, True]),
-     lambda: (x for x in [True]), lambda: "yes", lambda: 1, lambda: np.float64(1.0), lambda: object(),
-     lambda: None, lambda: ..., lambda: False, lambda: np.False_, lambda: sys.exit(0), lambda: sys.exit("bye"),
-     lambda: 1 / 0, lambda: exact(0.5), lambda: undefined_name],  # noqa: F821
-    ids=["[False]", "(False,)", "[True]", "empty array", "array of True", "generator", "string", "one",
-         "float64 one", "object", "None", "Ellipsis", "False", "np.False_", "SystemExit(0)", "SystemExit(str)",
-         "ZeroDivisionError", "float for Fraction", "NameError"],
+    [
+        lambda: [False],
+        lambda: (False,),
+        lambda: [True],
+        lambda: np.array([]),
+        lambda: np.array([True, True]),
+        lambda: (x for x in [True]),
+        lambda: "yes",
+        lambda: 1,
+        lambda: np.float64(1.0),
+        lambda: object(),
+        lambda: None,
+        lambda: ...,
+        lambda: False,
+        lambda: np.False_,
+        lambda: sys.exit(0),
+        lambda: sys.exit("bye"),
+        lambda: 1 / 0,
+        lambda: exact(0.5),
+        lambda: undefined_name,  # noqa: F821
+    ],
+    ids=[
+        "[False]",
+        "(False,)",
+        "[True]",
+        "empty array",
+        "array of True",
+        "generator",
+        "string",
+        "one",
+        "float64 one",
+        "object",
+        "None",
+        "Ellipsis",
+        "False",
+        "np.False_",
+        "SystemExit(0)",
+        "SystemExit(str)",
+        "ZeroDivisionError",
+        "float for Fraction",
+        "NameError",
+    ],
 )
 def test_check_never_says_right_to_anything_but_true(test, capsys, monkeypatch):
     monkeypatch.delenv("NBGRADER_EXECUTION", raising=False)
     result, out = _run_check(test, capsys)
     assert result is None
-    assert out.startswith("Ex: not yet") and ": right" not in out and out.count("\n") == 1, out
+    assert (
+        out.startswith("Ex: not yet") and ": right" not in out and out.count("\n") == 1
+    ), out
 
 
-@pytest.mark.parametrize("test", [lambda: True, lambda: np.True_, lambda: np.array(True), lambda: bool([1])],
-                         ids=["True", "np.True_", "0-d True", "bool"])
+@pytest.mark.parametrize(
+    "test",
+    [lambda: True, lambda: np.True_, lambda: np.array(True), lambda: bool([1])],
+    ids=["True", "np.True_", "0-d True", "bool"],
+)
 def test_check_says_right_to_true(test, capsys, monkeypatch):
     result, out = _run_check(test, capsys, monkeypatch=monkeypatch)
     assert result is None and out == "Ex: right\n"
@@ -111,7 +154,9 @@ def test_check_raises_only_under_nbgrader(capsys, monkeypatch):
     _, out = _run_check(lambda: False, capsys, monkeypatch=monkeypatch)
     assert out == "Ex: not yet\n"
     monkeypatch.setenv("NBGRADER_EXECUTION", "autograde")
-    with pytest.raises(NotYet, match=r"^Ex: not yet \(expected a Fraction, got float\)$"):
+    with pytest.raises(
+        NotYet, match=r"^Ex: not yet \(expected a Fraction, got float\)$"
+    ):
         check("Ex", lambda: exact(0.5) == Fraction(1, 2))
     assert capsys.readouterr().out == "Ex: not yet (expected a Fraction, got float)\n"
     assert check("Ex", lambda: True) is None  # a right answer never raises
@@ -147,8 +192,14 @@ def test_check_reasons_are_one_readable_line(capsys, monkeypatch):
 
 @pytest.mark.parametrize(
     "value, expected",
-    [(3, Fraction(3)), (Fraction(2, 4), Fraction(1, 2)), (np.int64(5), Fraction(5)), (10**400, Fraction(10**400)),
-     ([1, Fraction(1, 3)], [Fraction(1), Fraction(1, 3)]), (np.array([1, 2]), [Fraction(1), Fraction(2)])],
+    [
+        (3, Fraction(3)),
+        (Fraction(2, 4), Fraction(1, 2)),
+        (np.int64(5), Fraction(5)),
+        (10**400, Fraction(10**400)),
+        ([1, Fraction(1, 3)], [Fraction(1), Fraction(1, 3)]),
+        (np.array([1, 2]), [Fraction(1), Fraction(2)]),
+    ],
 )
 def test_exact_accepts_exact_rationals(value, expected):
     assert exact(value) == expected
@@ -156,11 +207,22 @@ def test_exact_accepts_exact_rationals(value, expected):
 
 def test_exact_accepts_sympy_rationals():
     sympy = pytest.importorskip("sympy")
-    assert exact(sympy.Rational(2, 3)) == Fraction(2, 3) and type(exact(sympy.Integer(4))) is Fraction
+    assert (
+        exact(sympy.Rational(2, 3)) == Fraction(2, 3)
+        and type(exact(sympy.Integer(4))) is Fraction
+    )
 
 
-@pytest.mark.parametrize("value, got", [(0.5, "float"), (np.float64(0.5), "float64"), (True, "bool"), ("1/2", "str"),
-                                        ([Fraction(1, 2), 0.5], "float")])
+@pytest.mark.parametrize(
+    "value, got",
+    [
+        (0.5, "float"),
+        (np.float64(0.5), "float64"),
+        (True, "bool"),
+        ("1/2", "str"),
+        ([Fraction(1, 2), 0.5], "float"),
+    ],
+)
 def test_exact_refuses_floats_and_says_so(value, got):
     with pytest.raises(NotYet, match=f"expected a Fraction, got {got}$"):
         exact(value)
@@ -175,13 +237,29 @@ def test_exact_refuses_sympy_floats_and_symbols():
 
 def test_fingerprint_of_hostile_values():
     sympy = pytest.importorskip("sympy")
-    assert fingerprint(np.array(0.5)) == fingerprint(0.5) == fingerprint(sympy.Rational(1, 2))
-    assert fingerprint(10**400) != fingerprint(10**400 + 1)  # exact digits beyond floats
+    assert (
+        fingerprint(np.array(0.5))
+        == fingerprint(0.5)
+        == fingerprint(sympy.Rational(1, 2))
+    )
+    assert fingerprint(10**400) != fingerprint(
+        10**400 + 1
+    )  # exact digits beyond floats
     assert fingerprint(2**60) != fingerprint(2**60 + 1)
-    assert fingerprint(np.array([[1, 2], [3, 4]])) == fingerprint([[1.0, 2.0], [3.0, 4.0]])
-    for bad, error in [(float("nan"), ValueError), (float("inf"), ValueError), (True, TypeError), (None, TypeError),
-                       ((x for x in [1]), TypeError), (1j, TypeError), (sympy.Symbol("w") + 1, TypeError),
-                       (object(), TypeError), (np.array([np.nan]), ValueError)]:
+    assert fingerprint(np.array([[1, 2], [3, 4]])) == fingerprint(
+        [[1.0, 2.0], [3.0, 4.0]]
+    )
+    for bad, error in [
+        (float("nan"), ValueError),
+        (float("inf"), ValueError),
+        (True, TypeError),
+        (None, TypeError),
+        ((x for x in [1]), TypeError),
+        (1j, TypeError),
+        (sympy.Symbol("w") + 1, TypeError),
+        (object(), TypeError),
+        (np.array([np.nan]), ValueError),
+    ]:
         with pytest.raises(error):
             fingerprint(bad)
     with pytest.raises(ValueError, match="digits"):
@@ -190,8 +268,12 @@ def test_fingerprint_of_hostile_values():
 
 def test_exact_fingerprint_tells_close_rationals_apart():
     """digits=None compares exactly: 7/20 is not 529/1500, and a float is refused with its type."""
-    assert fingerprint(Fraction(529, 1500), digits=None) != fingerprint(Fraction(7, 20), digits=None)
-    assert fingerprint([Fraction(1, 3), 2], digits=None) == fingerprint((Fraction(2, 6), Fraction(2)), digits=None)
+    assert fingerprint(Fraction(529, 1500), digits=None) != fingerprint(
+        Fraction(7, 20), digits=None
+    )
+    assert fingerprint([Fraction(1, 3), 2], digits=None) == fingerprint(
+        (Fraction(2, 6), Fraction(2)), digits=None
+    )
     with pytest.raises(NotYet, match="got float"):
         fingerprint([Fraction(1, 3), 0.5], digits=None)
 
@@ -235,7 +317,9 @@ def exercises(teacher):
     pairs = []
     for k, cell in enumerate(teacher.cells):
         if cell.cell_type == "code" and nbtool.is_answer(cell):
-            following = next((c for c in teacher.cells[k + 1:] if nbtool.is_check(c)), None)
+            following = next(
+                (c for c in teacher.cells[k + 1 :] if nbtool.is_check(c)), None
+            )
             pairs.append((cell, following))
     return pairs
 
@@ -250,10 +334,14 @@ def case_problems(teacher):
             problems.append(f"{gid}: no check cell after the answer cell")
         verdicts = [c.get("verdict") for c in cases]
         if any(v not in ("right", "not yet") for v in verdicts):
-            problems.append(f"{gid}: a verdict other than 'right' / 'not yet': {verdicts}")
+            problems.append(
+                f"{gid}: a verdict other than 'right' / 'not yet': {verdicts}"
+            )
         if verdicts.count("not yet") < 2 or verdicts.count("right") < 1:
-            problems.append(f"{gid}: {verdicts.count('not yet')} wrong and {verdicts.count('right')} right cases; "
-                            "expected at least 2 and 1")
+            problems.append(
+                f"{gid}: {verdicts.count('not yet')} wrong and {verdicts.count('right')} right cases; "
+                "expected at least 2 and 1"
+            )
         names = [c.get("name") for c in cases]
         if len(set(names)) != len(names) or not all(names):
             problems.append(f"{gid}: case names must be present and distinct")
@@ -271,40 +359,67 @@ def harness_notebook(teacher):
     student = nbtool.student_copy(teacher)
     answers = {_meta(a).get("grade_id"): (a, c) for a, c in exercises(teacher)}
     by_check = {}
-    for gid, (answer, check_cell) in answers.items():
+    for gid, (_, check_cell) in answers.items():
         if check_cell is not None:
             by_check.setdefault(_meta(check_cell)["grade_id"], []).append(gid)
     cells = []
     for cell in student.cells:
         cells.append(cell)
         if nbtool.is_answer(cell) and cell.cell_type == "code":
-            cell.metadata["nblib_harness"] = {"grade_id": _meta(cell)["grade_id"], "case": "placeholder",
-                                              "role": "answer"}
+            cell.metadata["nblib_harness"] = {
+                "grade_id": _meta(cell)["grade_id"],
+                "case": "placeholder",
+                "role": "answer",
+            }
         if not nbtool.is_check(cell):
             continue
         cid = _meta(cell)["grade_id"]
-        teacher_check = next(c for c in teacher.cells if _meta(c).get("grade_id") == cid)
+        teacher_check = next(
+            c for c in teacher.cells if _meta(c).get("grade_id") == cid
+        )
         hidden = "\n".join(HIDDEN_RE.findall(teacher_check.source)) or "pass"
         for gid in by_check.get(cid, []):
-            cell.metadata["nblib_harness"] = {"grade_id": gid, "case": "placeholder", "role": "check",
-                                              "verdict": "not yet"}
-            cells.append(_harness_cell(hidden, grade_id=gid, case="placeholder", role="hidden"))
+            cell.metadata["nblib_harness"] = {
+                "grade_id": gid,
+                "case": "placeholder",
+                "role": "check",
+                "verdict": "not yet",
+            }
+            cells.append(
+                _harness_cell(hidden, grade_id=gid, case="placeholder", role="hidden")
+            )
             answer = answers[gid][0]
-            model = {"name": "model solution", "source": answer.source, "verdict": "right"}
-            reset = "for _name in %r:\n    globals().pop(_name, None)" % (_defined_names(answer.source),)
+            model = {
+                "name": "model solution",
+                "source": answer.source,
+                "verdict": "right",
+            }
+            names = _defined_names(answer.source)
+            reset = f"for _name in {names!r}:\n    globals().pop(_name, None)"
             for case in [*_cases(answer), model]:
                 tag = {"grade_id": gid, "case": case["name"]}
                 cells.append(_harness_cell(reset, role="reset", **tag))
                 cells.append(_harness_cell(case["source"], role="answer", **tag))
-                cells.append(_harness_cell(cell.source, role="check", verdict=case["verdict"],
-                                           says=case.get("says", ""), **tag))
+                cells.append(
+                    _harness_cell(
+                        cell.source,
+                        role="check",
+                        verdict=case["verdict"],
+                        says=case.get("says", ""),
+                        **tag,
+                    )
+                )
                 cells.append(_harness_cell(hidden, role="hidden", **tag))
     student.cells = cells
     return student
 
 
 def _text(cell):
-    return "".join(o.get("text", "") for o in cell.get("outputs", []) if o.get("output_type") == "stream")
+    return "".join(
+        o.get("text", "")
+        for o in cell.get("outputs", [])
+        if o.get("output_type") == "stream"
+    )
 
 
 def _errors(cell):
@@ -312,16 +427,26 @@ def _errors(cell):
 
 
 def run_harness(path, timeout=600):
-    """Execute the harness notebook of one chapter; return its rows ``(grade_id, case, expected, check, hidden, problems)``."""
+    """Execute the harness notebook of one chapter.
+
+    Returns the rows ``(grade_id, case, expected, check, hidden, message, problems)``.
+    """
     from nbclient import NotebookClient
 
     teacher = nbformat.read(path, as_version=4)
     nb = harness_notebook(teacher)
     old = os.environ.get("NBGRADER_EXECUTION")
-    os.environ["NBGRADER_EXECUTION"] = "autograde"  # the kernel inherits it: check() raises on 'not yet'
+    os.environ["NBGRADER_EXECUTION"] = (
+        "autograde"  # the kernel inherits it: check() raises on 'not yet'
+    )
     try:
-        NotebookClient(nb, timeout=timeout, kernel_name="python3", allow_errors=True,
-                       resources={"metadata": {"path": str(path.parent)}}).execute()
+        NotebookClient(
+            nb,
+            timeout=timeout,
+            kernel_name="python3",
+            allow_errors=True,
+            resources={"metadata": {"path": str(path.parent)}},
+        ).execute()
     finally:
         if old is None:
             os.environ.pop("NBGRADER_EXECUTION", None)
@@ -337,13 +462,24 @@ def run_harness(path, timeout=600):
             current[key] = {"answer_error": _errors(cell)[0].get("ename")}
         elif tag["role"] == "check":
             row = current.setdefault(key, {})
-            row.update(expected=tag["verdict"], says=tag.get("says", ""), text=_text(cell), errors=_errors(cell),
-                       out=[o for o in cell.outputs if o.get("output_type") == "execute_result"])
+            row.update(
+                expected=tag["verdict"],
+                says=tag.get("says", ""),
+                text=_text(cell),
+                errors=_errors(cell),
+                out=[
+                    o for o in cell.outputs if o.get("output_type") == "execute_result"
+                ],
+            )
         elif tag["role"] == "hidden":
             row = current.setdefault(key, {})
             errors = _errors(cell)
             row["hidden"] = "not yet" if errors else "right"
-            row["hidden_error"] = f"{errors[0].get('ename')}: {errors[0].get('evalue')}"[:160] if errors else ""
+            row["hidden_error"] = (
+                f"{errors[0].get('ename')}: {errors[0].get('evalue')}"[:160]
+                if errors
+                else ""
+            )
             rows.append(_verdict_row(key, row))
     return rows
 
@@ -362,17 +498,25 @@ def _verdict_row(key, row):
     if check != row["expected"]:
         problems.append(f"check says {check!r}, expected {row['expected']!r}")
     if row["hidden"] != row["expected"]:
-        problems.append(f"hidden tests say {row['hidden']!r} ({row['hidden_error']}), expected {row['expected']!r}")
+        problems.append(
+            f"hidden tests say {row['hidden']!r} ({row['hidden_error']}), expected {row['expected']!r}"
+        )
     raised = [e.get("ename") for e in errors]
     if check == "not yet" and raised != ["NotYet"]:
-        problems.append(f"under nbgrader a 'not yet' must raise NotYet, the cell raised {raised}")
+        problems.append(
+            f"under nbgrader a 'not yet' must raise NotYet, the cell raised {raised}"
+        )
     if check == "right" and raised:
         problems.append(f"a 'right' check cell raised {raised}")
     if row.get("out"):
         problems.append("the check cell shows an Out[...] value")
     if row.get("says") and row["says"] not in row.get("text", ""):
-        problems.append(f"the check's line does not say {row['says']!r}: {row.get('text', '').strip()!r}")
-    message = "; ".join(m.group(3) or "" for m in lines if m and m.group(2) == "not yet")
+        problems.append(
+            f"the check's line does not say {row['says']!r}: {row.get('text', '').strip()!r}"
+        )
+    message = "; ".join(
+        m.group(3) or "" for m in lines if m and m.group(2) == "not yet"
+    )
     return gid, case, row["expected"], check, row["hidden"], message, problems
 
 
@@ -390,15 +534,23 @@ def test_check_and_grader_agree_on_every_case(path):
     if path.name[:2] in PENDING:
         pytest.skip(f"{path.name}: mutation cases not written yet (issue 19)")
     rows = run_harness(path)
-    bad = [f"{gid} / {case}: " + "; ".join(problems) for gid, case, *_, problems in rows if problems]
+    bad = [
+        f"{gid} / {case}: " + "; ".join(problems)
+        for gid, case, *_, problems in rows
+        if problems
+    ]
     assert rows and not bad, "\n".join(bad)
 
 
 def format_table(rows):
-    lines = [f"{'exercise':<14} {'case':<44} {'expected':<8} {'check':<8} {'hidden':<8} problems / check says"]
-    for gid, case, expected, check, hidden, message, problems in rows:
+    lines = [
+        f"{'exercise':<14} {'case':<44} {'expected':<8} {'check':<8} {'hidden':<8} problems / check says"
+    ]
+    for gid, case, expected, said, hidden, message, problems in rows:
         note = "; ".join(problems) if problems else message
-        lines.append(f"{gid:<14} {case[:44]:<44} {expected:<8} {check:<8} {hidden:<8} {note}")
+        lines.append(
+            f"{gid:<14} {case[:44]:<44} {expected:<8} {said:<8} {hidden:<8} {note}"
+        )
     return "\n".join(lines)
 
 
