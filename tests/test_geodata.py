@@ -401,3 +401,17 @@ def test_coast_explorer_refuses_bad_initial_scales_with_the_library_message():
 
     with pytest.raises(ValueError, match="relief_scale = 0.0"):
         coast_explorer(small_grid(), relief_scale=0.0)
+
+
+def test_the_class_map_counts_each_kind_of_point():
+    # by hand: -50, -80 are sea below the flag; two points at -1 m; one at 0 m; one land point
+    g = elevation_grid([0.0, 0.1, 0.2], [0.0, 0.1], [[-50.0, -1.0, 90.0], [-80.0, -1.0, 0.0]])
+    ax = maps.plot_classes(g)
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        "sea below -1 m: 2 points", "exactly -1 m: 2", "exactly 0 m: 1", "land: 1"]
+    kinds = ax.collections[0].get_array().reshape(2, 3)
+    assert kinds.tolist() == [[0, 1, 3], [0, 1, 2]]
+    assert "km" in ax.get_xlabel()
+    plt.close(ax.figure)
+    with pytest.raises(TypeError, match="flag_value = 'x'"):
+        maps.plot_classes(g, flag_value="x")
