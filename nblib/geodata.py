@@ -401,8 +401,7 @@ def elevation_grid(lon, lat, height, origin=None, true_scale_lat=None, source=""
         true_scale_lat = float(lat[0] + lat[-1]) / 2
     x, _ = project_lonlat(lon, np.full(lon.size, float(lat[0])), origin, true_scale_lat)
     _, y = project_lonlat(np.full(lat.size, float(lon[0])), lat, origin, true_scale_lat)
-    _checks.reals(x, "x (the projected lon)")    # the projection never gives inf; a last guard
-    if isinstance(source, str) is False:
+    if not isinstance(source, str):
         raise TypeError(f"source = {_checks._describe(source)}; expected a string")
     return ElevationGrid(lon=lon, lat=lat, height=height, x=x, y=y, origin=(float(origin[0]), float(origin[1])),
                          true_scale_lat=float(true_scale_lat), source=source)
