@@ -18,6 +18,30 @@ PNG (nbconvert skips a widget view whose state is not stored; JupyterLab shows
 the PNG of an untrusted, not yet re-run notebook, because the widget renderer
 is not "safe").
 
+Never a blank view
+------------------
+On a loaded machine plotly's live views used to come up as empty axes for good:
+anywidget 0.11 gives every model 2 s to import its ``_esm`` -- for plotly a
+5 MB bundle, parsed again for every view -- and drops all later kernel messages
+to a model that missed it (``[anywidget] Failed to initialize model.``).  What
+was chosen, and why (issue 22):
+
+* upstream first: no anywidget release after 0.11.0 exists and the 2 s limit
+  was added on purpose (manzt/anywidget#828); plotly 7.2 is the latest plotly;
+* the real fix is :mod:`nblib.widgets._frontend`: the views' ``_esm`` is a
+  small loader that meets the 2 s easily, loads plotly's bundle *once per
+  page* (kept on ``globalThis``; a second view, a re-run or a rebuild reuses it)
+  and replays the kernel messages that arrived meanwhile;
+* the backstop is :class:`LiveBox`'s kernel-side watchdog: a view whose browser
+  side stays behind the kernel is rebuilt once, then replaced by its stored
+  picture with a one-line "retry the live view" button;
+* ``tests/browser/test_load_e2e.py`` reproduces the failure on demand (other
+  JupyterLab servers with Chromium running notebooks at once) and checks both.
+
+The loader also commits a 3-D camera wherever the mouse button is released
+(plotly stores it only on a mouse-up on its canvas; a quick drag released
+outside left the next update to snap the view back).
+
 Layers
 ------
 A view is a list of :class:`Layer` objects (surface, points or lines), each

@@ -423,7 +423,14 @@ def open_and_run_all(page, server, nb: str, mon) -> tuple[float, list]:
     """
     t0 = time.monotonic()
     page.goto(server.url(nb))
-    opened = page.wait_for_function(_OPENED_JS, arg=nb).json_value()
+    for _ in range(20):
+        opened = page.wait_for_function(_OPENED_JS, arg=nb).json_value()
+        # a loaded machine: Lab asks whether to keep waiting for its loading screen -- a student waits
+        if opened != "idle" and "Keep Waiting" in str(opened):
+            page.locator(".jp-Dialog button", has_text="Keep Waiting").first.click()
+            page.wait_for_timeout(500)
+            continue
+        break
     assert opened == "idle", f"{nb}: JupyterLab did not open it: {opened}"
     open_s = round(time.monotonic() - t0, 2)
     page.evaluate("() => window.jupyterapp.commands.execute('notebook:clear-all-cell-outputs')")

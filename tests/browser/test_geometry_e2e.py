@@ -484,6 +484,40 @@ def _drive_sweep(s: Session):
     assert json.loads(v3["camera"])["eye"] == eye2, (f"{s.nb}: the sweep reset the camera: "
                                                     f"{eye2} -> {json.loads(v3['camera'])['eye']}")
 
+    # a quick drag released outside the 3-D canvas: plotly itself stores the camera only on a mouse-up
+    # on the canvas, so the camera on screen was not kept and the next sweep step snapped the view back
+    # (issue 22). The camera the student sees must be the one kept: in the layout, in Python, after a step.
+    b = gd.bounding_box()
+    cx, cy = b["x"] + b["width"] * 0.5, b["y"] + b["height"] * 0.55
+    s.page.mouse.move(cx, cy)
+    s.page.mouse.down()
+    s.page.mouse.move(cx - 90, cy - 25, steps=3)
+    s.page.mouse.move(max(2, b["x"] - 30), cy - 25, steps=2)  # out of the view, to the left
+    s.page.mouse.up()
+    s.wait(lambda: not _close(_seen_eye(gd), eye2, 1e-3), "the quick drag to turn the view")
+    s.page.wait_for_timeout(600)
+    seen = _seen_eye(gd)
+    s.t["quick_drag"] = f"eye {eye2} -> seen {seen}"
+    s.wait(lambda: _close(json.loads(_view(s, gd)["camera"])["eye"], seen),
+           "the camera on screen to be stored in the layout after a drag released outside the view")
+    _, v4 = step("sweep-after-quick-drag")
+    after = _seen_eye(gd)
+    assert _close(after, seen), f"{s.nb}: the sweep snapped the view back after a quick drag: {seen} -> {after}"
+    assert _close(json.loads(v4["camera"])["eye"], seen), f"{s.nb}: layout camera {v4['camera']} != seen {seen}"
+
+
+_SEEN_EYE_JS = """(gd) => { const sc = gd._fullLayout && gd._fullLayout.scene && gd._fullLayout.scene._scene;
+  if (!sc) return null; const c = sc.getCamera(); return c.eye; }"""
+
+
+def _seen_eye(gd):
+    """The camera eye the student sees (the WebGL scene's own camera, not the layout's copy)."""
+    return gd.evaluate(_SEEN_EYE_JS)
+
+
+def _close(a, b, tol=1e-6):
+    return a is not None and b is not None and all(abs(float(a[k]) - float(b[k])) <= tol for k in "xyz")
+
 
 def _check_isocurve(s: Session, view, u: float):
     """Q_j(u) = sum_i B_i,3(u) P_ij (cubic Bezier in u: clamped knots, 4 rows) for x, y and truth."""
