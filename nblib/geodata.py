@@ -36,8 +36,8 @@ up, negative below sea level) to data that :func:`nblib.fit_surface` can fit:
    resolution cannot say which side the place is on; or the value is a
    placeholder), and truth and falsity share the rest according to how
    decisive the height is.  Hence :math:`T + I + F = 1 - (1 - e)(1 - I) \le
-   1`, with the shortfall only where the height is within one scale of the
-   level and nothing else is uncertain, and ``T = 1`` only where ``I = 0``.
+   1`, with the shortfall ``(1 - e)(1 - I)`` only at unflagged points within one
+   scale of the level (and not on it), and ``T = 1`` only where ``I = 0``.
    The rule is a *modelling choice*, not a property of the data; its
    parameters are arguments so that it can be changed and its effect seen.
 
@@ -596,8 +596,9 @@ def level_memberships(heights, level=0.0, side="below", truth_scale=20.0, falsit
 
     So ``T + I + F = 1 - (1 - e)(1 - I) <= 1``: equal to 1 where the height
     is decisive (``e = 1``) or the answer fully open (``I = 1``); below 1 by
-    the missing evidence ``(1 - e)(1 - I)`` where the height lies within a
-    scale of the level and nothing else makes it indeterminate.  ``T = 1``
+    the missing evidence ``(1 - e)(1 - I)`` at unflagged points within one
+    scale of the level (not on it): what the height does not decide and
+    the crossing does not leave open.  ``T = 1``
     needs ``I = 0``: the two never meet.
 
     Parameters
