@@ -17,9 +17,11 @@ Cases (cubic nets, three memberships each):
   rule written here, saturating within 5 m (:func:`saturating_rule`): about
   3,000 active bounds.
 
-For each case the script times, in one run with one BLAS thread:
+For each case the script times, in one run with one BLAS thread (CPU time
+of this process, the work done, and wall time, which other users of the
+machine inflate; best of ``--repeat`` runs):
 
-* the whole ``fit_surface`` call as the library does it (best of ``--repeat``);
+* the whole ``fit_surface`` call as the library does it;
 * the whole call on the bvls path (the active-set step switched off);
 * the bounded solves alone on the same normal equations, for every solver:
   the library's active-set method, scipy's bvls, bvls started from the
@@ -261,31 +263,41 @@ def capture_systems(data, kwargs):
     return s, systems
 
 
+class Best:
+    """Best wall and CPU time over repeated runs (CPU: this process, one BLAS thread, so the work done)."""
+
+    def __init__(self):
+        self.wall = self.cpu = np.inf
+
+    def __enter__(self):
+        self._t = (time.perf_counter(), time.process_time())
+        return self
+
+    def __exit__(self, *exc):
+        self.wall = min(self.wall, time.perf_counter() - self._t[0])
+        self.cpu = min(self.cpu, time.process_time() - self._t[1])
+
+
 def time_fit(data, kwargs, repeat, bvls_path=False):
     original = fit_module._active_set_solve
     if bvls_path:
         fit_module._active_set_solve = lambda *a, **k: None
+    best = Best()
     try:
-        best = np.inf
         for _ in range(repeat):
-            t0 = time.perf_counter()
-            s = nblib.fit_surface(*data[:2], *data[2], progress=False, **kwargs)
-            best = min(best, time.perf_counter() - t0)
+            with best:
+                s = nblib.fit_surface(*data[:2], *data[2], progress=False, **kwargs)
     finally:
         fit_module._active_set_solve = original
     return best, s
 
 
 def time_solver(fn, systems, repeat):
-    best, results = np.inf, None
+    best, results = Best(), None
     with fit_module._small_dense_blas():
         for _ in range(repeat):
-            out = []
-            t0 = time.perf_counter()
-            for H, b, L, start in systems:
-                out.append(fn(H, b, L, start))
-            best = min(best, time.perf_counter() - t0)
-            results = out
+            with best:
+                results = [fn(H, b, L, start) for H, b, L, start in systems]
     return best, results
 
 
@@ -391,38 +403,39 @@ def main():
                     kkt_violation(H, b, c) for (H, b, _, _), c in zip(systems, results)
                 )
                 note = f"objective vs bvls {rel:.0e} relative, KKT violation {kkt:.0e}"
+            t, t_ref = times[name], times["bvls"]
             print(
-                f"    {name:12s} {times[name]:7.3f} s  {times[name] / times['bvls']:6.3f} x bvls   {note}"
+                f"    {name:12s} {t.cpu:7.3f} s CPU {t.wall:7.3f} s wall  "
+                f"{t.cpu / t_ref.cpu:6.3f} x bvls   {note}"
             )
-        ratio = new_fit / times["bvls"]
+        ratio = new_fit.cpu / times["bvls"].cpu
         print(
-            f"    whole fit: {new_fit:.3f} s ({ratio:.3f} x bvls alone); on the bvls path {old_fit:.3f} s "
+            f"    whole fit: {new_fit.cpu:.3f} s CPU, {new_fit.wall:.3f} s wall ({ratio:.3f} x bvls alone, CPU; "
+            f"{new_fit.wall / times['bvls'].wall:.3f} x wall); on the bvls path {old_fit.cpu:.3f} s CPU "
             f"(max |control difference| {same:.1e})\n"
         )
         rows.append(
-            (
-                label,
-                sum(active),
-                old_fit,
-                new_fit,
-                times["bvls"],
-                times["active-set"],
-                ratio,
-            )
+            (label, sum(active), old_fit, new_fit, times["bvls"], times["active-set"])
         )
 
     print(
-        f"{'case':18s} {'active':>6s} {'fit, bvls path':>15s} {'fit, now':>9s} {'bvls alone':>11s} "
-        f"{'active-set':>11s} {'fit now / bvls':>15s}"
+        "CPU seconds (wall in brackets); the ratio is the whole fit now over bvls alone on its normal equations"
     )
-    for label, act, old_fit, new_fit, bv, aset, ratio in rows:
-        print(
-            f"{label:18s} {act:6d} {old_fit:13.3f} s {new_fit:7.3f} s {bv:9.3f} s {aset:9.3f} s {ratio:13.3f}"
-        )
-    target = next(r for r in rows if r[0] == "nb13 40x30")[6]
     print(
-        f"target: whole nb13 40x30 fit <= 0.15 x bvls alone -> {target:.3f} x, "
-        f"{'met' if target <= 0.15 else 'not met'}"
+        f"{'case':18s} {'active':>6s} {'fit, bvls path':>17s} {'fit, now':>15s} {'bvls alone':>17s} "
+        f"{'active-set':>15s} {'ratio':>6s}"
+    )
+    for label, act, old_fit, new_fit, bv, aset in rows:
+        cells = [f"{t.cpu:7.3f} ({t.wall:6.2f})" for t in (old_fit, new_fit, bv, aset)]
+        print(
+            f"{label:18s} {act:6d} {cells[0]:>17s} {cells[1]:>15s} {cells[2]:>17s} {cells[3]:>15s} "
+            f"{new_fit.cpu / bv.cpu:6.3f}"
+        )
+    row = next(r for r in rows if r[0] == "nb13 40x30")
+    target = row[3].cpu / row[4].cpu
+    print(
+        f"target: whole nb13 40x30 fit <= 0.15 x bvls alone -> {target:.3f} x (CPU), "
+        f"{row[3].wall / row[4].wall:.3f} x (wall): {'met' if target <= 0.15 else 'not met'}"
     )
     if args.memory:
         memory_check(1_000_000, 20, 4)

@@ -500,12 +500,18 @@ def _small_dense_blas():
     little on them, and on a busy machine an oversubscribed BLAS thread pool
     makes each small solve tens of milliseconds slower (measured: a GCV fit of
     a 16 x 10 net took 5-13 s with the default pool, 0.2 s single-threaded).
+    scipy's BLAS is a library of its own: it is loaded first, since the limit
+    applies only to libraries already loaded.
     """
     try:
         from threadpoolctl import threadpool_limits
     except ImportError:
         yield
         return
+    try:
+        import scipy.linalg  # noqa: F401
+    except ImportError:
+        pass
     with threadpool_limits(limits=1, user_api="blas"):
         yield
 
@@ -527,19 +533,70 @@ def _cholesky(H, what):
     return L
 
 
+def _banded_rss(gram, R, rhs, zz, candidates):
+    """``RSS / N = zz - c^T rhs - lambda c^T R c`` per candidate and right-hand side, ``c`` solving
+    ``(G + lambda R) c = rhs`` by banded Cholesky; ``None`` without scipy or if a factorisation fails."""
+    try:
+        from scipy.linalg import cho_solve_banded, cholesky_banded
+    except ImportError:
+        return None
+
+    gram_band, R_band = _lower_bands(gram, R)
+    C = np.empty((candidates.size,) + rhs.shape)
+    for i, lam in enumerate(candidates):
+        try:
+            factor = cholesky_banded(
+                gram_band + lam * R_band, lower=True, check_finite=False
+            )
+        except np.linalg.LinAlgError:
+            return None
+        C[i] = cho_solve_banded((factor, True), rhs, check_finite=False)
+    RC = (R @ C.transpose(1, 0, 2).reshape(rhs.shape[0], -1)).reshape(
+        rhs.shape[0], *C.shape[::2]
+    )
+    cRc = np.einsum("kif,ikf->kf", C, RC)  # one matrix product for every candidate
+    return zz[None, :] - np.einsum("kif,if->kf", C, rhs) - candidates[:, None] * cRc
+
+
+def _lower_bands(*matrices):
+    """Symmetric matrices in LAPACK's lower band storage (``band[k, j] = A[j + k, j]``), one common width."""
+    width = max(int(np.max(np.subtract(*np.nonzero(A)), initial=0)) for A in matrices)
+    size = matrices[0].shape[0]
+    bands = []
+    for A in matrices:
+        band = np.zeros((width + 1, size))
+        for k in range(width + 1):
+            band[k, : size - k] = np.diagonal(A, -k)
+        bands.append(band)
+    return bands
+
+
+def _solve_spd(A, b):
+    """``A^{-1} b`` for symmetric positive definite ``A``: Cholesky through scipy if installed (half
+    the work of LU, no condition estimate), else numpy's LU; ``LinAlgError`` if ``A`` is not."""
+    try:
+        from scipy.linalg import cho_factor, cho_solve
+    except ImportError:
+        return np.linalg.solve(A, b)
+    return cho_solve(
+        cho_factor(A, lower=True, check_finite=False), b, check_finite=False
+    )
+
+
 def _solve_lower(L, B, transpose=False):
     """``L^{-1} B`` (``L^{-T} B`` with ``transpose``) for a lower-triangular ``L``.
 
     LAPACK's triangular solve through scipy when it is installed (a 1,200 x
     1,200 ``L^{-1} R`` in 0.05 s on one thread), else numpy's general solver
-    (0.18 s: it factorises ``L`` again).
+    (0.15 s: it factorises ``L`` again).  ``L`` is handed over as the
+    Fortran-ordered upper factor ``L^T``, so it is not copied.
     """
     try:
         from scipy.linalg import solve_triangular
     except ImportError:
         return np.linalg.solve(L.T if transpose else L, B)
     return solve_triangular(
-        L, B, lower=True, trans=1 if transpose else 0, check_finite=False
+        L.T, B, lower=False, trans=0 if transpose else 1, check_finite=False
     )
 
 
@@ -630,11 +687,13 @@ def _active_set_solve(H, b, start=None, max_iter=100):
     for _ in range(max_iter):
         free = ~(lo | hi)
         idx = np.flatnonzero(free)
-        c = hi.astype(np.float64)
+        c = hi.astype(np.float64)  # the bounds' values; 0 on the free set for now
         if idx.size:
-            rhs = b[idx] - H[np.ix_(idx, np.flatnonzero(hi))].sum(axis=1)
+            rows = H.take(
+                idx, axis=0
+            )  # contiguous rows: 3x faster than fancy 2-D indexing
             try:
-                c[idx] = np.linalg.solve(H[np.ix_(idx, idx)], rhs)
+                c[idx] = _solve_spd(rows.take(idx, axis=1), b[idx] - rows @ c)
             except np.linalg.LinAlgError:
                 return None
         g = H @ c - b
@@ -674,7 +733,11 @@ def _gcv(gram, rhs, zz, R, n, candidates):
     ``G = L L^T`` and ``L^{-1} R L^{-T} = U diag(s) U^T``, and ``d_i = 1 / (1 + lambda s_i)``,
     ``tr H = sum d_i`` and, with ``q = U^T L^{-1} rhs``,
     ``RSS / N = zz - sum q_i^2 (2 d_i - d_i^2)`` -- one factorisation and one
-    eigendecomposition for all candidates.  Otherwise (data gaps: ``G``
+    eigendecomposition for all candidates.  With scipy installed only the
+    eigenvalues are computed (``tr H``) and ``RSS / N = zz - c^T rhs - lambda c^T R c``
+    comes from the banded Cholesky factor of ``G + lambda R`` (``c`` its
+    solution), which both matrices' band structure makes cheap: 0.30 s
+    instead of 0.44 s CPU for a 40 x 30 net.  Otherwise (data gaps: ``G``
     singular) every candidate is factorised separately.
     """
     candidates = np.asarray(candidates, dtype=np.float64)
@@ -683,13 +746,20 @@ def _gcv(gram, rhs, zz, R, n, candidates):
     except np.linalg.LinAlgError:
         L = None
     if L is not None:
-        K = _solve_lower(L, _solve_lower(L, R).T)  # L^-1 R L^-T
-        s, U = np.linalg.eigh((K + K.T) / 2)
-        s = np.maximum(s, 0.0)
-        q2 = (U.T @ _solve_lower(L, rhs)) ** 2  # (n_ctrl, 3)
-        d = 1.0 / (1.0 + candidates[:, None] * s[None, :])  # (n_candidates, n_ctrl)
+        K = _solve_lower(
+            L, _solve_lower(L, R.T).T
+        )  # L^-1 R L^-T (R.T = R, no copy); its lower half is read
+        rss = _banded_rss(gram, R, rhs, zz, candidates)
+        if rss is None:
+            s, U = np.linalg.eigh(K)
+            s = np.maximum(s, 0.0)
+            q2 = (U.T @ _solve_lower(L, rhs)) ** 2  # (n_ctrl, 3)
+            d = 1.0 / (1.0 + candidates[:, None] * s[None, :])  # (n_candidates, n_ctrl)
+            rss = zz[None, :] - (2 * d - d**2) @ q2  # (n_candidates, 3)
+        else:
+            s = np.maximum(np.linalg.eigvalsh(K), 0.0)
+            d = 1.0 / (1.0 + candidates[:, None] * s[None, :])
         dof = d.sum(axis=1)
-        rss = zz[None, :] - (2 * d - d**2) @ q2  # (n_candidates, 3)
         rss = np.maximum(rss.sum(axis=1) / 3, 0.0)
         with np.errstate(divide="ignore", invalid="ignore"):
             scores = np.where(dof < n, rss / (1 - dof / n) ** 2, np.inf)

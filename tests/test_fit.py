@@ -527,6 +527,49 @@ def test_gcv_with_a_data_gap_matches_its_definition():
     assert s.smoothing == candidates[int(np.argmin(expected))]
 
 
+@pytest.mark.parametrize("banded", [True, False])
+def test_gcv_scores_match_their_definition(banded, monkeypatch):
+    # the positive definite path (Demmler-Reinsch eigenvalues; RSS from banded Cholesky
+    # factors, or from the eigenvectors when that path is switched off) against the
+    # definition on the dense design matrix (independent Cox-de Boor path)
+    import nblib.fit as fit_module
+
+    if not banded:
+        monkeypatch.setattr(fit_module, "_banded_rss", lambda *args: None)
+    x, y = scatter(1200, ((0.0, 1.0), (0.0, 1.0)), seed=12)
+    rng = np.random.default_rng(12)
+    t = np.clip(
+        0.5 + 0.4 * np.sin(4 * x) * y + 0.05 * rng.standard_normal(x.size), 0, 1
+    )
+    i, f = np.full(x.size, 0.3), 1 - t
+    n = x.size
+    candidates = [1e-7, 1e-5, 1e-3, 1e-1]
+    s = fit_surface(
+        x,
+        y,
+        t,
+        i,
+        f,
+        n_ctrl=(9, 7),
+        order=4,
+        smoothing="gcv",
+        smoothing_candidates=candidates,
+    )
+    A = np.einsum(
+        "ai,aj->aij", basis_matrix(x, s.knots_u, 4), basis_matrix(y, s.knots_w, 4)
+    ).reshape(n, -1)
+    R = roughness_matrix(s.knots_u, 4, s.knots_w, 4, "curvature")
+    Z = np.stack([t, i, f], axis=1)
+    expected = []
+    for lam in candidates:
+        Hinv = np.linalg.inv(A.T @ A / n + lam * R)
+        trace = np.trace(A @ Hinv @ A.T) / n
+        C = Hinv @ (A.T @ Z) / n
+        expected.append(n * (np.sum((A @ C - Z) ** 2) / 3) / (n - trace) ** 2)
+    np.testing.assert_allclose(s.gcv.scores, expected, rtol=1e-9)
+    assert s.smoothing == candidates[int(np.argmin(expected))]
+
+
 def test_singular_normal_equations_without_smoothing_are_refused():
     x, y, t, i, f = gap_data()
     with pytest.raises(
