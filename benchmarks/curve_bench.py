@@ -5,7 +5,7 @@ Run from the repository root::
     .venv/bin/python benchmarks/curve_bench.py            # the targets of the performance issue
     .venv/bin/python benchmarks/curve_bench.py --quick    # smaller sizes while developing
 
-One process, one BLAS thread, best of ``--repeat`` runs (CPU time).  Printed:
+One process, one BLAS thread, best of ``--repeat`` runs (CPU time; nblib and scipy alternate).  Printed:
 
 * ``evaluate``: :meth:`nblib.NBSplineCurve.evaluate` of the five fields (x, y,
   truth, indeterminacy, falsity) of a curve with 1,000 control points, order 4,
@@ -71,6 +71,19 @@ def best(fn, repeat):
     return min(times), out
 
 
+def best_pair(fn_a, fn_b, repeat):
+    """Best times of two calls measured in alternation (a busy moment of the machine hits both)."""
+    times_a, times_b = [], []
+    for _ in range(repeat):
+        t0 = time.process_time()
+        out_a = fn_a()
+        times_a.append(time.process_time() - t0)
+        t0 = time.process_time()
+        out_b = fn_b()
+        times_b.append(time.process_time() - t0)
+    return (min(times_a), out_a), (min(times_b), out_b)
+
+
 def peak_bytes(fn):
     tracemalloc.start()
     try:
@@ -105,8 +118,8 @@ def bench_evaluate(n_ctrl, n_params, order, repeat):
 
             def ref(spl=spl):
                 return spl(t)
-        ours, got = best(lambda curve=curve, derivative=derivative: curve.evaluate(t, derivative), repeat)
-        theirs, expected = best(ref, repeat)
+        (ours, got), (theirs, expected) = best_pair(
+            lambda curve=curve, derivative=derivative: curve.evaluate(t, derivative), ref, repeat)
         peak, _ = peak_bytes(lambda curve=curve, derivative=derivative: curve.evaluate(t, derivative))
         out_bytes = 5 * n_params * 8
         diff = np.max(np.abs(values_of(got) - expected))
@@ -162,11 +175,11 @@ def main():
     parser.add_argument("--big", type=int, default=100_000, help="the large refinement (0: skip)")
     args = parser.parse_args()
     if args.quick:
-        bench_evaluate(1000, 20_000, 4, max(args.repeat, 10))
+        bench_evaluate(1000, 20_000, 4, max(args.repeat, 20))
         bench_refine(200, (1000, 2000), 4, args.repeat, 2000)
         bench_elevate((250, 500, 1000), 4, args.repeat)
         return
-    bench_evaluate(1000, 20_000, 4, max(args.repeat, 10))
+    bench_evaluate(1000, 20_000, 4, max(args.repeat, 20))
     bench_refine(200, (1000, 2000, 4000, 8000, 16_000, 32_000), 4, args.repeat, 4000, big=args.big)
     bench_elevate((500, 1000, 2000, 4000, 8000, 16_000), 4, args.repeat)
 

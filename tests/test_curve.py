@@ -7,6 +7,8 @@ test_basis_scipy.py / test_properties.py).
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import sympy
@@ -317,3 +319,36 @@ def test_isocurve_of_the_worked_example_by_hand():
     c2 = s.isocurve(w=0.5)
     assert np.allclose(c2.polygon.truth, (net.truth[:, 1] + net.truth[:, 2]) / 2, rtol=0, atol=1e-15)
     assert isinstance(c.polygon.as_net(), ControlNet)
+
+
+# -- span-local evaluation on many control points (no dense basis) against scipy ------------
+@pytest.mark.parametrize("order", [1, 2, 3, 4, 6])
+@pytest.mark.parametrize("rational", [False, True])
+def test_span_by_span_evaluation_against_scipy(order, rational):
+    rng = np.random.default_rng(order + 10 * rational)
+    n_ctrl = 300
+    # clamped (rational case) or not; interior knots on a grid of 1/64, some repeated
+    grid = np.sort(rng.choice(np.arange(1, 1000), size=n_ctrl + order, replace=False)) / 64.0
+    reps = rng.integers(1, max(2, order - 1), size=grid.size)   # scipy differentiates up to multiplicity order - 2
+    inner = np.repeat(grid, reps)[: n_ctrl + order - (2 * order if rational else 0)]
+    knots = np.concatenate([[0.0] * order, inner, [16.0] * order]) if rational else inner
+    assert knots.size == n_ctrl + order
+    weights = rng.uniform(0.2, 5.0, n_ctrl) if rational else None
+    curve = NBSplineCurve(polygon(n_ctrl, order), order, knots, weights)
+    lo, hi = curve.range
+    t = rng.uniform(lo, hi, 2000)                        # unsorted, as a user may give them
+    t = t[~np.isin(t, knots)]
+    w = np.ones(n_ctrl) if weights is None else weights
+    den = BSpline(knots, w, order - 1)
+    for d in range(min(order, 3)):
+        got = curve.evaluate(t, derivative=d)
+        for name in FIELDS:
+            num = BSpline(knots, w * curve.polygon.field(name), order - 1)
+            # C = A / W and, differentiating A = C W, C^(d) = (A^(d) - sum_a binom(d, a) W^(a) C^(d-a)) / W
+            C = [num(t) / den(t)]
+            for k in range(1, d + 1):
+                acc = num.derivative(k)(t) - sum(
+                    math.comb(k, a) * den.derivative(a)(t) * C[k - a] for a in range(1, k + 1))
+                C.append(acc / den(t))
+            scale = (1 + np.abs(curve.polygon.field(name)).max()) * (1 / np.diff(np.unique(knots)).min()) ** d
+            assert np.allclose(got[name], C[d], rtol=0, atol=1e-9 * scale), (name, d)
