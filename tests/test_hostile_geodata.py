@@ -351,3 +351,26 @@ def test_the_sea_rule_needs_a_few_grid_sized_arrays():
         tracemalloc.stop()
     assert m.truth.shape == h.shape
     assert peak <= 7.5 * h.nbytes, peak / h.nbytes
+
+
+# --------------------------------------------------------------------------- the maps refuse what they cannot draw
+@pytest.mark.parametrize("args, exc, texts", [
+    (([0.0, 1.0, 2.0], [0.0, 1.0], np.zeros((3, 2))), ValueError, ["values has shape (3, 2), expected (2, 3)"]),
+    (([0.0, 1.0], [0.0, 1.0], np.zeros(4)), ValueError, ["values must be two-dimensional"]),
+    (([0.0, np.inf], [0.0, 1.0], np.zeros((2, 2))), ValueError, ["x[1] = inf is not finite"]),
+    (([0.0, 1.0], "01", np.zeros((2, 2))), TypeError, ["y must be real numbers, got a string"]),
+])
+def test_plot_field_refuses_arrays_that_do_not_fit(args, exc, texts):
+    from nblib.plot import maps
+
+    raises(exc, texts, maps.plot_field, *args)
+
+
+def test_plot_field_draws_nan_as_a_blank_cell():
+    import matplotlib.pyplot as plt
+
+    from nblib.plot import maps
+
+    ax = maps.plot_field([0.0, 1.0], [0.0, 1.0], [[0.0, np.nan], [1.0, 0.5]], field="truth")
+    assert np.ma.is_masked(ax.collections[0].get_array()) or np.isnan(ax.collections[0].get_array()).any()
+    plt.close(ax.figure)

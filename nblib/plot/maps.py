@@ -144,11 +144,17 @@ def plot_field(x, y, values, field=None, ax=None, coastline=None, colorbar=True,
     >>> ax.collections[0].get_clim(), ax.get_title()
     ((0.0, 1.0), 'truth T')
     >>> plt.close(ax.figure)
+    >>> plot_field([0.0, 1.0, 2.0], [0.0, 1.0], np.zeros((3, 2)))     # values[j, i]: rows along y
+    Traceback (most recent call last):
+    ...
+    ValueError: values has shape (3, 2), expected (2, 3)
     """
     from ..style import LABELS
 
+    x = _checks.reals(x, "x")
+    y = _checks.reals(y, "y")
+    values = _checks.reals(values, "values", ndim=2, shape=(y.size, x.size), finite=False)  # NaN: blank cells
     ax = _axes(ax, (6, 4.2))
-    values = np.asarray(values, dtype=float)
     if field is not None:
         field = _checks.choice(field, "field", MEMBERSHIP_NAMES)
         options.setdefault("cmap", membership_cmap(field))
