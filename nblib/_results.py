@@ -30,26 +30,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._frozen import Frozen
+from ._frozen import Frozen, adopt
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES
 
 __all__ = ["CurvePoints", "SurfaceGrid", "SurfacePoints", "MembershipPoints"]
-
-
-def _adopted(arr):
-    """A read-only view of an array the library has just made, without a copy.
-
-    The array's memory owner (an array nobody else holds) is made read-only
-    first, so the view's flag cannot be switched back
-    (``ValueError: cannot set WRITEABLE flag to True of this array``).
-    """
-    root = arr
-    while isinstance(root.base, np.ndarray):
-        root = root.base
-    root.flags.writeable = False
-    view = arr.view()
-    view.flags.writeable = False
-    return view
 
 
 class _Values(Frozen, Mapping):
@@ -58,9 +42,9 @@ class _Values(Frozen, Mapping):
     Built by the constructor, the arrays are frozen by :mod:`nblib._frozen`
     (copied into immutable memory).  Evaluation builds its results with
     :meth:`_adopt` instead: its output arrays are fresh and private, so they
-    are frozen where they are (read-only views of a read-only owner, no copy
-    of a grid that may be hundreds of MB); copies and pickles go through the
-    constructor.
+    are frozen where they are (:func:`nblib._frozen.adopt`: read-only views of
+    a read-only owner, no copy of a grid that may be hundreds of MB); copies
+    and pickles go through the constructor.
     """
 
     __slots__ = ()
@@ -73,7 +57,7 @@ class _Values(Frozen, Mapping):
             raise TypeError(f"{cls.__name__} needs the fields {tuple(cls.__dataclass_fields__)}")
         obj = cls.__new__(cls)
         for name, value in fields.items():
-            object.__setattr__(obj, name, _adopted(value))
+            object.__setattr__(obj, name, adopt(value))
         return obj
 
     def __getitem__(self, name):

@@ -32,7 +32,7 @@ from ._results import CurvePoints
 from .basis import basis_matrix, support
 from .deboor import de_boor
 from .knots import clamped_knots, parameter_range, uniform_knots, validate_knots
-from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet, NeutrosophicPoint
+from .neutrosophic import FIELDS, ControlNet, NeutrosophicPoint  # noqa: F401 (the doctests use NeutrosophicPoint)
 
 __all__ = ["ControlPolygon", "NBSplineCurve", "CurvePoints", "Hodograph", "polygon_from_array"]
 
