@@ -72,7 +72,7 @@ test: venv-test
 
 # the developer's loop: unit, property and hostile-input tests and the doctests; no notebook, no browser
 UNIT_ARGS := nblib tests --ignore=tests/browser --ignore=tests/test_notebooks.py \
-	--ignore=tests/test_exercises.py --ignore=tests/test_course.py -m "not browser and not slow"
+	--ignore=tests/test_course.py -m "not browser and not slow" -k "not agree_on_every_case"
 unit: venv-unit
 	$(PY) -m pytest -n 2 $(UNIT_ARGS) $(PYTEST_ARGS)
 

@@ -126,7 +126,16 @@ def test_student_copy_has_answer_cells_and_no_solutions(path, student_dir):
         assert len(_check_cells(copy)) >= 4 and len(answers) >= 4
 
 
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
+def _replayed_by_the_mutation_harness(path):
+    """Chapters whose exercises carry mutation cases: tests/test_exercises.py already runs their student
+    copy top to bottom (blank answers included), so running it a second time here would only cost time."""
+    from test_exercises import PENDING
+
+    return path.name[:2] != "00" and path.name[:2] not in PENDING
+
+
+@pytest.mark.parametrize("path", [p for p in NOTEBOOKS if not _replayed_by_the_mutation_harness(p)],
+                         ids=[p.name for p in NOTEBOOKS if not _replayed_by_the_mutation_harness(p)])
 def test_student_copy_runs_and_every_check_says_not_yet(path, student_dir):
     """A student copy runs top to bottom in a fresh kernel; each self-check reports 'not yet', none crashes."""
     from nbclient import NotebookClient
