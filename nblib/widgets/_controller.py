@@ -4,11 +4,88 @@ from __future__ import annotations
 import html
 
 import ipywidgets as widgets
+import numpy as np
 from matplotlib.figure import Figure
 
-from .. import style
+from .. import _checks, style
 from ..plot import figure_png as _figure_png
 from .views import LiveBox
+
+
+# -- the builders' argument checks (generic ones: _checks; these only add the widgets' own shapes) --------
+MAX_DRAWN = 2_000  # grid lines or parameters a builder draws along one direction at most
+
+
+def _pair(value, name):
+    """``value`` as a tuple of two entries (a point ``(i, j)``, a range ``(lo, hi)``), not yet checked."""
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or not hasattr(value, "__getitem__"):
+        raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected a pair of two values")
+    if len(value) != 2:
+        raise ValueError(f"{name} = {_checks._describe(value)} has {len(value)} entries; expected a pair of two values")
+    return value[0], value[1]
+
+
+def _point(value, name="point"):
+    """A pair of integer indices ``(i, j)`` as ints (their range is the state's check)."""
+    a, b = _pair(value, name)
+    return _checks.integer(a, f"{name}[0]"), _checks.integer(b, f"{name}[1]")
+
+
+def _number_range(value, name, positive=False):
+    """``(lo, hi)`` of a slider: finite reals, ``lo < hi``, both ``> 0`` if ``positive`` (a log slider)."""
+    a, b = _pair(value, name)
+    check = _checks.positive if positive else _checks.real
+    lo, hi = check(a, f"{name}[0]"), check(b, f"{name}[1]")
+    if not lo < hi:
+        raise ValueError(f"{name} = ({lo!r}, {hi!r}); expected {name}[0] < {name}[1]")
+    return lo, hi
+
+
+def _integer_range(value, name, minimum=1):
+    """``(lo, hi)`` of an integer slider: ints with ``minimum <= lo <= hi``."""
+    a, b = _pair(value, name)
+    lo = _checks.integer(a, f"{name}[0]", minimum=minimum)
+    hi = _checks.integer(b, f"{name}[1]", minimum=minimum)
+    if not lo <= hi:
+        raise ValueError(f"{name} = ({lo}, {hi}); expected {name}[0] <= {name}[1]")
+    return lo, hi
+
+
+def _inside(value, bounds, name, range_name):
+    """Raise unless ``bounds[0] <= value <= bounds[1]`` (a slider would clip the value silently)."""
+    lo, hi = bounds
+    if not lo <= value <= hi:
+        raise ValueError(f"{name} = {value!r} is outside {range_name} = ({lo!r}, {hi!r}); "
+                         f"expected {lo!r} <= {name} <= {hi!r}")
+    return value
+
+
+def _flag(value, name):
+    """A bool (``True``/``False``, numpy's too); anything else, e.g. the string ``"no"``, is a TypeError."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected True or False")
+    return bool(value)
+
+
+def _label(value, name):
+    """A non-empty string (a label drawn in a title or an axis)."""
+    if not isinstance(value, str):
+        raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected a string")
+    if not value.strip():
+        raise ValueError(f"{name} = {value!r} is empty; expected a label")
+    return value
+
+
+def _count(value, name, minimum=2, maximum=MAX_DRAWN):
+    """An int in ``[minimum, maximum]`` (grid lines, parameters, pixels)."""
+    return _checks.integer(value, name, minimum=minimum, maximum=maximum)
+
+
+def _instance(value, name, cls, what):
+    """``value`` if it is a ``cls``; else a TypeError saying ``what`` is expected."""
+    if not isinstance(value, cls):
+        raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected {what}")
+    return value
 
 
 def _hook(controls):
@@ -154,11 +231,6 @@ class _Controller:
             return False
         self._accept(state)
         return True
-
-    def changed(self, name):
-        """What a control's observer does (kept for builders written against the first controller)."""
-        if not self.busy:
-            self.update(name)
 
 
 def _box(children, cls, controls, message, png, **extra):

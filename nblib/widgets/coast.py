@@ -7,14 +7,22 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..plot import figure_png as _figure_png
-from .views import LiveBox
+from ..geodata import SEA_RULE_DEFAULTS
+from ._controller import (
+    _box,
+    _Controller,
+    _instance,
+    _message_widget,
+    _plot_widget,
+    _show,
+    _status_widget,
+)
 
 _COAST_CONTROLS = (
     ("depth_scale", "depth scale (m)"),
     ("height_scale", "height scale (m)"),
-    ("border_scale", "border scale (m)"),
-    ("relief_scale", "relief scale (m)"),
+    ("reach", "reach (grid steps)"),
+    ("flag_indeterminacy", "flag indeterminacy"),
 )
 
 
@@ -35,20 +43,30 @@ def _coast_figure(grid, memberships):
     return fig
 
 
-def coast_explorer(grid=None, depth_scale=200.0, height_scale=200.0, border_scale=50.0, relief_scale=1000.0):
-    """The scales of the rule "this place is sea" as four number fields, and its three membership maps.
+def coast_explorer(grid=None, depth_scale=SEA_RULE_DEFAULTS["depth_scale"],
+                   height_scale=SEA_RULE_DEFAULTS["height_scale"], reach=SEA_RULE_DEFAULTS["reach"],
+                   flag_indeterminacy=SEA_RULE_DEFAULTS["flag_indeterminacy"]):
+    """The parameters of the rule "this place is sea" as four number fields, and its three membership maps.
 
     Every accepted change recomputes :func:`nblib.geodata.sea_memberships`
     on ``grid.height`` and redraws the maps (:func:`nblib.plot.maps.plot_rule`).
-    A refused value (a scale <= 0, NaN) shows the library's message, sets the
-    field back to its last good value and keeps the maps.
+    A refused value (a scale <= 0, a reach outside (0, 1], an indeterminacy
+    outside [0, 1], NaN) shows the library's message, sets the field back to
+    its last good value and keeps the maps.
 
     Parameters
     ----------
     grid : nblib.geodata.ElevationGrid, optional
         Default :func:`nblib.geodata.load_topobathy`.
-    depth_scale, height_scale, border_scale, relief_scale : float
-        Initial scales in metres (see :func:`nblib.geodata.sea_memberships`).
+    depth_scale, height_scale : float
+        Initial scales in metres.
+    reach : float
+        Initial reach of the coast's indeterminacy, in grid steps.
+    flag_indeterminacy : float
+        Initial indeterminacy added at flagged points.
+
+    The defaults are :data:`nblib.geodata.SEA_RULE_DEFAULTS` (see
+    :func:`nblib.geodata.sea_memberships`).
 
     Returns
     -------
@@ -62,72 +80,42 @@ def coast_explorer(grid=None, depth_scale=200.0, height_scale=200.0, border_scal
     --------
     >>> from nblib.geodata import elevation_grid
     >>> g = elevation_grid([0.0, 0.1, 0.2], [0.0, 0.1], [[-300.0, -1.0, 80.0], [-500.0, 20.0, 400.0]])
-    >>> box = coast_explorer(g)
+    >>> box = coast_explorer(g, depth_scale=200.0)
     >>> float(box.state.truth[0, 0])                 # 300 m deep, depth scale 200 m
     1.0
-    >>> box.controls["depth_scale"].value = 600.0     # what typing 600 does
+    >>> box.controls["depth_scale"].value = 1200.0    # what typing 1200 does: evidence 300/1200
     >>> float(box.state.truth[0, 0])
-    0.5
-    >>> box.controls["border_scale"].value = -5.0     # refused: message shown, field and maps kept
-    >>> box.controls["border_scale"].value, "border_scale = -5.0" in box.message.value
-    (50.0, True)
+    0.25
+    >>> box.controls["depth_scale"].value = -5.0      # refused: message shown, field and maps kept
+    >>> box.controls["depth_scale"].value, "depth_scale = -5.0" in box.message.value
+    (1200.0, True)
+    >>> float(box.state.truth[0, 0])
+    0.25
     """
-    from ..geodata import load_topobathy, sea_memberships
+    from ..geodata import ElevationGrid, load_topobathy, sea_memberships
 
-    grid = load_topobathy() if grid is None else grid
-    initial = {"depth_scale": depth_scale, "height_scale": height_scale, "border_scale": border_scale,
-               "relief_scale": relief_scale}
-    first = sea_memberships(grid.height, **initial)  # bad initial scales: the library's own error
+    grid = load_topobathy() if grid is None else _instance(
+        grid, "grid", ElevationGrid, "an ElevationGrid (nblib.geodata.elevation_grid or load_topobathy)")
+    initial = {"depth_scale": depth_scale, "height_scale": height_scale, "reach": reach,
+               "flag_indeterminacy": flag_indeterminacy}
+
+    def compute(**values):
+        return sea_memberships(grid.height, **values)
+
+    compute(**initial)  # a bad start raises the library's own error before anything is built
     controls = {key: widgets.FloatText(value=float(initial[key]), description=label, continuous_update=False,
                                        layout=widgets.Layout(width="230px"))
                 for key, label in _COAST_CONTROLS}
-    for key, w in controls.items():
+    for w in controls.values():
         w.style.description_width = "120px"
-        w.add_class(f"nblib-ctl-{key.replace('_', '-')}")
-    status = widgets.HTML(value="")
-    status.add_class("nblib-status")
-    message = widgets.HTML(value="")
-    message.add_class("nblib-message")
-    out = widgets.Output()
-    out.add_class("nblib-plot")
-    box = LiveBox([widgets.HBox(list(controls.values())), status, message, out],
-                  png=lambda: _figure_png(_coast_figure(grid, box.state)))  # the stored picture
-    box.add_class("nblib-coast")
-    box.controls, box.message, box.status, box.plot = controls, message, status, out
-    good = dict(initial)
-    busy = [False]
+    message, status, out = _message_widget(), _status_widget(), _plot_widget()
+    box = _box([widgets.HBox(list(controls.values())), status, message, out], "nblib-coast", controls, message,
+               png=lambda: out._nblib_png(), status=status, plot=out)
 
-    def draw(memberships):
-        from IPython import get_ipython
-        from IPython.display import display
-
-        fig = _coast_figure(grid, memberships)
+    def render(memberships):
+        _show(out, _coast_figure(grid, memberships))
         status.value = html.escape(_coast_summary(memberships))
-        box.state = memberships
-        if get_ipython() is not None:
-            with out:
-                out.clear_output(wait=True)
-                display(fig)
 
-    def changed(key, change):
-        if busy[0]:
-            return
-        values = {**good, key: change["new"]}
-        try:
-            memberships = sea_memberships(grid.height, **values)
-            draw(memberships)
-        except Exception as exc:  # noqa: BLE001 -- a callback never raises into the kernel
-            message.value = f'<span style="color:#b00020">{html.escape(f"Refused: {exc}")}</span>'
-            busy[0] = True
-            try:
-                controls[key].value = good[key]
-            finally:
-                busy[0] = False
-            return
-        good[key] = values[key]
-        message.value = ""
-
-    for key, w in controls.items():
-        w.observe(lambda change, key=key: changed(key, change), names="value")
-    draw(first)
+    ctl = _Controller(controls, compute, render, message, on_accept=lambda m: setattr(box, "state", m))
+    ctl.start()
     return box
