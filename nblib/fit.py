@@ -619,24 +619,24 @@ def _bounded_solve(H, b, L=None, start=None):
     ``scipy.optimize.lsq_linear(method="bvls")`` (Stark & Parker 1995), on the
     Cholesky factor ``L`` (computed here if not given).
 
-    Chosen on ``benchmarks/fit_bench.py`` (one BLAS thread; the three
-    memberships' bounded solves on the same normal equations, time as a
-    multiple of bvls's; notebook 13's data with GCV as in the notebook;
+    Chosen on ``benchmarks/fit_bench.py`` (CPU time, one BLAS thread; the
+    three memberships' bounded solves on the same normal equations, as a
+    multiple of bvls's time; notebook 13's data with GCV as in the notebook;
     saturating: the same heights, a rule saturating within 5 m):
 
     ========================  ======  ==========  ====  ========  =====  =========
     case (active bounds)      bvls    active-set  DAQP  quadprog  HiGHS  proxsuite
     ========================  ======  ==========  ====  ========  =====  =========
-    1 M points 20x20 (899)    0.59 s  0.043       0.40  2.5       0.37   0.87
-    notebook 13 30x22 (1568)  2.1 s   0.040       0.52  3.4       0.30   0.49
-    notebook 13 40x30 (2909)  12 s    0.039       0.33  2.7       0.36   0.59
-    saturating 40x30 (2882)   21 s    0.057       0.48  3.5       0.41   0.59
+    1 M points 20x20 (899)    0.19 s  0.032       0.42  2.6       0.35   0.81
+    notebook 13 30x22 (1568)  0.80 s  0.027       0.42  2.6       0.28   1.14
+    notebook 13 40x30 (2909)  3.4 s   0.032       0.75  4.0       0.43   0.62
+    saturating 40x30 (2882)   3.7 s   0.031       0.56  3.7       0.55   0.65
     ========================  ======  ==========  ====  ========  =====  =========
 
-    Objectives agree with bvls's to 6e-16 relative (DAQP, quadprog, proxsuite
+    Objectives agree with bvls's to 4e-16 relative (DAQP, quadprog, proxsuite
     to 5e-15; HiGHS only to 6e-8 at tolerances 1e-10).  The whole 40 x 30 fit
-    of notebook 13's data takes 0.077x the time of bvls alone on its normal
-    equations (0.92 s against 12 s on the busy 2-core machine).
+    of notebook 13's data takes 0.14x the CPU time of bvls alone on its normal
+    equations (0.48 s against 3.4 s).
     """
     c = _active_set_solve(H, b, start)
     if c is not None:
