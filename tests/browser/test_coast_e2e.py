@@ -6,8 +6,9 @@ copy) on a fresh kernel, run all cells, then
 1. type a new depth scale into the rule's ``depth scale (m)`` field: the kernel must
    receive it, the maps (the PNG in ``.nblib-coast .nblib-plot``) must change and the
    message line must stay empty;
-2. type an invalid border scale (``-5``): the message must name it, the field must
-   show its last good value again and the maps must not change.
+2. type an invalid reach (``1.5`` grid steps; the rule needs ``0 < reach <= 1``): the
+   message must name it, the field must show its last good value again and the maps
+   must not change.
 
 Any console error, page error, "Error displaying widget", error output or kernel
 ``error`` message (read from the kernel websocket by the harness's ``PageMonitor``)
@@ -155,7 +156,7 @@ def _drive(page, mon, e2e, t):
     coast.shot("ready")
     coast.check_clean("after run all")
 
-    # 1. a valid change: depth scale 200 -> 400 redraws the maps
+    # 1. a valid change: depth scale 20 -> 400 redraws the maps
     t2 = time.monotonic()
     coast.type("depth-scale", "400")
     coast.wait(lambda: coast.picture() not in (None, first), "the maps to change after depth scale = 400")
@@ -167,15 +168,16 @@ def _drive(page, mon, e2e, t):
     coast.shot("depth-scale-400")
     coast.check_clean("after depth scale = 400")
 
-    # 2. an invalid value: border scale -5 is refused; message shown, field and maps keep the last good state
-    coast.type("border-scale", "-5")
-    msg = coast.wait(lambda: (m := coast.message()) and re.search(r"border_scale = -5(\.0)?", m) and m,
-                     "the refusal message for border scale = -5")
+    # 2. an invalid value: reach 1.5 (grid steps; the rule needs 0 < reach <= 1) is refused; message shown,
+    #    field and maps keep the last good state
+    coast.type("reach", "1.5")
+    msg = coast.wait(lambda: (m := coast.message()) and re.search(r"reach = 1\.5", m) and m,
+                     "the refusal message for reach = 1.5")
     t["refusal_message"] = msg
-    after = coast.settle("after the refused border scale")
-    assert after == changed, "the maps changed although border scale = -5 was refused"
-    coast.wait(lambda: coast.field("border-scale").input_value() in ("50", "50.0"),
-               "the border scale field to show its last good value 50 again")
+    after = coast.settle("after the refused reach")
+    assert after == changed, "the maps changed although reach = 1.5 was refused"
+    coast.wait(lambda: coast.field("reach").input_value() == "0.5",
+               "the reach field to show its last good value 0.5 again")
     assert float(coast.field("depth-scale").input_value()) == 400.0
-    coast.shot("border-scale-refused")
-    coast.check_clean("after the refused border scale")
+    coast.shot("reach-refused")
+    coast.check_clean("after the refused reach")
