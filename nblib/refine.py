@@ -16,14 +16,20 @@ and keeps the others (``Q_i = P_i`` before, ``Q_i = P_{i-1}`` after).  The
 new points are the first level of de Boor's scheme at ``t``
 (:func:`nblib.de_boor`).
 
-Degree elevation.  The curve is cut into Bézier pieces (knot insertion up
-to multiplicity ``p``), each piece is raised with
+Degree elevation.  On a Bézier piece the raised points are
 
 .. math:: Q_i = \sum_{j} \frac{\binom{p}{j}\binom{e}{i-j}}{\binom{p+e}{i}}\, P_j
-          \qquad (e = \text{times}),
+          \qquad (e = \text{times});
 
-and the knots added for the cut are removed again, exactly.  Each distinct
-knot's multiplicity goes up by ``times``.
+for a whole spline (each distinct knot's multiplicity up by ``times``) the
+new control values are the degree-``(p+e)`` blossom of the curve at
+consecutive new knots, which for a Bézier piece is this formula.
+
+Many knots at once (:func:`refine`) and degree elevation are computed in
+that blossom form for all new control points together (the Oslo algorithm;
+see :mod:`nblib._spline`): linear in the number of knots.  Single insertion
+(:func:`insert_knot`) stays the plain Boehm loop above, the lesson of
+notebook 06; the results agree (exactly, with Fractions).
 
 In every case the new control values are **convex combinations** of the old
 ones (non-negative coefficients summing to one), so memberships in [0, 1]
@@ -470,10 +476,14 @@ def elevate_degree(knots, order, control, times=1, weights=None, keep_range=Fals
 
     Notes
     -----
-    Bézier decomposition, Bézier degree elevation and exact knot removal
-    (Piegl & Tiller, *The NURBS Book*, section 5.5).  An unclamped knot
-    vector is first padded to a clamped one with zero control values (the
-    B-spline function is unchanged) and unpadded at the end.
+    The result is the one that Bézier decomposition, Bézier degree elevation
+    and exact knot removal give (Piegl & Tiller, *The NURBS Book*, section
+    5.5), computed directly: every new control value is the degree-``order
+    - 1 + times`` blossom of the curve at consecutive new knots, for all of
+    them at once (linear in the number of knots; :mod:`nblib._spline`).  An
+    unclamped knot vector is first padded to a clamped one with zero
+    control values (the B-spline function is unchanged) and unpadded at the
+    end.
 
     Examples
     --------
