@@ -165,8 +165,11 @@ class ControlNet(Frozen):
 
     Five arrays of one shape ``(n+1, m+1)``; index ``i`` runs along u and
     ``j`` along w, so ``truth[i, j]`` is the truth degree of ``P_ij``.  The
-    arrays are copied on construction and made read-only: a net never
-    changes after it is built (use :meth:`replace` for an edited copy).
+    arrays are copied on construction into immutable memory (:mod:`nblib._frozen`:
+    even ``net.truth.flags.writeable = True`` is refused) and attributes
+    cannot be set: a net never changes after it is built (use
+    :meth:`replace` for an edited copy).  ``copy``, ``deepcopy`` and
+    ``pickle`` go through the constructor and its checks.
 
     Parameters
     ----------
