@@ -427,7 +427,7 @@ def plot_explorer(state, ax=None, n=33, elevation=25, azimuth=-60, highlight=Tru
     >>> from nblib.explore import explorer_state
     >>> ax = plot_explorer(explorer_state(membership="all"))
     >>> ax.get_title()
-    'truth, falsity, indeterminacy: order_u = 4, order_w = 3, clamped knots'
+    'truth, indeterminacy, falsity: order_u = 4, order_w = 3, clamped knots'
     >>> [t.get_text() for t in ax.get_legend().get_texts()][-1]
     'influenced by P[1, 3]'
     >>> import matplotlib.pyplot as plt; plt.close(ax.figure)
