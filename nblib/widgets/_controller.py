@@ -21,7 +21,8 @@ def _pair(value, name):
     if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or not hasattr(value, "__getitem__"):
         raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected a pair of two values")
     if len(value) != 2:
-        raise ValueError(f"{name} = {_checks._describe(value)} has {len(value)} entries; expected a pair of two values")
+        raise ValueError(f"{name} = {_checks._describe(value)} has {len(value)} {'entry' if len(value) == 1 else 'entries'}; "
+                         f"expected a pair of two values")
     return value[0], value[1]
 
 

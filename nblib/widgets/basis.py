@@ -6,17 +6,21 @@ import html
 import ipywidgets as widgets
 from matplotlib.figure import Figure
 
+from .. import _checks
 from ..basis_setup import KNOT_KINDS, basis_state, default_interior
 from ..plot import plot_basis
 from ._controller import (
     _box,
     _Controller,
     _hook,
+    _label,
     _message_widget,
     _plot_widget,
     _show,
     _status_widget,
 )
+
+MAX_BASIS = 40  # basis functions drawn in one picture at most (more are a blur)
 
 
 def basis_explorer(order=3, n_ctrl=4, kind="clamped", interior=None, name="N", param="u", max_ctrl=8):
@@ -37,7 +41,8 @@ def basis_explorer(order=3, n_ctrl=4, kind="clamped", interior=None, name="N", p
     name, param : str
         Labels of the functions and the parameter (``"M"``, ``"w"`` for the w direction).
     max_ctrl : int
-        Largest ``n_ctrl`` (and order) offered.
+        Largest ``n_ctrl`` (and order) offered, ``1 <= max_ctrl <= 40``; a
+        larger ``n_ctrl`` is refused (not clipped to the slider).
 
     Returns
     -------
@@ -59,8 +64,15 @@ def basis_explorer(order=3, n_ctrl=4, kind="clamped", interior=None, name="N", p
     (0.33, (0.33, 0.67))
     >>> "smaller than its left neighbour" in box.message.value
     True
+    >>> basis_explorer(3, 10)
+    Traceback (most recent call last):
+    ...
+    ValueError: n_ctrl = 10; expected n_ctrl <= 8
     """
-    first_guess = basis_state(order, n_ctrl, kind, interior)  # a bad start raises here, in plain text
+    name, param = _label(name, "name"), _label(param, "param")
+    max_ctrl = _checks.integer(max_ctrl, "max_ctrl", minimum=1, maximum=MAX_BASIS)
+    # a bad start raises here, in plain text; an n_ctrl above the sliders' max_ctrl too (it was clipped)
+    first_guess = basis_state(order, n_ctrl, kind, interior, max_ctrl=max_ctrl)
     message, status, out = _message_widget(), _status_widget(), _plot_widget()
     fixed = {
         "order": widgets.IntSlider(value=first_guess.order, min=1, max=max_ctrl, description="order",
@@ -85,7 +97,7 @@ def basis_explorer(order=3, n_ctrl=4, kind="clamped", interior=None, name="N", p
         inner = knot_values(knots) if ctl.state is not None else start_interior
         if len(inner) != n - o and n >= o:
             inner = default_interior(n, o)
-        return basis_state(o, n, kd, inner if kd == "custom" else None)
+        return basis_state(o, n, kd, inner if kd == "custom" else None, max_ctrl=max_ctrl)
 
     def render(s):
         fig = Figure(figsize=(7.5, 3.4))

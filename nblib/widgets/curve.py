@@ -6,19 +6,25 @@ import html
 import ipywidgets as widgets
 import numpy as np
 
+from .. import _checks
 from ..explore import (
     curve_state,
 )
+from ..knots import KNOT_KINDS
 from ..neutrosophic import MEMBERSHIP_NAMES
 from ._controller import (
     _box,
     _Controller,
+    _count,
     _describe,
+    _flag,
     _message_widget,
     _set_message,
     _status_widget,
 )
 from .views import CurveView
+
+MIN_HEIGHT, MAX_HEIGHT = 200, 4000  # pixels of the view
 
 
 def _example_polygon():
@@ -39,10 +45,13 @@ def _as_polygon(polygon):
         return polygon.polygon
     if isinstance(polygon, ControlPolygon):
         return polygon
-    pts = np.asarray(polygon, dtype=float)
-    if pts.ndim != 2 or pts.shape[1] != 2:
-        raise ValueError(f"polygon: expected a ControlPolygon, an NBSplineCurve or an (n, 2) array of points, "
-                         f"got shape {pts.shape}")
+    if not isinstance(polygon, (list, tuple, np.ndarray)):
+        raise TypeError(f"polygon = {_checks._describe(polygon)} ({type(polygon).__name__}); expected a "
+                        f"ControlPolygon, an NBSplineCurve or an (n, 2) array of points")
+    pts = _checks.reals(polygon, "polygon", ndim=2)
+    if pts.shape[1:] != (2,) or not pts.shape[0]:
+        raise ValueError(f"polygon has shape {pts.shape}; expected a ControlPolygon, an NBSplineCurve or an "
+                         f"(n, 2) array of points with n >= 1")
     half = [0.5] * len(pts)
     return ControlPolygon(pts[:, 0], pts[:, 1], half, half, half)
 
@@ -81,11 +90,11 @@ def curve_editor(polygon=None, order=3, knots="clamped", memberships=True, n=201
         ``1 <= order <= n``.
     knots : {"clamped", "uniform"}
     memberships : bool
-        Show the membership panel (and its handles).
+        Show the membership panel (and its handles); ``True`` or ``False``.
     n : int
-        Parameters drawn.
+        Parameters drawn, ``2 <= n <= 100000``.
     height : int
-        Pixels.
+        Pixels, ``200 <= height <= 4000``.
 
     Returns
     -------
@@ -93,7 +102,9 @@ def curve_editor(polygon=None, order=3, knots="clamped", memberships=True, n=201
         Class ``nblib-curve``; ``box.state`` the :class:`nblib.explore.CurveState`
         drawn, ``box.view`` the :class:`nblib.widgets.views.CurveView`, ``box.move(kind,
         i, x=None, y=None)`` moves a handle (``kind`` ``"point"``: to ``(x, y)``;
-        a membership: its value to ``y``) and returns True if accepted.
+        a membership: its value to ``y``) and returns True if accepted; a
+        bad ``kind``, ``i``, ``x`` or ``y`` (a bool, a string, NaN) is refused
+        like a bad drag: message shown, nothing changed, False.
 
     Examples
     --------
@@ -109,8 +120,14 @@ def curve_editor(polygon=None, order=3, knots="clamped", memberships=True, n=201
     >>> box.controls["order"].value = 4
     >>> box.state.order, box.message.value
     (4, '')
+    >>> curve_editor(n=0)
+    Traceback (most recent call last):
+    ...
+    ValueError: n = 0; expected n >= 2
     """
     poly = _as_polygon(polygon)
+    memberships = _flag(memberships, "memberships")
+    height = _count(height, "height", minimum=MIN_HEIGHT, maximum=MAX_HEIGHT)
     first = curve_state(poly, order, knots, n)
     n_ctrl = len(poly)
     message, status = _message_widget(), _status_widget()
@@ -118,7 +135,7 @@ def curve_editor(polygon=None, order=3, knots="clamped", memberships=True, n=201
     controls = {
         "order": widgets.IntSlider(value=first.order, min=1, max=n_ctrl, description="order",
                                    continuous_update=False),
-        "knots": widgets.ToggleButtons(options=("clamped", "uniform"), value=knots, description="knots"),
+        "knots": widgets.ToggleButtons(options=KNOT_KINDS, value=knots, description="knots"),
     }
     controls["knots"].style.button_width = "80px"
     box = _box([widgets.HBox([controls["order"], controls["knots"]]), status, message, view.figure], "nblib-curve",
@@ -139,12 +156,14 @@ def curve_editor(polygon=None, order=3, knots="clamped", memberships=True, n=201
         state = ctl.state
         try:
             p = state.polygon
+            kind = _checks.choice(kind, "kind", ("point", *MEMBERSHIP_NAMES))
+            i = _checks.index(i, "i", len(p))
+            x = None if x is None else _checks.real(x, f"x[{i}]")               # named as the polygon's entry
+            y = None if y is None else _checks.real(y, f"{'y' if kind == 'point' else kind}[{i}]")
             if kind == "point":
                 edited = p.replace("x", i, p.x[i] if x is None else x).replace("y", i, p.y[i] if y is None else y)
-            elif kind in MEMBERSHIP_NAMES:
-                edited = p.replace(kind, i, float(p.field(kind)[i]) if y is None else round(float(y), 4))
             else:
-                raise ValueError(f"kind = {kind!r}; expected 'point' or one of {MEMBERSHIP_NAMES}")
+                edited = p.replace(kind, i, float(p.field(kind)[i]) if y is None else round(y, 4))
             new = curve_state(edited, state.order, state.knot_kind, n)
             current["selected"] = int(i)
             render(new)

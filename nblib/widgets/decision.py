@@ -13,7 +13,9 @@ from ..explore import (
 from ._controller import (
     _box,
     _Controller,
+    _count,
     _message_widget,
+    _point,
     _status_widget,
 )
 from .views import Layer, MembershipView
@@ -29,6 +31,18 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
     (slider "I"), ``"key"`` (ToggleButtons "rank by": score / accuracy).
     The status line is :attr:`nblib.explore.DecisionState.text`.
 
+    Parameters
+    ----------
+    surface : NBSplineSurface, optional
+        Default the paper's example (orders 4 and 3).
+    point : (int, int)
+        The control point edited first (a pair of integers inside the net).
+    key : {"score", "accuracy"}
+    n_regions : (int, int)
+        Regions along u and w (:func:`nblib.decision.rank_regions`).
+    n : int
+        Grid lines per direction, ``2 <= n <= 2000``.
+
     Returns
     -------
     ipywidgets.VBox
@@ -40,9 +54,15 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
     >>> box.controls["indeterminacy"].value = 0.9
     >>> float(box.state.net.indeterminacy[0, 1]), box.message.value
     (0.9, '')
+    >>> decision_explorer(point=(0,))
+    Traceback (most recent call last):
+    ...
+    ValueError: point = (0,) has 1 entry; expected a pair of two values
     """
     from ..decision import score, score_surface
 
+    point = _point(point)
+    n = _count(n, "n")
     first = decision_state(surface, *point, None, key, n_regions)
     base = first.surface
     n_rows, n_cols = base.net.shape

@@ -6,10 +6,15 @@ import html
 import ipywidgets as widgets
 import numpy as np
 
+from .. import _checks
 from ._controller import (
     _box,
     _Controller,
+    _count,
+    _inside,
+    _integer_range,
     _message_widget,
+    _number_range,
     _status_widget,
 )
 from .views import MembershipView
@@ -33,15 +38,22 @@ def fit_explorer(x, y, truth, indeterminacy, falsity, n_u=16, smoothing=1e-6, or
     x, y, truth, indeterminacy, falsity : array_like
         The data collection (as for :func:`nblib.fit_surface`).
     n_u : int
-        Control points along u at the start.
+        Control points along u at the start, inside ``n_range``.
     smoothing : float
-    order : (int, int)
+        ``0`` (the box "smoothing = 0" ticked) or a value inside ``smoothing_range``.
+    order : int or (int, int)
+        As for :func:`nblib.fit_surface`.
     aspect : float
-        ``n_w / n_u``.
-    n_range, smoothing_range : (number, number)
-        Slider ranges.
+        ``n_w / n_u`` (finite, ``> 0``; ``n_w`` at least 4).
+    n_range : (int, int)
+        Slider range of ``n_u``, ``1 <= n_range[0] <= n_range[1]``.
+    smoothing_range : (float, float)
+        Slider range of the smoothing: finite, ``0 < lo < hi`` (the slider is logarithmic).
     n : int
-        Grid lines per direction of the drawn surfaces.
+        Grid lines per direction of the drawn surfaces, ``2 <= n <= 2000``.
+
+    Every argument is checked before anything is built (the data, the
+    order and the first net by the first fit).
 
     Returns
     -------
@@ -58,30 +70,47 @@ def fit_explorer(x, y, truth, indeterminacy, falsity, n_u=16, smoothing=1e-6, or
     >>> box.controls["n_u"].value = 6
     >>> box.state.net.shape, box.message.value
     ((6, 4), '')
+    >>> fit_explorer(px, py, 0.5 + 0.3 * px, 0.2 + 0 * px, 0.4 - 0.2 * py, n_u=50)
+    Traceback (most recent call last):
+    ...
+    ValueError: n_u = 50 is outside n_range = (4, 40); expected 4 <= n_u <= 40
     """
     from ..fit import fit_surface
 
-    data = tuple(np.asarray(a, dtype=float) for a in (x, y, truth, indeterminacy, falsity))
+    n_range = _integer_range(n_range, "n_range", minimum=1)
+    n_u = _inside(_checks.integer(n_u, "n_u"), n_range, "n_u", "n_range")
+    smoothing_range = _number_range(smoothing_range, "smoothing_range", positive=True)  # a log slider
+    smoothing = _checks.real(smoothing, "smoothing", minimum=0.0)
+    if smoothing:
+        _inside(smoothing, smoothing_range, "smoothing", "smoothing_range")
+    aspect = _checks.positive(aspect, "aspect")
+    n = _count(n, "n")
+    data = (x, y, truth, indeterminacy, falsity)
 
     def fit_for(n_u, value):
         n_w = max(4, round(n_u * aspect))
         return fit_surface(*data, n_ctrl=(n_u, n_w), order=order, smoothing=value, progress=False)
 
+    first = {"key": (n_u, smoothing), "fit": fit_for(n_u, smoothing)}  # the data and order checked by the fit
+
     message, status = _message_widget(), _status_widget()
     view = MembershipView(height=520)
     lo, hi = (float(np.log10(v)) for v in smoothing_range)
     controls = {
-        "n_u": widgets.IntSlider(value=int(n_u), min=n_range[0], max=n_range[1], description="net n_u",
+        "n_u": widgets.IntSlider(value=n_u, min=n_range[0], max=n_range[1], description="net n_u",
                                  continuous_update=False),
-        "smoothing": widgets.FloatLogSlider(value=float(smoothing), base=10, min=lo, max=hi,
+        "smoothing": widgets.FloatLogSlider(value=smoothing or smoothing_range[0], base=10, min=lo, max=hi,
                                             description="smoothing", continuous_update=False),
-        "zero": widgets.Checkbox(value=False, description="smoothing = 0"),
+        "zero": widgets.Checkbox(value=smoothing == 0.0, description="smoothing = 0"),
     }
     box = _box([widgets.HBox([controls["n_u"], controls["smoothing"], controls["zero"]]), status, message,
                 view.figure], "nblib-fit", controls, message, png=view.static_png, view=view)
 
     def compute(n_u, smoothing, zero):
-        return fit_for(n_u, 0.0 if zero else smoothing)
+        key = (n_u, 0.0 if zero else smoothing)
+        if key != first["key"]:
+            first["key"], first["fit"] = key, fit_for(*key)
+        return first["fit"]
 
     def render(s):
         view.set_surface(s, grid=s.evaluate(*s.params(n)))

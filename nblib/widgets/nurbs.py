@@ -6,6 +6,7 @@ import html
 import ipywidgets as widgets
 import numpy as np
 
+from .. import _checks
 from ..explore import (
     nurbs_state,
 )
@@ -13,7 +14,11 @@ from ..neutrosophic import MEMBERSHIP_NAMES
 from ._controller import (
     _box,
     _Controller,
+    _count,
+    _inside,
     _message_widget,
+    _number_range,
+    _point,
     _status_widget,
 )
 from .surface import _membership_view
@@ -38,12 +43,15 @@ def nurbs_explorer(net=None, order_u=4, order_w=3, point=(1, 1), weight=4.0, mem
         Default :func:`nblib.paper_example`.
     order_u, order_w : int
     point : (int, int)
+        The weighted control point (a pair of integers inside the net).
     weight : float
-    membership : str
+        Its initial weight, inside ``weight_range``.
+    membership : {"truth", "indeterminacy", "falsity", "all"}
     weight_range : (float, float)
-        Slider range (positive).
+        Slider range: finite, ``0 < weight_range[0] < weight_range[1]`` (the
+        slider is logarithmic).
     n : int
-        Grid lines per direction.
+        Grid lines per direction, ``2 <= n <= 2000``.
 
     Returns
     -------
@@ -59,7 +67,16 @@ def nurbs_explorer(net=None, order_u=4, order_w=3, point=(1, 1), weight=4.0, mem
     >>> box.controls["membership"].value = "falsity"
     >>> box.view.visible_groups()
     ('falsity',)
+    >>> nurbs_explorer(weight_range=(0, 50))
+    Traceback (most recent call last):
+    ...
+    ValueError: weight_range[0] = 0.0; expected a finite number > 0
     """
+    point = _point(point)
+    membership = _checks.choice(membership, "membership", (*MEMBERSHIP_NAMES, "all"))
+    weight_range = _number_range(weight_range, "weight_range", positive=True)  # a log slider: no 0, no inf
+    _inside(_checks.positive(weight, "weight"), weight_range, "weight", "weight_range")
+    n = _count(n, "n")
     first = nurbs_state(net, order_u, order_w, *point, weight)
     n_rows, n_cols = first.net.shape
     message, status = _message_widget(), _status_widget()

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import ipywidgets as widgets
 
+from .._checks import _describe
 from ..plot import figure_png as _figure_png
 from .views import LiveBox
 
@@ -19,7 +20,8 @@ def interact_with_picture(function, **controls):
     Parameters
     ----------
     function : callable
-        Draws (matplotlib, ``plt.show()`` at the end) for the controls' values.
+        Draws (matplotlib, ``plt.show()`` at the end) for the controls' values
+        (anything not callable is a ``TypeError``, before a widget is made).
     **controls
         As for ``ipywidgets.interact``: widgets or abbreviations.
 
@@ -38,6 +40,9 @@ def interact_with_picture(function, **controls):
     >>> sorted(box._repr_mimebundle_())[1:]      # next to the widget view  # doctest: +SKIP
     ['image/png', 'text/plain']
     """
+    if not callable(function):
+        raise TypeError(f"function = {_describe(function)} ({type(function).__name__}); expected a callable "
+                        f"that draws a matplotlib figure")
     live = widgets.interactive(function, **controls)
 
     def png():

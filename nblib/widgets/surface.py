@@ -6,7 +6,7 @@ import html
 import ipywidgets as widgets
 import numpy as np
 
-from .. import style
+from .. import _checks, style
 from ..examples import EXAMPLE_ORDERS
 from ..explore import (
     EXPLORER_MEMBERSHIPS,
@@ -14,11 +14,14 @@ from ..explore import (
     explorer_state,
     param_grid,
 )
+from ..knots import KNOT_KINDS
 from ..neutrosophic import MEMBERSHIP_NAMES
 from ._controller import (
     _box,
     _Controller,
+    _count,
     _message_widget,
+    _point,
     _status_widget,
 )
 from .views import Layer, MembershipView, rim_lines
@@ -83,11 +86,11 @@ def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPL
     order_u, order_w, knots, membership
         Initial settings, as for :func:`nblib.explore.explorer_state`.
     point : (int, int)
-        Initially selected control point.
+        Initially selected control point (a pair of integers inside the net).
     elevation, azimuth : float
-        Initial camera angles in degrees.
+        Initial camera angles in degrees (finite).
     n : int
-        Grid lines per direction (plus the knots).
+        Grid lines per direction (plus the knots), ``2 <= n <= 2000``.
 
     Returns
     -------
@@ -110,7 +113,14 @@ def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPL
     (0.9, '')
     >>> box.view.visible_groups()                   # membership "truth" shown
     ('truth',)
+    >>> surface_explorer(point=(1,))
+    Traceback (most recent call last):
+    ...
+    ValueError: point = (1,) has 1 entry; expected a pair of two values
     """
+    point = _point(point)
+    elevation, azimuth = _checks.real(elevation, "elevation"), _checks.real(azimuth, "azimuth")
+    n = _count(n, "n")
     first = explorer_state(net, order_u, order_w, knots, membership, *point)
     start_net = first.net
     n_rows, n_cols = start_net.shape
@@ -126,7 +136,7 @@ def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPL
                                      continuous_update=False),
         "order_w": widgets.IntSlider(value=first.surface.order_w, min=1, max=n_cols, description="order_w",
                                      continuous_update=False),
-        "knots": widgets.ToggleButtons(options=("clamped", "uniform"), value=knots, description="knots"),
+        "knots": widgets.ToggleButtons(options=KNOT_KINDS, value=knots, description="knots"),
         "highlight": widgets.Checkbox(value=True, description="highlight influence"),
         "net": widgets.Checkbox(value=True, description="control net"),
     }

@@ -5,6 +5,7 @@ import html
 
 import ipywidgets as widgets
 
+from .. import _checks
 from ..neutrosophic import check_membership
 from ..triples import triple_report
 from ._controller import (
@@ -24,7 +25,7 @@ def triple_checker(truth=0.5, indeterminacy=0.3, falsity=0.2, step=0.05):
     truth, indeterminacy, falsity : float
         Initial degrees in [0, 1].
     step : float
-        Slider step (one arrow-key press).
+        Slider step (one arrow-key press), ``0 < step <= 1``.
 
     Returns
     -------
@@ -45,9 +46,14 @@ def triple_checker(truth=0.5, indeterminacy=0.3, falsity=0.2, step=0.05):
     >>> box.controls["truth"].value = 0.6      # what a slider move does
     >>> box.state.kinds
     ('neutrosophic',)
+    >>> triple_checker(step=0)
+    Traceback (most recent call last):
+    ...
+    ValueError: step = 0.0; expected a finite number > 0
     """
     for name, value in (("truth", truth), ("indeterminacy", indeterminacy), ("falsity", falsity)):
         check_membership(value, name)
+    step = _checks.real(_checks.positive(step, "step"), "step", maximum=1.0)
     controls = {
         name: widgets.FloatSlider(value=float(value), min=0.0, max=1.0, step=step, description=label,
                                   continuous_update=False, readout_format=".2f")
