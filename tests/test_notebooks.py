@@ -172,3 +172,17 @@ def test_control_character_check_can_fail():
     nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("# 99 · x"),
                                          nbformat.v4.new_code_cell('print("$16 \times 10$")')])
     assert any("control character" in m for m in nbtool.check(nb, "99-x.ipynb"))
+
+
+def test_split_prints_are_merged_and_flagged():
+    """One printed line that arrived as two stream messages is stored as one output; the lint sees a split."""
+    from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
+
+    parts = [new_output("stream", name="stdout", text="a = "), new_output("stream", name="stdout", text="1\n"),
+             new_output("stream", name="stderr", text="warning\n"), new_output("stream", name="stdout", text="b\n")]
+    assert [(o.name, o.text) for o in nbtool.merge_streams(parts)] == [
+        ("stdout", "a = 1\n"), ("stderr", "warning\n"), ("stdout", "b\n")]
+    nb = new_notebook(cells=[new_markdown_cell("# 99 · T"), new_markdown_cell("nav", metadata={"tags": ["nav"]}),
+                             new_code_cell("print('a =', 1)", outputs=parts[:2])])
+    assert any("split over two stream outputs" in p for p in nbtool.check(nb, "99-t.ipynb"))
+    assert not any("split" in p for p in nbtool.check(nbtool.tidy(nb), "99-t.ipynb"))

@@ -165,6 +165,33 @@ def is_check(cell):
     )
 
 
+def merge_streams(outputs):
+    """Consecutive ``stream`` outputs of one stream joined into one.
+
+    The kernel flushes ``print`` output whenever it likes, so one printed line
+    can arrive as two stream messages; stored as two outputs, a code host and
+    the book show them as two separate blocks.
+
+    >>> from nbformat.v4 import new_output
+    >>> parts = [new_output("stream", name="stdout", text="a = "), new_output("stream", name="stdout", text="1\\n")]
+    >>> [o.text for o in merge_streams(parts)]
+    ['a = 1\\n']
+    """
+    merged = []
+    for out in outputs:
+        last = merged[-1] if merged else None
+        if (
+            out.get("output_type") == "stream"
+            and last is not None
+            and last.get("output_type") == "stream"
+            and last.get("name") == out.get("name")
+        ):
+            last["text"] = "".join(last["text"]) + "".join(out["text"])
+        else:
+            merged.append(out)
+    return merged
+
+
 def tidy(nb):
     """Drop notebook-level widget state; keep answer cells expanded; keep metadata small.
 
@@ -175,6 +202,8 @@ def tidy(nb):
     """
     nb.metadata.pop("widgets", None)
     for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs = merge_streams(cell.get("outputs", []))
         if is_answer(cell) or "solution" in tags(cell):
             jupyter = cell.metadata.get("jupyter", {})
             jupyter.pop("source_hidden", None)
@@ -413,6 +442,16 @@ def check(nb, name):
                 problems.append("stored error output")
     if code and not any(c.get("outputs") for c in code):
         problems.append("no stored outputs")
+    for c in code:
+        outs = c.get("outputs", [])
+        if any(
+            a.get("output_type") == b.get("output_type") == "stream" and a.get("name") == b.get("name")
+            for a, b in zip(outs, outs[1:])
+        ):
+            problems.append("a printed text split over two stream outputs (store with `nbtool execute`)")
+    for c in nb.cells:
+        if (is_answer(c) or "solution" in tags(c)) and c.metadata.get("jupyter", {}).get("source_hidden"):
+            problems.append("a collapsed answer cell (nbgrader would ship it folded to the students)")
     for c in nb.cells:
         bad = CONTROL_RE.search(c.source)
         if bad:
