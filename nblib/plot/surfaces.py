@@ -38,7 +38,7 @@ __all__ = [
     "plot_explorer",
 ]
 
-FIGURE_FIELDS = {1: ("truth",), 2: ("falsity",), 3: ("indeterminacy",), 4: ("truth", "falsity", "indeterminacy")}
+FIGURE_FIELDS = {1: ("truth",), 2: ("falsity",), 3: ("indeterminacy",), 4: MEMBERSHIP_NAMES}
 
 
 def _defaults(options, **defaults):
@@ -176,7 +176,7 @@ def plot_surface(surface, field="truth", ax=None, n=41, grid=None, show_net=True
     return ax
 
 
-def plot_memberships(surface, ax=None, fields=("truth", "falsity", "indeterminacy"), n=41, grid=None,
+def plot_memberships(surface, ax=None, fields=MEMBERSHIP_NAMES, n=41, grid=None,
                      show_net=True, legend=True, **options):
     """Several membership surfaces on one axes (the paper's Figure 4).
 
@@ -185,7 +185,7 @@ def plot_memberships(surface, ax=None, fields=("truth", "falsity", "indeterminac
     >>> from nblib import NBSplineSurface, paper_example
     >>> ax = plot_memberships(NBSplineSurface(paper_example(), 4, 3))
     >>> [t.get_text() for t in ax.get_legend().get_texts()]
-    ['truth T', 'falsity F', 'indeterminacy I', 'control points', 'control net']
+    ['truth T', 'indeterminacy I', 'falsity F', 'control points', 'control net']
     >>> plt.close(ax.figure)
     """
     ax = axes3d(ax)
@@ -223,7 +223,9 @@ def plot_basis(knots, order, ax=None, n=401, derivative=0, name="N", param="u", 
     B = basis_matrix(t, knots, order, derivative)
     prime = "'" * derivative
     for i in range(B.shape[1]):
-        ax.plot(t, B[:, i], **_defaults(options, lw=2, label=f"${name}_{{{i},{order}}}{prime}({param})$"))
+        color, dash = style.SERIES[i % len(style.SERIES)]
+        ax.plot(t, B[:, i], **_defaults(options, lw=2, color=color, linestyle=dash,
+                                        label=f"${name}_{{{i},{order}}}{prime}({param})$"))
     lo, hi = parameter_range(knots, order)
     inner = [float(v) for v in np.unique(np.asarray(knots, dtype=float)) if lo <= v <= hi]
     ax.plot(inner, np.zeros(len(inner)), "k|", ms=12, mew=1.5, zorder=3)
