@@ -263,8 +263,8 @@ def test_legend_click_on_the_net_moves_the_checkbox():
 def test_interact_with_picture_stores_the_first_picture(capsys):
     import base64
 
-    import matplotlib.pyplot as plt
     import ipywidgets
+    import matplotlib.pyplot as plt
 
     def draw(t=0.5):
         plt.plot([0, 1], [0, t])

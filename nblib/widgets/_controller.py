@@ -11,7 +11,6 @@ from .. import _checks, style
 from ..plot import figure_png as _figure_png
 from .views import LiveBox
 
-
 # -- the builders' argument checks (generic ones: _checks; these only add the widgets' own shapes) --------
 MAX_DRAWN = 2_000  # grid lines or parameters a builder draws along one direction at most
 
@@ -19,9 +18,11 @@ MAX_DRAWN = 2_000  # grid lines or parameters a builder draws along one directio
 def _pair(value, name):
     """``value`` as a tuple of two entries (a point ``(i, j)``, a range ``(lo, hi)``), not yet checked."""
     if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or not hasattr(value, "__getitem__"):
-        raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected a pair of two values")
+        raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); "
+                        f"expected a pair of two values")
     if len(value) != 2:
-        raise ValueError(f"{name} = {_checks._describe(value)} has {len(value)} {'entry' if len(value) == 1 else 'entries'}; "
+        entries = "entry" if len(value) == 1 else "entries"
+        raise ValueError(f"{name} = {_checks._describe(value)} has {len(value)} {entries}; "
                          f"expected a pair of two values")
     return value[0], value[1]
 
@@ -50,6 +51,20 @@ def _integer_range(value, name, minimum=1):
     if not lo <= hi:
         raise ValueError(f"{name} = ({lo}, {hi}); expected {name}[0] <= {name}[1]")
     return lo, hi
+
+
+def _log_bounds(lo, hi):
+    """Exponents ``(a, b)`` of a base-10 log slider with ``10**a <= lo`` and ``10**b >= hi``.
+
+    ``10**log10(50)`` is ``49.99999999999999``: without the widening the
+    slider would clip a start value at an end of its range.
+    """
+    a, b = float(np.log10(lo)), float(np.log10(hi))
+    while 10.0**a > lo:
+        a = float(np.nextafter(a, -np.inf))
+    while 10.0**b < hi:
+        b = float(np.nextafter(b, np.inf))
+    return a, b
 
 
 def _inside(value, bounds, name, range_name):

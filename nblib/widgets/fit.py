@@ -4,7 +4,6 @@ from __future__ import annotations
 import html
 
 import ipywidgets as widgets
-import numpy as np
 
 from .. import _checks
 from ._controller import (
@@ -13,6 +12,7 @@ from ._controller import (
     _count,
     _inside,
     _integer_range,
+    _log_bounds,
     _message_widget,
     _number_range,
     _status_widget,
@@ -62,6 +62,7 @@ def fit_explorer(x, y, truth, indeterminacy, falsity, n_u=16, smoothing=1e-6, or
 
     Examples
     --------
+    >>> import numpy as np
     >>> rng = np.random.default_rng(0)
     >>> px, py = rng.uniform(0, 1, 400), rng.uniform(0, 1, 400)
     >>> box = fit_explorer(px, py, 0.5 + 0.3 * px, 0.2 + 0 * px, 0.4 - 0.2 * py, n_u=5)
@@ -95,7 +96,7 @@ def fit_explorer(x, y, truth, indeterminacy, falsity, n_u=16, smoothing=1e-6, or
 
     message, status = _message_widget(), _status_widget()
     view = MembershipView(height=520)
-    lo, hi = (float(np.log10(v)) for v in smoothing_range)
+    lo, hi = _log_bounds(*smoothing_range)
     controls = {
         "n_u": widgets.IntSlider(value=n_u, min=n_range[0], max=n_range[1], description="net n_u",
                                  continuous_update=False),

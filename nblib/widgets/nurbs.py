@@ -16,6 +16,7 @@ from ._controller import (
     _Controller,
     _count,
     _inside,
+    _log_bounds,
     _message_widget,
     _number_range,
     _point,
@@ -75,6 +76,11 @@ def nurbs_explorer(net=None, order_u=4, order_w=3, point=(1, 1), weight=4.0, mem
     point = _point(point)
     membership = _checks.choice(membership, "membership", (*MEMBERSHIP_NAMES, "all"))
     weight_range = _number_range(weight_range, "weight_range", positive=True)  # a log slider: no 0, no inf
+    tiny = float(np.finfo(float).tiny)
+    for a, v in enumerate(weight_range):  # every slider position must be a weight nurbs_state accepts
+        if not tiny <= v <= 1 / tiny:
+            raise ValueError(f"weight_range[{a}] = {v!r}; its ratio to the other weights (1) must lie in "
+                             f"[{tiny:.3g}, {1 / tiny:.3g}]")
     _inside(_checks.positive(weight, "weight"), weight_range, "weight", "weight_range")
     n = _count(n, "n")
     first = nurbs_state(net, order_u, order_w, *point, weight)
@@ -85,7 +91,7 @@ def nurbs_explorer(net=None, order_u=4, order_w=3, point=(1, 1), weight=4.0, mem
     view.layers.append(floor)
     view.figure.add_trace(floor.trace())
     view._groups[floor.group] = True
-    lo, hi = (float(np.log10(v)) for v in weight_range)
+    lo, hi = _log_bounds(*weight_range)
     controls = {
         "point": widgets.Dropdown(options=[(f"P[{i},{j}]", (i, j)) for i in range(n_rows) for j in range(n_cols)],
                                   value=tuple(point), description="point"),
