@@ -35,7 +35,7 @@ goes into the message, e.g. ``knots_u[3]``):
 ``membership(value, name)`` / ``memberships(array, name, ndim=2, shape=None)``
     a membership degree / a float array of them, each finite and in [0, 1]
     (``ndim=None`` accepts any shape, scalars included).
-``choice(value, name, options)``
+``choice(value, name, options, alternative=None)``
     ``value`` if it is one of ``options`` (a ``TypeError`` if it is not even
     a string when the options are strings).
 ``order(value, n_ctrl, name="order", minimum=1, along=None)``
@@ -195,12 +195,24 @@ def membership(value, name="membership"):
     return out
 
 
-def choice(value, name, options):
-    """``value`` if it is one of ``options``."""
+def choice(value, name, options, alternative=None):
+    """``value`` if it is one of ``options``.
+
+    ``alternative`` names what else the caller accepts (it is added to the
+    message: ``expected one of (...) or <alternative>``).
+
+    Examples
+    --------
+    >>> choice("periodic", "knots_u", ("clamped", "uniform"), alternative="a knot vector")
+    Traceback (most recent call last):
+    ...
+    ValueError: knots_u = 'periodic'; expected one of ('clamped', 'uniform') or a knot vector
+    """
+    expected = f"expected one of {tuple(options)}" + (f" or {alternative}" if alternative else "")
     if all(isinstance(o, str) for o in options) and not isinstance(value, str):
-        raise TypeError(f"{name} = {_describe(value)} ({type(value).__name__}); expected one of {tuple(options)}")
+        raise TypeError(f"{name} = {_describe(value)} ({type(value).__name__}); {expected}")
     if value not in options:
-        raise ValueError(f"{name} = {_describe(value)}; expected one of {tuple(options)}")
+        raise ValueError(f"{name} = {_describe(value)}; {expected}")
     return value
 
 

@@ -60,15 +60,16 @@ from __future__ import annotations
 import numbers
 import sys
 import time
-import types
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import KW_ONLY
+from typing import Any
 
 import numpy as np
 
 from . import _checks
-from .basis import _check_in_range, _nonzero_basis_fast
-from .knots import KNOT_KINDS, greville, knots_of_kind, validate_knots, validate_order
+from ._frozen import Frozen, frozen
+from ._kernels import check_in_range, nonzero_basis_fast
+from .knots import greville, knots_of_kind, validate_knots, validate_order
 from .neutrosophic import MEMBERSHIP_NAMES, ControlNet
 from .surface import MembershipPoints, NBSplineSurface
 
@@ -78,8 +79,8 @@ PENALTIES = ("curvature", "gradient")
 _AUTO_PROGRESS_POINTS = 500_000
 
 
-@dataclass(frozen=True)
-class GCVResult:
+@frozen(eq=False)
+class GCVResult(Frozen):
     """Generalised cross-validation over candidate smoothing values.
 
     ``candidates`` and ``scores`` are arrays of one length; ``best`` is the
@@ -93,6 +94,7 @@ class GCVResult:
     best: float
 
 
+@frozen(eq=False, repr=False)
 class FittedSurface(NBSplineSurface):
     """An ``NBSplineSurface`` fitted to scattered data by :func:`fit_surface`.
 
@@ -124,41 +126,34 @@ class FittedSurface(NBSplineSurface):
 
     Like every surface it is immutable: the diagnostics are given to the
     constructor (keyword-only) and the dictionaries are read-only mappings
-    of read-only arrays.
+    of read-only arrays (:mod:`nblib._frozen`).
     """
 
-    def __init__(
-        self,
-        net,
-        order_u,
-        order_w,
-        knots_u,
-        knots_w,
-        *,
-        bbox,
-        n_points,
-        smoothing,
-        penalty,
-        gcv=None,
-        residuals=None,
-        rms,
-        max_abs,
-        unconstrained,
-        active,
-    ):
-        super().__init__(net, order_u, order_w, knots_u, knots_w)
-        self.bbox = tuple(tuple(float(v) for v in pair) for pair in bbox)
-        self.n_points = _checks.integer(n_points, "n_points", minimum=1)
-        self.smoothing = _checks.real(smoothing, "smoothing", minimum=0)
-        self.penalty = _checks.choice(penalty, "penalty", PENALTIES)
-        self.gcv = gcv
-        self.residuals = (
-            None if residuals is None else _frozen_mapping(residuals, "residuals")
-        )
-        self.rms = _frozen_mapping(rms, "rms")
-        self.max_abs = _frozen_mapping(max_abs, "max_abs")
-        self.unconstrained = _frozen_mapping(unconstrained, "unconstrained")
-        self.active = _frozen_mapping(active, "active")
+    _: KW_ONLY
+    bbox: Any
+    n_points: int
+    smoothing: float
+    penalty: str
+    gcv: Any = None
+    residuals: Any = None
+    rms: Any
+    max_abs: Any
+    unconstrained: Any
+    active: Any
+
+    def __post_init__(self):
+        checked = {
+            "bbox": tuple(tuple(float(v) for v in pair) for pair in self.bbox),
+            "n_points": _checks.integer(self.n_points, "n_points", minimum=1),
+            "smoothing": _checks.real(self.smoothing, "smoothing", minimum=0),
+            "penalty": _checks.choice(self.penalty, "penalty", PENALTIES),
+        }
+        for name in ("residuals", "rms", "max_abs", "unconstrained", "active"):
+            if name != "residuals" or self.residuals is not None:
+                _checks.mapping(getattr(self, name), name)
+        for name, value in checked.items():
+            object.__setattr__(self, name, value)
+        super().__post_init__()  # the surface's checks, then every field frozen
 
     def predict(self, x, y, chunk_size=100_000):
         """The three memberships at scattered points ``(x[a], y[a])`` inside :attr:`bbox`.
@@ -173,8 +168,8 @@ class FittedSurface(NBSplineSurface):
                 f"y has {y.size} values but x has {x.size}; expected one y per x"
             )
         chunk_size = _checks.integer(chunk_size, "chunk_size", minimum=1)
-        _check_in_range(x, self.knots_u, self.order_u, "x")
-        _check_in_range(y, self.knots_w, self.order_w, "y")
+        check_in_range(x, self.knots_u, self.order_u, "x")
+        check_in_range(y, self.knots_w, self.order_w, "y")
         out = {name: np.empty(x.size) for name in MEMBERSHIP_NAMES}
         coef = np.stack(
             [np.asarray(self.net.field(n)) for n in MEMBERSHIP_NAMES], axis=-1
@@ -195,17 +190,6 @@ class FittedSurface(NBSplineSurface):
 
 
 # ---------------------------------------------------------------- input checks
-
-
-def _frozen_mapping(values, name):
-    """A read-only mapping; array values are copied and made read-only."""
-    out = {}
-    for key, v in _checks.mapping(values, name).items():
-        if isinstance(v, np.ndarray):
-            v = np.array(v)
-            v.flags.writeable = False
-        out[key] = v
-    return types.MappingProxyType(out)
 
 
 def _as_vector(values, name):
@@ -284,12 +268,9 @@ def _pair(value, name):
 
 def _resolve_knots(knots, n_u, n_w, order_u, order_w, bbox):
     if isinstance(knots, str):
-        if knots not in KNOT_KINDS:
-            raise ValueError(
-                f"knots = {knots!r}; expected one of {KNOT_KINDS} or a pair of knot vectors"
-            )
-        return knots_of_kind(knots, n_u, order_u, bbox[0]), knots_of_kind(
-            knots, n_w, order_w, bbox[1]
+        pair = "a pair of knot vectors"
+        return knots_of_kind(knots, n_u, order_u, bbox[0], alternative=pair), knots_of_kind(
+            knots, n_w, order_w, bbox[1], alternative=pair
         )
     try:
         knots_u, knots_w = knots
@@ -322,8 +303,8 @@ def _local_rows(knots_u, order_u, knots_w, order_w, xc, yc):
 
     Unchecked (the fit's hot loop): knots validated once, points inside the box.
     """
-    su, vu = _nonzero_basis_fast(xc, knots_u, order_u)
-    sw, vw = _nonzero_basis_fast(yc, knots_w, order_w)
+    su, vu = nonzero_basis_fast(xc, knots_u, order_u)
+    sw, vw = nonzero_basis_fast(yc, knots_w, order_w)
     rows = (vu[:, :, None] * vw[:, None, :]).reshape(xc.size, order_u * order_w)
     return su, sw, rows
 

@@ -25,6 +25,7 @@ __all__ = [
     "greville",
     "KNOT_KINDS",
     "knots_of_kind",
+    "resolve_knots",
 ]
 
 
@@ -304,8 +305,11 @@ KNOT_KINDS = ("clamped", "uniform")  # the one list of named knot-vector kinds
 _KIND_MAKERS = {"clamped": clamped_knots, "uniform": uniform_knots}
 
 
-def knots_of_kind(kind, n_ctrl, order, domain=(0.0, 1.0), name="knots"):
+def knots_of_kind(kind, n_ctrl, order, domain=(0.0, 1.0), name="knots", alternative=None):
     """The knot vector of a named kind, one of :data:`KNOT_KINDS`.
+
+    ``alternative`` names what else the caller's argument may be, for the
+    message (e.g. ``"a knot vector"``).
 
     Examples
     --------
@@ -316,4 +320,27 @@ def knots_of_kind(kind, n_ctrl, order, domain=(0.0, 1.0), name="knots"):
     ...
     ValueError: knots = 'periodic'; expected one of ('clamped', 'uniform')
     """
-    return _KIND_MAKERS[_checks.choice(kind, name, KNOT_KINDS)](n_ctrl, order, domain)
+    return _KIND_MAKERS[_checks.choice(kind, name, KNOT_KINDS, alternative)](n_ctrl, order, domain)
+
+
+def resolve_knots(knots, n_ctrl, order, name="knots"):
+    """The knot vector a constructor's ``knots`` argument describes, as a new float64 array.
+
+    ``None`` is ``"clamped"``; a string is a kind of :data:`KNOT_KINDS`
+    (:func:`knots_of_kind`); anything else is a knot vector checked by
+    :func:`validate_knots`.  Curves and surfaces take their knots through this.
+
+    Examples
+    --------
+    >>> resolve_knots(None, 4, 3).tolist()
+    [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
+    >>> resolve_knots("periodic", 4, 3, name="knots_u")
+    Traceback (most recent call last):
+    ...
+    ValueError: knots_u = 'periodic'; expected one of ('clamped', 'uniform') or a knot vector
+    """
+    if knots is None:
+        knots = "clamped"
+    if isinstance(knots, str):
+        return knots_of_kind(knots, n_ctrl, order, name=name, alternative="a knot vector")
+    return validate_knots(knots, n_ctrl, order, name=name)

@@ -17,22 +17,17 @@ B-spline surface.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from types import MappingProxyType
+from typing import Any
 
 import numpy as np
 
 from . import _checks, _spline
-from ._frozen import readonly
+from ._frozen import Frozen, frozen
+from ._kernels import basis_matrix_fast, find_spans_fast, range_fast, span_band, span_values
 from ._results import MembershipPoints, SurfaceGrid, SurfacePoints
-from .basis import (
-    _basis_matrix_fast,
-    _find_spans_fast,
-    _span_band,
-    _span_values,
-    support,
-)
+from .basis import support
 from .curve import ControlPolygon, NBSplineCurve
-from .knots import KNOT_KINDS, _range_fast, knots_of_kind, validate_knots
+from .knots import resolve_knots
 from .neutrosophic import FIELDS, ControlNet
 from .refine import clean_memberships, elevate_degree_net, insert_knot_net
 
@@ -90,30 +85,8 @@ class MatrixForm:
         return tensor_product(self.N, w * self.P, self.M) / tensor_product(self.N, w, self.M)
 
 
-def _resolve_knots(knots, n_ctrl, order, direction):
-    if knots is None:
-        knots = "clamped"
-    if isinstance(knots, str):
-        if knots not in KNOT_KINDS:
-            raise ValueError(f"knots_{direction} = {knots!r}; expected an array or one of {KNOT_KINDS}")
-        return knots_of_kind(knots, n_ctrl, order)
-    return validate_knots(knots, n_ctrl, order, name=f"knots_{direction}")
-
-
-def _check_weights(weights, shape):
-    return _spline.weights(weights, shape)
-
-
-class _Frozen(type):
-    """Metaclass: an instance becomes read-only once its ``__init__`` (and a subclass's) returns."""
-
-    def __call__(cls, *args, **kwargs):
-        obj = super().__call__(*args, **kwargs)
-        object.__setattr__(obj, "_frozen", True)
-        return obj
-
-
-class NBSplineSurface(metaclass=_Frozen):
+@frozen(eq=False, repr=False)
+class NBSplineSurface(Frozen):
     """A neutrosophic B-spline (optionally rational) surface over a control net.
 
     Parameters
@@ -130,9 +103,11 @@ class NBSplineSurface(metaclass=_Frozen):
         B-spline surface.  Equal weights (e.g. all ones) cancel, so they are
         stored as ``None`` and give exactly the B-spline surface.
 
-    A surface is immutable: its attributes cannot be set after construction
-    (``AttributeError``) and its arrays are read-only; build a new surface
-    (e.g. with :meth:`with_net`) instead.
+    A surface is immutable (:mod:`nblib._frozen`, like every result type):
+    its attributes cannot be set after construction (``AttributeError``) and
+    its arrays are read-only; build a new surface (e.g. with
+    :meth:`with_net`) instead.  ``copy`` and ``pickle`` go through the
+    constructor.
 
     Examples
     --------
@@ -147,43 +122,30 @@ class NBSplineSurface(metaclass=_Frozen):
     [[0.4, 0.6], [0.7, 0.7]]
     """
 
-    def __init__(self, net, order_u, order_w, knots_u=None, knots_w=None, weights=None):
+    net: ControlNet
+    order_u: int
+    order_w: int
+    knots_u: Any = None
+    knots_w: Any = None
+    weights: Any = None
+
+    def __post_init__(self):
+        net = self.net
         if not isinstance(net, ControlNet):
             raise TypeError(f"net must be a ControlNet, got {type(net).__name__}")
         n_u, n_w = net.shape
-        for name, order, n in (("order_u", order_u, n_u), ("order_w", order_w, n_w)):
-            order = _checks.integer(order, name)
-            if not 1 <= order <= n:
-                raise ValueError(
-                    f"{name} = {order}; expected 1 <= {name} <= {n} (the number of control points along "
-                    f"{name[-1]})"
-                )
-        self.net = net
-        self.order_u, self.order_w = int(order_u), int(order_w)
-        self.knots_u = readonly(_resolve_knots(knots_u, n_u, self.order_u, "u"))
-        self.knots_w = readonly(_resolve_knots(knots_w, n_w, self.order_w, "w"))
-        self.weights = _check_weights(weights, net.shape)
-
-    def __setattr__(self, name, value):
-        if getattr(self, "_frozen", False):
-            raise AttributeError(
-                f"{type(self).__name__} is immutable: cannot set {name!r}; build a new surface instead"
-            )
-        object.__setattr__(self, name, value)
-
-    def __delattr__(self, name):
-        raise AttributeError(f"{type(self).__name__} is immutable: cannot delete {name!r}")
-
-    def __getstate__(self):  # copy/pickle: read-only mappings travel as dicts
-        return {k: ("__mappingproxy__", dict(v)) if isinstance(v, MappingProxyType) else v
-                for k, v in self.__dict__.items()}
-
-    def __setstate__(self, state):
-        for key, value in state.items():
-            if isinstance(value, tuple) and len(value) == 2 and isinstance(value[0], str) \
-                    and value[0] == "__mappingproxy__":
-                value = MappingProxyType({k: _readonly_array(v) for k, v in value[1].items()})
-            object.__setattr__(self, key, _readonly_array(value))
+        order_u, _ = _checks.order(self.order_u, n_u, "order_u", along="u")
+        order_w, _ = _checks.order(self.order_w, n_w, "order_w", along="w")
+        checked = {
+            "order_u": order_u,
+            "order_w": order_w,
+            "knots_u": resolve_knots(self.knots_u, n_u, order_u, name="knots_u"),
+            "knots_w": resolve_knots(self.knots_w, n_w, order_w, name="knots_w"),
+            "weights": _spline.weights(self.weights, net.shape),
+        }
+        for name, value in checked.items():
+            object.__setattr__(self, name, value)
+        super().__post_init__()  # freezes the arrays
 
     @property
     def degree_u(self):
@@ -198,12 +160,12 @@ class NBSplineSurface(metaclass=_Frozen):
     @property
     def range_u(self):
         """Parameter range in u on which the basis sums to one."""
-        return _range_fast(self.knots_u, self.order_u)
+        return range_fast(self.knots_u, self.order_u)
 
     @property
     def range_w(self):
         """Parameter range in w."""
-        return _range_fast(self.knots_w, self.order_w)
+        return range_fast(self.knots_w, self.order_w)
 
     def with_net(self, net):
         """The same surface definition (orders, knots, weights) on another net."""
@@ -226,8 +188,8 @@ class NBSplineSurface(metaclass=_Frozen):
         """The basis matrices ``(N, M)`` at ``u`` and ``w`` (derivative orders ``du``, ``dw``)."""
         self._check_derivatives(du, dw)
         u, w = self._checked_params(u, w)
-        N = _basis_matrix_fast(u, self.knots_u, self.order_u, int(du))
-        M = _basis_matrix_fast(w, self.knots_w, self.order_w, int(dw))
+        N = basis_matrix_fast(u, self.knots_u, self.order_u, int(du))
+        M = basis_matrix_fast(w, self.knots_w, self.order_w, int(dw))
         return N, M
 
     def _checked_params(self, u, w):
@@ -304,11 +266,11 @@ class NBSplineSurface(metaclass=_Frozen):
         """
         out = []
         for t, knots, order, d in ((u, self.knots_u, self.order_u, du), (w, self.knots_w, self.order_w, dw)):
-            spans = _find_spans_fast(t, knots, order)
+            spans = find_spans_fast(t, knots, order)
             if d:  # derivatives are rare: the band of the dense matrix
-                values = _span_band(t, knots, spans, order, d)
+                values = span_band(t, knots, spans, order, d)
             else:
-                values = _span_values(t, knots, spans, order)
+                values = span_values(t, knots, spans, order)
             out += [values, spans - (order - 1)]
         return tuple(out)
 
@@ -414,13 +376,6 @@ class NBSplineSurface(metaclass=_Frozen):
         True
         """
         return isocurve(self, u=u, w=w)
-
-
-def _readonly_array(value):
-    """Arrays come back from pickle writeable: make them read-only again (for good)."""
-    if isinstance(value, np.ndarray):
-        return readonly(value)
-    return value
 
 
 def isocurve(surface, u=None, w=None):

@@ -530,7 +530,7 @@ def test_surfaces_refuse_attribute_changes(request, which, name):
 
 @pytest.mark.parametrize("name", ["bbox", "smoothing", "rms", "residuals", "active", "n_points"])
 def test_fitted_diagnostics_are_frozen(fitted, name):
-    check(lambda: setattr(fitted, name, None), AttributeError, "immutable")
+    refused_change(lambda: setattr(fitted, name, None))  # FrozenInstanceError, an AttributeError
 
 
 @pytest.mark.parametrize(
