@@ -284,3 +284,48 @@ def test_triple_checker_moves_the_triple_in_its_live_cube():
     marker = box.view.figure.data[4]
     assert (marker.x[0], marker.y[0], marker.z[0]) == (0.7, 0.3, 0.2)
     assert marker.marker.color == box.view.KIND_COLORS["neutrosophic"]
+
+
+# -- coast explorer (notebook 13), on the one controller ------------------------------------------------
+def _coast_grid():
+    from nblib.geodata import elevation_grid
+
+    # (0, 0) is 300 m deep and its neighbours -1 m and -500 m are sea too: no coast in its cells, so its
+    # truth is the depth evidence alone, min(1, 300 / depth_scale)
+    return elevation_grid([0.0, 0.1, 0.2], [0.0, 0.1], [[-300.0, -1.0, 80.0], [-500.0, 20.0, 400.0]])
+
+
+def test_coast_explorer_fields_follow_the_sea_rule_and_its_defaults():
+    from nblib import style
+    from nblib.geodata import SEA_RULE_DEFAULTS
+
+    box = widgets.coast_explorer(_coast_grid())
+    assert "nblib-coast" in box._dom_classes
+    assert "nblib-message" in box.message._dom_classes and box.message.value == ""
+    assert "nblib-plot" in box.plot._dom_classes and "nblib-status" in box.status._dom_classes
+    assert list(box.controls) == ["depth_scale", "height_scale", "reach", "flag_indeterminacy"]
+    for key, w in box.controls.items():
+        assert f"nblib-ctl-{key.replace('_', '-')}" in w._dom_classes
+        assert w.value == SEA_RULE_DEFAULTS[key]
+    assert box.state.truth[0, 0] == 1.0                                   # 300 m deep, scale 20 m
+    box.controls["height_scale"].value = 0.0
+    assert style.ERROR_COLOR in box.message.value                          # the style's colour, not its own
+
+
+def test_coast_explorer_accepts_a_change_and_refuses_a_bad_value_keeping_the_last_good_state():
+    box = widgets.coast_explorer(_coast_grid(), depth_scale=200.0)
+    box.controls["depth_scale"].value = 600.0
+    assert box.state.truth[0, 0] == 0.5 and box.message.value == ""       # 300 / 600
+    good = box.state
+    box.controls["height_scale"].value = -5.0
+    assert "height_scale = -5.0" in box.message.value and "Refused" in box.message.value
+    assert box.controls["height_scale"].value == 20.0 and box.state is good
+    box.controls["depth_scale"].value = 400.0                             # a good value clears the message
+    assert box.message.value == "" and box.state.truth[0, 0] == 0.75       # 300 / 400
+
+
+def test_coast_explorer_bad_start_raises_the_library_message():
+    with pytest.raises(ValueError, match=r"^reach = 1\.5; expected 0 < reach <= 1"):
+        widgets.coast_explorer(_coast_grid(), reach=1.5)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'relief_scale'"):
+        widgets.coast_explorer(_coast_grid(), relief_scale=1000.0)    # the earlier rule's field is gone
