@@ -44,8 +44,9 @@ goes into the message, e.g. ``knots_u[3]``):
     a real number ``> 0`` (finite unless ``finite=False``), as a float.
 ``weights(values, name="weights", shape=None)``
     rational weights: finite, ``> 0``, with ratios a float can carry.
-``in_range(t, lo, hi, name, detail="")``
-    every entry of the float array ``t`` in ``[lo, hi]`` (NaN refused).
+``in_range(t, lo, hi, name, detail="", scalar=False)``
+    every entry of the float array ``t`` in ``[lo, hi]`` (NaN refused); a
+    scalar argument is named ``name``, an entry of a sequence ``name[a]``.
 ``mapping(value, name)``
     ``value`` if it is a mapping (``dict`` and the like).
 
@@ -300,14 +301,28 @@ def memberships(values, name, ndim=2, shape=None):
     return out
 
 
-def in_range(t, lo, hi, name, detail=""):
-    """Raise unless every entry of the float array ``t`` is in ``[lo, hi]`` (NaN is not)."""
+def in_range(t, lo, hi, name, detail="", scalar=False):
+    """Raise unless every entry of the float array ``t`` is in ``[lo, hi]`` (NaN is not).
+
+    The message names the first bad entry ``name[a]``, or ``name`` when the
+    caller was given a scalar (``scalar=True``; ``t`` is then its length-1 array).
+
+    Examples
+    --------
+    >>> in_range(np.array([2.0]), 0.0, 1.0, "u", scalar=True)
+    Traceback (most recent call last):
+    ...
+    ValueError: u = 2.0 is outside the parameter range [0.0, 1.0]
+    >>> in_range(np.array([0.5, 2.0]), 0.0, 1.0, "u")
+    Traceback (most recent call last):
+    ...
+    ValueError: u[1] = 2.0 is outside the parameter range [0.0, 1.0]
+    """
     bad = np.flatnonzero(~((t >= lo) & (t <= hi)))
     if bad.size:
         a = int(bad[0])
-        raise ValueError(
-            f"{name}[{a}] = {float(t[a])!r} is outside the parameter range [{lo!r}, {hi!r}]{detail}"
-        )
+        where = name if scalar else f"{name}[{a}]"
+        raise ValueError(f"{where} = {float(t[a])!r} is outside the parameter range [{lo!r}, {hi!r}]{detail}")
 
 
 # -- orders ----------------------------------------------------------------

@@ -55,7 +55,7 @@ import numpy as np
 
 from . import _checks
 from ._frozen import readonly
-from .basis import _find_spans_fast, _span_values
+from ._kernels import find_spans_fast, span_values
 
 __all__ = ["weights", "params", "evaluate", "derivative_control", "blossom_control", "scale_exponent", "TINY"]
 
@@ -64,28 +64,17 @@ _HUGE = 1e300  # control values beyond this are scaled by a power of two before 
 
 
 def weights(weights, shape):
-    """Checked positive weights of this ``shape`` (frozen), or ``None`` if all equal."""
+    """Checked positive weights of this ``shape`` (frozen), or ``None`` if all equal.
+
+    The checks are :func:`nblib._checks.weights` (finite, ``> 0``, a ratio
+    smallest/largest a float can carry); equal weights cancel in the
+    quotient, so they give exactly the B-spline and are returned as ``None``.
+    """
     if weights is None:
         return None
-    arr = _checks.reals(weights, "weights", ndim=len(shape), finite=False)
-    if arr.shape != tuple(shape):
-        raise ValueError(f"weights has shape {arr.shape}, expected {tuple(shape)} (one per control point)")
-    bad = np.argwhere(~(np.isfinite(arr) & (arr > 0)))
-    if bad.size:
-        where = ", ".join(str(int(v)) for v in bad[0])
-        raise ValueError(f"weights[{where}] = {float(arr[tuple(bad[0])])!r}; expected a finite weight > 0")
+    arr = _checks.weights(weights, "weights", shape=shape)
     if np.all(arr == arr.flat[0]):
-        return None  # equal weights cancel in the quotient: exactly the B-spline
-    # the values depend only on the ratios of the weights (evaluation divides them by the
-    # largest one); a ratio below the smallest normal float would underflow to a zero weight
-    ratio = arr.min() / arr.max()
-    if not ratio >= TINY:
-        idx = np.unravel_index(np.argmin(arr), arr.shape)
-        where = ", ".join(str(int(v)) for v in idx)
-        raise ValueError(
-            f"weights[{where}] = {float(arr[idx])!r} is {ratio:.3g} times the largest weight "
-            f"{float(arr.max())!r}; ratios below {TINY:.3g} cannot be evaluated"
-        )
+        return None
     return readonly(arr)
 
 
@@ -93,11 +82,7 @@ def params(values, name, lo, hi):
     """Parameters as a new 1-D float array inside ``[lo, hi]`` (NaN refused)."""
     scalar = np.ndim(values) == 0 and not isinstance(values, (str, bytes))
     t = _checks.reals(values, name, ndim=1, finite=False)
-    bad = np.flatnonzero(~((t >= lo) & (t <= hi)))
-    if bad.size:
-        a = int(bad[0])
-        where = name if scalar else f"{name}[{a}]"
-        raise ValueError(f"{where} = {float(t[a])!r} is outside the parameter range [{lo!r}, {hi!r}]")
+    _checks.in_range(t, lo, hi, name, scalar=scalar)
     return t
 
 
@@ -108,8 +93,8 @@ def evaluate(t, knots, order, control):
     ``knots`` is a checked float array, ``t`` float parameters inside the
     range, ``control`` a float array ``(n_ctrl, d)``.
     """
-    spans = _find_spans_fast(t, knots, order)
-    values = _span_values(t, knots, spans, order)          # (len(t), order), N_{s-order+1+r}(t)
+    spans = find_spans_fast(t, knots, order)
+    values = span_values(t, knots, spans, order)           # (len(t), order), N_{s-order+1+r}(t)
     first = spans - (order - 1)
     columns = np.ascontiguousarray(control.T)              # (d, n_ctrl): each field's row is contiguous
     out = np.take(columns, first, axis=1, mode="clip")     # the indices are in range: skip the raise path
