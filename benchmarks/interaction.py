@@ -25,7 +25,19 @@ frames: plotly emits ``plotly_relayouting`` for each redraw of the scene with a
 new camera.  Prints a table and, last, ``interaction: new <ms> ms, png <ms> ms,
 ratio <new/png>`` (medians over all slider steps).
 
+With ``--all`` it times instead every explorer the collection has, each in
+its own box on one page: control -> painted frame for surface_explorer (09),
+coast_explorer (13, a typed scale), curve_editor (05, a control point dragged
+with the mouse), nurbs_explorer (14), decision_explorer (15), basis_explorer
+(03), triple_checker (01) and fit_explorer (12, synthetic data), plus the 07
+view build (re-running the cell that builds the sweep view -> its first painted
+frame) and 07's 4 x 4 bump figure (re-running the cell -> picture painted). Each
+step of an explorer is followed by one step of the baseline -- the worked
+example's PNG path, as above -- so both see the same load; the table gives each
+median, the baseline's median over the same run and the ratio.
+
 Usage: ``.venv/bin/python benchmarks/interaction.py [--steps 20] [--json out.json]``
+       ``.venv/bin/python benchmarks/interaction.py --all [--steps 6] [--json out.json]``
 """
 from __future__ import annotations
 
@@ -175,11 +187,229 @@ def spread(xs):
     return q[0], q[-1]
 
 
+# --------------------------------------------------------------------------- --all: every explorer
+ALL_SETUP = SETUP + """\
+import numpy as np
+import matplotlib.pyplot as plt
+%matplotlib inline
+from nblib import NBSplineSurface
+from nblib.widgets import (surface_explorer, coast_explorer, curve_editor, nurbs_explorer, decision_explorer,
+                           basis_explorer, triple_checker, fit_explorer)
+from nblib.widgets.views import LiveBox, MembershipView
+surface = NBSplineSurface(net, 4, 3)
+rng = np.random.default_rng(1)
+fx, fy = rng.random(2000), rng.random(2000)
+ft = 0.5 + 0.4 * np.sin(3 * fx) * np.cos(2 * fy)
+""" + PNG.rsplit("\n\n", 1)[0] + "\n"
+# (name, cell source, action, control); the cell's output holds the explorer
+ALL_CASES = [
+    ("png", "png_explorer(net)", "key", "point i"),
+    ("surface", "surface_explorer(net)", "key", "point i"),
+    ("coast", "coast_explorer()", "fill", "depth scale (m)"),
+    ("curve", "curve_editor()", "drag", None),
+    ("nurbs", "nurbs_explorer()", "key", "weight"),
+    ("decision", "decision_explorer()", "key", "I"),
+    ("basis", "basis_explorer()", "key", "n_ctrl"),
+    ("triple", "triple_checker()", "key", "T (truth)"),
+    ("fit", "fit_explorer(fx, fy, ft, 0.2 + 0.1 * fx, 1 - ft)", "key", "net n_u"),
+    ("view07", "view = MembershipView(fields=('truth',), title='truth surface and the isocurve at fixed u')\n"
+               "view.set_surface(surface)\nLiveBox([view.figure], png=view.static_png)", "rerun", None),
+    ("bump", "g = np.linspace(0, 1, 41)\nN, M = surface.basis(g, g)\nU, W = np.meshgrid(g, g, indexing='ij')\n"
+             "fig, axes = plt.subplots(4, 4, figsize=(12, 11), subplot_kw={'projection': '3d'})\n"
+             "for (i, j), ax in np.ndenumerate(axes):\n"
+             "    bump = ax.plot_surface(U, W, np.outer(N[:, i], M[:, j]), cmap='viridis', vmin=0, vmax=1, linewidth=0)\n"
+             "    ax.set(title=f'$N_{{{i},4}}(u)\\\\,M_{{{j},3}}(w)$', zlim=(0, 1), xlabel='u', ylabel='w')\n"
+             "    ax.view_init(30, -60)\n"
+             "fig.colorbar(bump, ax=axes, shrink=0.5, label='basis value'); plt.show()", "rerun", None),
+]
+
+ALL_INSTRUMENT_JS = """(names) => {
+  const B = window.__bench = {mark: 0, frames: []};
+  const cells = document.querySelectorAll('.jp-Notebook .jp-Cell');
+  names.forEach((n, k) => { if (n) cells[k].dataset.bench = n; });
+  for (const ev of ['keydown', 'mouseup']) document.addEventListener(ev, () => { B.mark = performance.now(); }, true);
+  const benchOf = (el) => { const c = el.closest('[data-bench]'); return c ? c.dataset.bench : null; };
+  const paint = (name) => requestAnimationFrame(() => B.frames.push([name, performance.now()]));
+  setInterval(() => {
+    for (const gd of document.querySelectorAll('.js-plotly-plot')) {
+      if (gd.__benchHooked || !gd.on) continue;
+      gd.__benchHooked = true;
+      gd.on('plotly_afterplot', () => { const n = benchOf(gd); if (n) paint(n); });
+    }
+  }, 20);
+  // a view drawn for the first time (a re-run cell): plotly's widget announces it
+  document.addEventListener('plotlywidget-after-render', (e) => {
+    const n = benchOf(e.detail.element); if (n) paint(n); });
+  const seen = new WeakMap();
+  new MutationObserver(() => {
+    for (const img of document.querySelectorAll('[data-bench] img')) {
+      if (seen.get(img) === img.src) continue;
+      seen.set(img, img.src);
+      const n = benchOf(img);
+      img.decode().then(() => paint(n)).catch(() => {});
+    }
+  }).observe(document.body, {childList: true, subtree: true, attributes: true, attributeFilter: ['src']});
+  return cells.length;
+}"""
+
+
+def _frame_after_mark(page, name, timeout_s=90):
+    deadline = time.monotonic() + timeout_s
+    while True:
+        got = page.evaluate("""(name) => { const B = window.__bench;
+            const f = B.frames.find(f => f[0] === name && f[1] > B.mark); return f ? f[1] - B.mark : null; }""", name)
+        if got is not None:
+            return got
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"{name}: no frame within {timeout_s} s")
+        page.wait_for_timeout(10)
+
+
+def _all_step(page, mon, case, k, state):
+    """One action on explorer ``case``; ms from the action to its next painted frame."""
+    name, _, action, control = case
+    cell = f'[data-bench="{name}"]'
+    settle(page, mon, 0.4)
+    if action == "key":
+        handle = page.locator(f'{cell} .widget-slider:has(> .widget-label:text-is("{control}")) '
+                              f'.noUi-handle[role=slider]').first
+        handle.scroll_into_view_if_needed()
+        d = state.setdefault(name, ["ArrowRight"])
+        now, low, high = (handle.get_attribute(f"aria-value{a}") for a in ("now", "min", "max"))
+        if d[0] == "ArrowRight" and now == high or d[0] == "ArrowLeft" and now == low:
+            d[0] = "ArrowLeft" if d[0] == "ArrowRight" else "ArrowRight"
+        handle.focus()
+        handle.press(d[0])
+    elif action == "fill":
+        box = page.locator(f'{cell} .widget-text:has(> .widget-label:text-is("{control}")) input').first
+        box.scroll_into_view_if_needed()
+        box.fill(str(200 + 10 * (k % 2)))
+        box.press("Enter")
+    elif action == "drag":
+        shape = page.locator(f"{cell} .shapelayer path").first
+        shape.scroll_into_view_if_needed()
+        b = shape.bounding_box()
+        x, y = b["x"] + b["width"] / 2, b["y"] + b["height"] / 2
+        sign = 1 if k % 2 == 0 else -1
+        page.mouse.move(x, y)
+        page.mouse.down()
+        page.mouse.move(x + 12 * sign, y + 8 * sign, steps=4)
+        page.mouse.up()
+    elif action == "rerun":
+        index = state["index"][name]
+        page.locator(cell).first.scroll_into_view_if_needed()
+        page.evaluate("""(k) => { const nb = window.jupyterapp.shell.currentWidget.content; nb.activeCellIndex = k;
+            window.__bench.mark = performance.now(); return window.jupyterapp.commands.execute('notebook:run-cell'); }""",
+                      index)
+    first = _frame_after_mark(page, name)
+    if action != "drag":
+        return first
+    # a drag: plotly first redraws the moved handle itself; the frame that counts is the kernel's answer,
+    # the last one before the page settles
+    settle(page, mon, 0.6)
+    return page.evaluate("""(name) => { const B = window.__bench;
+        const f = B.frames.filter(f => f[0] === name && f[1] > B.mark); return f[f.length - 1][1] - B.mark; }""", name)
+
+
+def main_all(args):
+    import nbformat
+
+    import e2e_harness as H
+    from playwright.sync_api import sync_playwright
+
+    base = Path(tempfile.mkdtemp(prefix="nblib-interaction-all-"))
+    (base / "nb").mkdir()
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(ALL_SETUP)] + [nbformat.v4.new_code_cell(c[1]) for c in ALL_CASES]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nbformat.write(nb, base / "nb" / "all.ipynb")
+    H.NOTEBOOKS = base / "nb"
+    ledger = H.ProcessLedger()
+    tracker = base / "lab" / "lab-settings" / "@jupyterlab" / "notebook-extension"
+    tracker.mkdir(parents=True)
+    (tracker / "tracker.jupyterlab-settings").write_text(json.dumps({"windowingMode": "none"}))
+    server = H.LabServer(base / "lab", ledger, base / "lab.log")
+    results = {"load_before": os.getloadavg()[0]}
+    times: dict[str, list] = {}
+    base_times: dict[str, list] = {}
+    try:
+        with sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=H.CHROMIUM, args=H.CHROMIUM_ARGS, headless=True)
+            ledger.snapshot()
+            ctx = browser.new_context(viewport={"width": 1600, "height": 1300})
+            ctx.route("**/*", lambda r: r.continue_() if H.LOCAL_URL.match(r.request.url)
+                      or r.request.url.startswith(("data:", "blob:")) else r.abort())
+            page = ctx.new_page()
+            mon = H.PageMonitor(page)
+            page.goto(server.url("all.ipynb"))
+            page.wait_for_function("() => { const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;"
+                                   " const k = w && w.sessionContext && w.sessionContext.session"
+                                   " && w.sessionContext.session.kernel; return k && k.status === 'idle'; }",
+                                   timeout=120_000)
+            names = [None] + [c[0] for c in ALL_CASES]
+            assert page.evaluate(ALL_INSTRUMENT_JS, names) == len(names)
+            page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+            page.wait_for_function(f"() => {{ const s = ({H.NOTEBOOK_STATE_JS})(); return s && s.pending === 0"
+                                   f" && s.kernel === 'idle'; }}", timeout=300_000)
+            for name in names[1:]:  # every explorer is on the page (a drawn plotly view or a picture)
+                page.wait_for_function("""(n) => { const c = document.querySelector(`[data-bench="${n}"]`);
+                    if (!c) return false; const g = c.querySelector('.js-plotly-plot');
+                    return (g && g._fullLayout && g.__benchHooked) || !!c.querySelector('.jp-OutputArea-output img'); }""",
+                                       arg=name, timeout=180_000)
+            state = {"index": {n: k for k, n in enumerate(names) if n}}
+            baseline = ALL_CASES[0]
+            for k in range(args.steps):
+                for case in ALL_CASES[1:]:
+                    if case[2] == "rerun" and k >= max(2, args.steps // 2):
+                        continue  # cell re-runs are slow: fewer of them
+                    try:
+                        times.setdefault(case[0], []).append(_all_step(page, mon, case, k, state))
+                    except Exception as e:  # noqa: BLE001 -- report, go on with the others
+                        times.setdefault(case[0], []).append(float("nan"))
+                        print(f"{case[0]}: {e}", file=sys.stderr)
+                    base_times.setdefault(case[0], []).append(_all_step(page, mon, baseline, k, state))
+            problems = mon.problems()
+            page.screenshot(path=str(base / "all.png"), full_page=True)
+            ctx.close()
+            browser.close()
+    finally:
+        ledger.snapshot([server.proc.pid])
+        server.stop()
+        ledger.reap()
+    results["load_after"] = os.getloadavg()[0]
+    print(f"\nevery explorer in JupyterLab {'' if not problems else '(PROBLEMS: ' + '; '.join(problems)[:800] + ')'}")
+    print(f"load average {results['load_before']:.1f} -> {results['load_after']:.1f}; each step followed by one "
+          "baseline step (worked example, PNG path); control -> frame painted")
+    print(f"| {'explorer':<9} | {'action':<28} | {'median ms':>9} | {'min-max ms':>13} | {'baseline ms':>11} | "
+          f"{'ratio':>5} | n |")
+    print("|-----------|------------------------------|-----------|---------------|-------------|-------|---|")
+    rows = []
+    for name, _, action, control in ALL_CASES[1:]:
+        xs = [x for x in times.get(name, []) if x == x]
+        bs = base_times.get(name, [])
+        if not xs:
+            print(f"| {name:<9} | {action:<28} | {'failed':>9} |")
+            continue
+        med, bmed = statistics.median(xs), statistics.median(bs)
+        what = f"{action} {control or ''}".strip()
+        rows.append({"explorer": name, "action": what, "median_ms": med, "min_ms": min(xs), "max_ms": max(xs),
+                     "baseline_ms": bmed, "ratio": med / bmed, "n": len(xs)})
+        print(f"| {name:<9} | {what:<28} | {med:9.0f} | {min(xs):5.0f} - {max(xs):5.0f} | {bmed:11.0f} | "
+              f"{med / bmed:5.2f} | {len(xs)} |")
+    results.update(rows=rows, problems=problems, screenshot=str(base / "all.png"))
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=2))
+    return 1 if problems else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--steps", type=int, default=20, help="key presses per slider and path")
     ap.add_argument("--json", help="also write the numbers to this file")
+    ap.add_argument("--all", action="store_true", help="every explorer, each against the PNG baseline")
     args = ap.parse_args()
+    if args.all:
+        return main_all(args)
 
     import e2e_harness as H
     from playwright.sync_api import sync_playwright
