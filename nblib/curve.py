@@ -20,18 +20,18 @@ import csv
 import io
 import json
 import re
-from dataclasses import dataclass
 from math import comb
+from typing import Any
 
 import numpy as np
 
 from . import _checks, _spline
 from . import refine as _refine
-from ._frozen import Frozen, readonly
+from ._frozen import Frozen, frozen
 from ._results import CurvePoints
 from .basis import basis_matrix, support
 from .deboor import de_boor
-from .knots import clamped_knots, parameter_range, uniform_knots, validate_knots
+from .knots import parameter_range, resolve_knots
 from .neutrosophic import FIELDS, ControlNet, NeutrosophicPoint  # noqa: F401 (the doctests use NeutrosophicPoint)
 
 __all__ = ["ControlPolygon", "NBSplineCurve", "CurvePoints", "Hodograph", "polygon_from_array"]
@@ -60,7 +60,8 @@ def _check_index(i, n):
     return _checks.index(i, "i", n)
 
 
-class ControlPolygon:
+@frozen(init=False, eq=False, repr=False)
+class ControlPolygon(Frozen):
     """The neutrosophic control polygon relation (NCPR): a row of neutrosophic points.
 
     Five one-dimensional arrays of one length ``n + 1``; ``truth[i]`` is the
@@ -100,7 +101,7 @@ class ControlPolygon:
     ValueError: falsity[3] = 1.5 is outside [0, 1]; a membership degree must satisfy 0 <= value <= 1
     """
 
-    __slots__ = ("_net",)
+    _net: ControlNet  # the polygon is a one-column net (frozen by the net itself)
 
     def __init__(self, x, y, truth, indeterminacy, falsity, provenance=None):
         columns = {}
@@ -126,9 +127,6 @@ class ControlPolygon:
         except (TypeError, ValueError) as exc:
             raise _as_polygon_message(exc) from None
         object.__setattr__(self, "_net", net)
-
-    def __setattr__(self, name, value):
-        raise AttributeError(f"ControlPolygon is immutable; use replace() for an edited copy (tried to set {name!r})")
 
     # -- access ---------------------------------------------------------
     x = property(lambda self: self._net.x[:, 0], doc="x coordinates, shape (n+1,), read-only")
@@ -196,7 +194,7 @@ class ControlPolygon:
             return NotImplemented
         return self._net == other._net
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]
 
     def __repr__(self):
         return f"ControlPolygon({len(self)} points)"
@@ -381,7 +379,7 @@ def _polygon_from_net(net):
     return ControlPolygon._from_net(net)
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class Hodograph(Frozen):
     """The derivative of a (non-rational) curve as a B-spline of order ``order - 1``.
 
@@ -407,15 +405,6 @@ class Hodograph(Frozen):
         return CurvePoints._adopt(t=t, **dict(zip(FIELDS, values)))
 
 
-def _resolve_knots(knots, n_ctrl, order):
-    if knots is None:
-        return clamped_knots(n_ctrl, order)
-    if isinstance(knots, str):
-        maker = {"clamped": clamped_knots, "uniform": uniform_knots}
-        return maker[_checks.choice(knots, "knots", tuple(maker))](n_ctrl, order)
-    return validate_knots(knots, n_ctrl, order)
-
-
 def _check_finite(values, where):
     """Finite control values must give finite results: say so instead of returning inf/NaN."""
     for name, row in zip(FIELDS, values):
@@ -437,7 +426,8 @@ def polygon_from_array(control):
     return ControlPolygon(**_refine.clean_memberships({f: control[:, a] for a, f in enumerate(FIELDS)}))
 
 
-class NBSplineCurve:
+@frozen(eq=False, repr=False)
+class NBSplineCurve(Frozen):
     """A neutrosophic B-spline (optionally rational) curve over a control polygon.
 
     Parameters
@@ -496,41 +486,30 @@ class NBSplineCurve:
     True
     """
 
-    __slots__ = ("_polygon", "_order", "_knots", "_weights")
+    polygon: ControlPolygon
+    order: int
+    knots: Any = None
+    weights: Any = None
 
-    def __init__(self, polygon, order, knots=None, weights=None):
-        if not isinstance(polygon, ControlPolygon):
-            raise TypeError(f"polygon must be a ControlPolygon, got {type(polygon).__name__}")
-        n_ctrl = len(polygon)
-        order, _ = _checks.order(order, n_ctrl)
-        knots = readonly(_resolve_knots(knots, n_ctrl, order))
-        weights = _spline.weights(weights, (n_ctrl,))
-        for name, value in (("_polygon", polygon), ("_order", order), ("_knots", knots), ("_weights", weights)):
-            object.__setattr__(self, name, value)
-
-    def __setattr__(self, name, value):
-        raise AttributeError(f"NBSplineCurve is immutable (tried to set {name!r}); refinement returns a new curve")
-
-    def __delattr__(self, name):
-        raise AttributeError(f"NBSplineCurve is immutable (tried to delete {name!r})")
-
-    def __reduce__(self):  # copy and pickle through the constructor (checked and frozen again)
-        return (NBSplineCurve, (self._polygon, self._order, self._knots, self._weights))
-
-    polygon = property(lambda self: self._polygon, doc="The control polygon (ControlPolygon).")
-    order = property(lambda self: self._order, doc="Order k; degree = order - 1.")
-    knots = property(lambda self: self._knots, doc="Knot vector (read-only float array).")
-    weights = property(lambda self: self._weights, doc="Weights (read-only) or None when not rational.")
+    def __post_init__(self):
+        if not isinstance(self.polygon, ControlPolygon):
+            raise TypeError(f"polygon must be a ControlPolygon, got {type(self.polygon).__name__}")
+        n_ctrl = len(self.polygon)
+        order, _ = _checks.order(self.order, n_ctrl)
+        object.__setattr__(self, "order", order)
+        object.__setattr__(self, "knots", resolve_knots(self.knots, n_ctrl, order))
+        object.__setattr__(self, "weights", _spline.weights(self.weights, (n_ctrl,)))
+        super().__post_init__()  # freezes the arrays; copies and pickles go through the constructor
 
     @property
     def degree(self):
         """``order - 1``."""
-        return self._order - 1
+        return self.order - 1
 
     @property
     def range(self):
         """Parameter range ``(t_{order-1}, t_{n+1})`` on which the basis sums to one."""
-        return parameter_range(self._knots, self._order)
+        return parameter_range(self.knots, self.order)
 
     def params(self, n=101):
         """``n`` equally spaced parameters over :attr:`range`."""
@@ -538,7 +517,7 @@ class NBSplineCurve:
 
     def basis(self, t, derivative=0):
         """The dense basis matrix ``N`` (``len(t) x (n+1)``) at ``t`` (the lesson; :meth:`evaluate` does not need it)."""
-        return basis_matrix(t, self._knots, self._order, derivative, name="t")
+        return basis_matrix(t, self.knots, self.order, derivative, name="t")
 
     def influence(self, i):
         """Parameter interval where control point ``P_i`` acts (local control).
@@ -549,7 +528,7 @@ class NBSplineCurve:
         >>> NBSplineCurve(poly, 3).influence(0)
         (0.0, 0.5)
         """
-        return support(self._knots, self._order, _check_index(i, len(self._polygon)))
+        return support(self.knots, self.order, _check_index(i, len(self.polygon)))
 
     def evaluate(self, t, derivative=0):
         """Every field at the parameters ``t`` (or its ``derivative``-th derivative).
@@ -580,10 +559,10 @@ class NBSplineCurve:
 
     def _values(self, t, derivative):
         """``(5, len(t))`` values of every field (span by span; no dense basis matrix)."""
-        P = self._polygon.as_array()
-        rational = self._weights is not None
+        P = self.polygon.as_array()
+        rational = self.weights is not None
         if rational:
-            w = self._weights / np.max(self._weights)        # scale-free quotient; keeps w * P finite
+            w = self.weights / np.max(self.weights)        # scale-free quotient; keeps w * P finite
             P = np.concatenate([P * w[:, None], w[:, None]], axis=1)
         e = _spline.scale_exponent(P[:, :5])                 # a power of two (exact); 0 unless near overflow
         if e:
@@ -603,7 +582,7 @@ class NBSplineCurve:
                 values = np.ldexp(values, e)
         if derivative == 0 and e:
             # a value is a convex combination of the control values: only rounding can pass them
-            Pf = self._polygon.as_array()
+            Pf = self.polygon.as_array()
             values = np.clip(values, Pf.min(axis=0)[:, None], Pf.max(axis=0)[:, None])
         elif derivative:
             _check_finite(values, "evaluate")
@@ -611,7 +590,7 @@ class NBSplineCurve:
 
     def _span_values(self, t, P, derivative):
         """``(d, len(t))`` values of the ``derivative``-th derivative of the spline with control ``P``."""
-        knots, order, control = self._knots, self._order, P
+        knots, order, control = self.knots, self.order, P
         if derivative:
             knots, order, control = _spline.derivative_control(np.asarray(knots), order, control, derivative)
         return _spline.evaluate(t, knots, order, control)
@@ -628,9 +607,9 @@ class NBSplineCurve:
         >>> NBSplineCurve(poly, 3).de_boor(0.5).point.tolist()
         [1.25, 1.0, 0.55, 0.1, 0.5]
         """
-        if self._weights is not None:
+        if self.weights is not None:
             raise ValueError("de_boor() is for non-rational curves; use nblib.de_boor on (w*P, w) for a rational one")
-        return de_boor(self._knots.tolist(), self._order, self._polygon.as_array(), t)
+        return de_boor(self.knots.tolist(), self.order, self.polygon.as_array(), t)
 
     def _from_refinement(self, result, order):
         return NBSplineCurve(polygon_from_array(result.control), order, result.knots, result.weights)
@@ -650,8 +629,8 @@ class NBSplineCurve:
         >>> new.knots.tolist(), new.polygon.x.tolist()
         ([0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0], [0.0, 0.5, 2.0, 3.0])
         """
-        result = _refine.insert_knot(self._knots, self._order, self._polygon.as_array(), t, times, self._weights)
-        return self._from_refinement(result, self._order)
+        result = _refine.insert_knot(self.knots, self.order, self.polygon.as_array(), t, times, self.weights)
+        return self._from_refinement(result, self.order)
 
     def refine(self, values):
         """The same curve with every value of ``values`` inserted once (knot refinement).
@@ -662,8 +641,8 @@ class NBSplineCurve:
         >>> len(NBSplineCurve(poly, 3).refine([0.25, 0.5, 0.75]).polygon)
         6
         """
-        result = _refine.refine(self._knots, self._order, self._polygon.as_array(), values, self._weights)
-        return self._from_refinement(result, self._order)
+        result = _refine.refine(self.knots, self.order, self.polygon.as_array(), values, self.weights)
+        return self._from_refinement(result, self.order)
 
     def elevate_degree(self, times=1):
         """The same curve with the order raised by ``times`` (each distinct knot repeated ``times`` more).
@@ -681,9 +660,9 @@ class NBSplineCurve:
         [0.2, 0.6, 0.666666666667, 0.4]
         """
         times = _checks.integer(times, "times", minimum=1)
-        result = _refine.elevate_degree(self._knots, self._order, self._polygon.as_array(), times, self._weights,
+        result = _refine.elevate_degree(self.knots, self.order, self.polygon.as_array(), times, self.weights,
                                         keep_range=True)
-        return self._from_refinement(result, self._order + times)
+        return self._from_refinement(result, self.order + times)
 
     def hodograph(self):
         """The first derivative as a B-spline of order ``order - 1`` (non-rational curves).
@@ -695,17 +674,17 @@ class NBSplineCurve:
         >>> d.order, d.control["x"].tolist(), d.control["truth"].round(12).tolist()
         (2, [2.0, 4.0], [1.2, -0.8])
         """
-        if self._weights is not None:
+        if self.weights is not None:
             raise ValueError("hodograph() is for non-rational curves; use evaluate(t, derivative=1) for a rational one")
-        P = self._polygon.as_array()
+        P = self.polygon.as_array()
         e = _spline.scale_exponent(P)                    # exact power of two; 0 unless near overflow
-        result = _refine.hodograph(self._knots, self._order, np.ldexp(P, -e))
+        result = _refine.hodograph(self.knots, self.order, np.ldexp(P, -e))
         with np.errstate(over="ignore", invalid="ignore"):
             control = np.ldexp(np.asarray(result.control, dtype=np.float64), e)
         _check_finite(control.T, "hodograph")
-        return Hodograph(knots=np.asarray(result.knots, dtype=np.float64), order=self._order - 1,
+        return Hodograph(knots=np.asarray(result.knots, dtype=np.float64), order=self.order - 1,
                          control={f: control[:, a] for a, f in enumerate(FIELDS)})
 
     def __repr__(self):
-        kind = "rational " if self._weights is not None else ""
-        return f"NBSplineCurve({kind}{len(self._polygon)} points, order={self._order}, knots={self._knots.tolist()})"
+        kind = "rational " if self.weights is not None else ""
+        return f"NBSplineCurve({kind}{len(self.polygon)} points, order={self.order}, knots={self.knots.tolist()})"
