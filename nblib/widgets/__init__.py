@@ -5,17 +5,22 @@ own (:mod:`.triple`, :mod:`.basis`, :mod:`.surface`, :mod:`.nurbs`, :mod:`.fit`,
 :mod:`.decision`, :mod:`.curve`, :mod:`.coast`, :mod:`.picture`), all on one
 controller (:mod:`._controller`) and the live views of :mod:`.views`.
 
-=========================  ===================  ===================================================
-builder                    top-box CSS class    notebook
-=========================  ===================  ===================================================
-:func:`triple_checker`     ``nblib-triple``     01, a (T, I, F) triple and its kinds of set
-:func:`basis_explorer`     ``nblib-basis``      03, order, knot kind and knots of a basis
-:func:`curve_editor`       ``nblib-curve``      05, drag the control points of a curve
-:func:`surface_explorer`   ``nblib-explorer``   09, the worked example, editable, local control
-:func:`fit_explorer`       ``nblib-fit``        12, net size and smoothing of a fitted survey
-:func:`nurbs_explorer`     ``nblib-nurbs``      14, one weight of a NURBS surface
-:func:`decision_explorer`  ``nblib-decision``   15, score surface and region ranking
-=========================  ===================  ===================================================
+=============================  ==================  ==================================================
+builder                        top-box CSS class   notebook
+=============================  ==================  ==================================================
+:func:`triple_checker`         ``nblib-triple``    01, a (T, I, F) triple and its kinds of set
+:func:`basis_explorer`         ``nblib-basis``     03, order, knot kind and knots of a basis
+:func:`curve_editor`           ``nblib-curve``     05, drag the control points of a curve
+:func:`surface_explorer`       ``nblib-explorer``  09, the worked example, editable, local control
+:func:`fit_explorer`           ``nblib-fit``       12, net size and smoothing of a fitted survey
+:func:`nurbs_explorer`         ``nblib-nurbs``     14, one weight of a NURBS surface
+:func:`decision_explorer`      ``nblib-decision``  15, score surface and region ranking
+:func:`coast_explorer`         ``nblib-coast``     13, the parameters of the "this place is sea" rule
+:func:`interact_with_picture`  ``nblib-interact``  06, 07, any ``interact`` with a stored picture
+=============================  ==================  ==================================================
+
+Every builder checks every argument before it builds anything (one
+``ValueError``/``TypeError`` naming the argument and its value).
 
 One controller for every widget (:class:`nblib.widgets._controller._Controller`): the controls' values
 go through a *compute* function (a plain function of :mod:`nblib.explore`,
