@@ -98,7 +98,6 @@ __all__ = [
     "order",
     "positive",
     "weights",
-    "knot_vector",
     "in_range",
     "mapping",
 ]
@@ -406,16 +405,3 @@ def weights(values, name="weights", shape=None):
                 f"{float(arr.max())!r}; ratios below {np.finfo(float).tiny:.3g} cannot be evaluated"
             )
     return arr
-
-
-# -- kept for the modules that have not switched yet (deboor, refine): the knot rules live in
-# nblib.knots (validate_knots, validate_knots_for_order), which installs them here when it is
-# imported (importing it from here would be an import circle).  Remove once nothing calls these.
-def knot_vector(knots, n_ctrl, order_, name="knots"):
-    """Old name of :func:`nblib.knots.validate_knots` (installed by :mod:`nblib.knots`)."""
-    raise RuntimeError("nblib.knots is not imported; call nblib.knots.validate_knots")
-
-
-def knots_for_order(knots, order_, name="knots"):
-    """Old name of :func:`nblib.knots.validate_knots_for_order` (installed by :mod:`nblib.knots`)."""
-    raise RuntimeError("nblib.knots is not imported; call nblib.knots.validate_knots_for_order")

@@ -24,13 +24,13 @@ parameters.
 from __future__ import annotations
 
 import numbers
-from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
 
 from . import _checks
-from ._frozen import Frozen
+from ._frozen import Frozen, frozen
+from .knots import validate_knots_for_order
 
 __all__ = ["de_boor", "DeBoorScheme", "is_exact"]
 
@@ -77,7 +77,7 @@ def _check_exact_knots(knots, name="knots"):
             )
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class DeBoorScheme(Frozen):
     """Every level of de Boor's triangular scheme at one parameter.
 
@@ -208,7 +208,7 @@ def de_boor(knots, order, control, t):
     True
     """
     order = _checks.integer(order, "order", minimum=1)
-    _checks.knots_for_order(knots, order)  # real, finite, length, monotone, multiplicity, range
+    validate_knots_for_order(knots, order)  # real, finite, length, monotone, multiplicity, range
     n_ctrl = len(knots) - order
     _checks.real(t, "t")
     ctrl = np.asarray(control, dtype=object)

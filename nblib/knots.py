@@ -263,11 +263,6 @@ def validate_knots_for_order(knots, order_, name="knots"):
     return _knot_vector(knots, n_ctrl, order_, name), order_
 
 
-# the old names in _checks, for the modules that still call them (deboor, refine)
-_checks.knot_vector = _knot_vector
-_checks.knots_for_order = validate_knots_for_order
-
-
 def parameter_range(knots, order):
     """The range ``(t_{order-1}, t_{n_ctrl})`` on which the basis sums to one.
 

@@ -46,14 +46,14 @@ arithmetic is exact.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
 
 from . import _checks, _spline
-from ._frozen import Frozen
+from ._frozen import Frozen, frozen
 from .deboor import _check_exact_knots, _exact_array, is_exact
+from .knots import validate_knots_for_order
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES
 
 __all__ = [
@@ -92,7 +92,7 @@ class _Triple(Frozen):
         return self._items()[index]
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class Refinement(_Triple):
     """New ``knots``, ``control`` (same dimensionality as given) and ``weights`` (None if not rational).
 
@@ -105,7 +105,7 @@ class Refinement(_Triple):
     weights: np.ndarray | None
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class NetRefinement(_Triple):
     """A refined control net: the new ``net``, the new ``knots`` of the refined direction, ``weights``."""
 
@@ -144,7 +144,7 @@ def _prepare(knots, order, control, weights, extra=(), exact_extra=True):
     list of Fractions or of floats.
     """
     order = _check_int(order, "order", 1)
-    checked_knots, _ = _checks.knots_for_order(knots, order)
+    checked_knots, _ = validate_knots_for_order(knots, order)
     n_ctrl = checked_knots.size - order
     numeric = isinstance(control, np.ndarray) and control.dtype.kind in "iuf"
     ctrl = control if numeric else np.asarray(control, dtype=object)
