@@ -26,11 +26,10 @@ ValueError: assignment destination is read-only
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 
 import numpy as np
 
-from ._frozen import Frozen, adopt
+from ._frozen import Frozen, adopt, frozen
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES
 
 __all__ = ["CurvePoints", "SurfaceGrid", "SurfacePoints", "MembershipPoints"]
@@ -75,7 +74,7 @@ class _Values(Frozen, Mapping):
     __hash__ = None
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class CurvePoints(_Values):
     """Curve values at parameters ``t``; every array has shape ``(len(t),)``.
 
@@ -95,7 +94,7 @@ class CurvePoints(_Values):
     falsity: np.ndarray
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class SurfaceGrid(_Values):
     """Surface values on the tensor grid ``u x w``; every array has shape ``(len(u), len(w))``.
 
@@ -116,7 +115,7 @@ class SurfaceGrid(_Values):
     falsity: np.ndarray
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class SurfacePoints(_Values):
     """Surface values at paired parameters ``(u[a], w[a])``; every array has shape ``(len(u),)``."""
 
@@ -129,7 +128,7 @@ class SurfacePoints(_Values):
     falsity: np.ndarray
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class MembershipPoints(_Values):
     """The three memberships at scattered points ``(x[a], y[a])`` (what a fitted surface predicts)."""
 

@@ -78,12 +78,11 @@ from __future__ import annotations
 
 import math
 import warnings
-from dataclasses import dataclass
 
 import numpy as np
 
 from . import _checks
-from ._frozen import Frozen, readonly
+from ._frozen import Frozen, frozen, readonly
 from .neutrosophic import MEMBERSHIP_NAMES
 
 __all__ = [
@@ -296,7 +295,7 @@ def _increasing(v, name):
     return v
 
 
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class ElevationGrid(Frozen):
     """A height grid with its geographic and projected coordinates (immutable, checked when built).
 
@@ -438,7 +437,7 @@ def load_topobathy(origin=(234.0, 48.0), true_scale_lat=49.0):
 
 
 # --------------------------------------------------------------------------- the rule
-@dataclass(frozen=True, eq=False)
+@frozen(eq=False)
 class GridMemberships(Frozen):
     """Truth, indeterminacy and falsity of a proposition at every grid point, with the rule's parts.
 

@@ -16,7 +16,6 @@ B-spline surface.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -60,8 +59,8 @@ def tensor_product(N, P, M):
     return N @ P @ M.T
 
 
-@dataclass(frozen=True)
-class MatrixForm:
+@frozen(eq=False)
+class MatrixForm(Frozen):
     """The pieces of equation (16) for one field: ``value = N @ P @ M.T``.
 
     ``N`` is ``(len(u), n+1)``, ``P`` is ``(n+1, m+1)``, ``M`` is
