@@ -121,13 +121,6 @@ def _array(values, name):
     return _checks.reals(values, name, ndim=ndim)
 
 
-def _positive(value, name, finite=True):
-    out = _checks.real(value, name, finite=finite)
-    if np.isnan(out) or not out > 0:
-        raise ValueError(f"{name} = {out!r}; expected a {'finite ' if finite else ''}number > 0")
-    return out
-
-
 def _where(name, values, idx):
     return f"{name}[{', '.join(map(str, idx))}]" if values.ndim else name
 
@@ -166,7 +159,7 @@ def _projection(origin, true_scale_lat, radius_km):
     phi_s = _checks.real(true_scale_lat, "true_scale_lat")
     if not -90 < phi_s < 90:
         raise ValueError(f"true_scale_lat = {phi_s!r}; expected -90 < true_scale_lat < 90 (cos > 0)")
-    radius = _positive(radius_km, "radius_km")
+    radius = _checks.positive(radius_km, "radius_km")
     ky = radius * (math.pi / 180.0)
     if not (ky >= _TINY and math.isfinite(ky * 360.0)):
         raise ValueError(f"radius_km = {radius!r} is outside the range a float can project with; expected "
@@ -516,8 +509,8 @@ def _rule(heights, level, side, scales, reach, flag_value, flag_indeterminacy, n
         raise ValueError(f"{names['heights']} has shape {h.shape}; expected at least one value")
     level = _checks.real(level, names["level"])
     side = _checks.choice(side, "side", SIDES)
-    s_true = _positive(scales[0], names["true"])
-    s_false = _positive(scales[1], names["false"])
+    s_true = _checks.positive(scales[0], names["true"])
+    s_false = _checks.positive(scales[1], names["false"])
     reach = _checks.real(reach, "reach")
     if not 0 < reach <= 1:
         raise ValueError(f"reach = {reach!r}; expected 0 < reach <= 1 (grid steps)")
@@ -702,9 +695,9 @@ def sea_memberships(heights, depth_scale=20.0, height_scale=20.0, reach=0.5, fla
     legacy = [name for name, v in (("border_scale", border_scale), ("relief_scale", relief_scale))
               if v is not None]
     if border_scale is not None:  # checked as before, so a widget still refuses what it refused
-        _positive(border_scale, "border_scale")
+        _checks.positive(border_scale, "border_scale")
     if relief_scale is not None:
-        _positive(relief_scale, "relief_scale", finite=False)
+        _checks.positive(relief_scale, "relief_scale", finite=False)
     if legacy:
         warnings.warn(f"{' and '.join(legacy)} belonged to the earlier sea rule and are ignored; the rule's "
                       f"parameters are depth_scale, height_scale, reach, flag_value, flag_indeterminacy",
