@@ -47,7 +47,7 @@ class _Values(Frozen, Mapping):
     """
 
     __slots__ = ()
-    _NAMES = FIELDS
+    _NAMES: tuple[str, ...] = FIELDS
 
     @classmethod
     def _adopt(cls, **fields):
@@ -71,7 +71,7 @@ class _Values(Frozen, Mapping):
         return len(self._NAMES)
 
     __eq__ = object.__eq__
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]
 
 
 @frozen(eq=False)

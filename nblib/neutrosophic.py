@@ -325,7 +325,7 @@ class ControlNet(Frozen):
             return same and self.provenance is other.provenance
         return same and all(np.array_equal(self.provenance[f], other.provenance[f]) for f in FIELDS)
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]
 
     def __repr__(self):
         return f"ControlNet(shape={self.shape}, provenance={'yes' if self.provenance else 'no'})"
