@@ -58,7 +58,7 @@ ROOT = Path(__file__).resolve().parent.parent
 HIDDEN_RE = re.compile(r"### BEGIN HIDDEN TESTS\n(.*?)### END HIDDEN TESTS", re.S)
 LINE_RE = re.compile(r"^(.*?): (right|not yet)(?: \((.*)\))?$")
 # chapters whose exercises have not been given mutation cases yet (issue 19): remove a number when done
-PENDING = {"13"}
+PENDING = set()
 
 
 def _load_nbtool():

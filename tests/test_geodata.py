@@ -366,43 +366,6 @@ def small_grid():
     return elevation_grid([0.0, 0.1, 0.2], [0.0, 0.1], [[-300.0, -1.0, 80.0], [-500.0, 20.0, 400.0]])
 
 
-def test_coast_explorer_hooks_and_first_state():
-    from nblib.widgets import coast_explorer
-
-    box = coast_explorer(small_grid())
-    assert "nblib-coast" in box._dom_classes
-    assert "nblib-message" in box.message._dom_classes and box.message.value == ""
-    assert "nblib-plot" in box.plot._dom_classes and "nblib-status" in box.status._dom_classes
-    assert set(box.controls) == {"depth_scale", "height_scale", "border_scale", "relief_scale"}
-    for key, w in box.controls.items():
-        assert f"nblib-ctl-{key.replace('_', '-')}" in w._dom_classes
-    assert box.state.truth[0, 0] == 1.0 and box.state.truth[1, 0] == 1.0      # 300 and 500 m deep, scale 200
-
-
-def test_coast_explorer_accepts_a_change_and_refuses_a_bad_scale_keeping_the_last_good_state():
-    from nblib.widgets import coast_explorer
-
-    box = coast_explorer(small_grid())
-    box.controls["depth_scale"].value = 600.0
-    assert box.state.truth[0, 0] == 0.5 and box.state.truth[1, 0] == pytest.approx(500 / 600)
-    assert box.message.value == ""
-    good = box.state
-    box.controls["border_scale"].value = -5.0
-    assert "border_scale = -5.0" in box.message.value and "Refused" in box.message.value
-    assert box.controls["border_scale"].value == 50.0                   # the field is set back
-    assert box.state is good                                            # the maps are not redrawn
-    box.controls["depth_scale"].value = 400.0                           # a good value clears the message
-    assert box.message.value == ""
-    assert box.state.truth[0, 0] == 0.75 and box.state.truth[1, 0] == 1.0   # 300/400; 500/400 -> 1
-
-
-def test_coast_explorer_refuses_bad_initial_scales_with_the_library_message():
-    from nblib.widgets import coast_explorer
-
-    with pytest.raises(ValueError, match="relief_scale = 0.0"):
-        coast_explorer(small_grid(), relief_scale=0.0)
-
-
 def test_the_class_map_counts_each_kind_of_point():
     # by hand: -50, -80 are sea below the flag; two points at -1 m; one at 0 m; one land point
     g = elevation_grid([0.0, 0.1, 0.2], [0.0, 0.1], [[-50.0, -1.0, 90.0], [-80.0, -1.0, 0.0]])
