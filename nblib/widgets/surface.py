@@ -62,7 +62,7 @@ def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPL
     to hide or show a membership or the control net.  Controls
     (``box.controls`` keys in brackets):
 
-    * membership shown: truth / falsity / indeterminacy / all (``"membership"``, Dropdown);
+    * membership shown: truth / indeterminacy / falsity / all (``"membership"``, Dropdown);
     * the selected control point ``P_ij`` (``"i"``, ``"j"``, IntSliders);
     * its degrees (``"truth"``, ``"indeterminacy"``, ``"falsity"``: Text
       fields; type a number and press Enter).  A value outside [0, 1] or
