@@ -49,6 +49,9 @@ goes into the message, e.g. ``knots_u[3]``):
     scalar argument is named ``name``, an entry of a sequence ``name[a]``.
 ``mapping(value, name)``
     ``value`` if it is a mapping (``dict`` and the like).
+``text(value, name)`` / ``unique_keys(pairs)``
+    JSON/CSV input: a bounded ``str`` (UTF-8 bytes decoded, BOM dropped) /
+    the ``json.loads`` hook that refuses repeated keys.
 
 Generic checks only: the domain rules live with their objects -- knot
 vectors in :mod:`nblib.knots` (``validate_knots``,
@@ -100,9 +103,12 @@ __all__ = [
     "weights",
     "in_range",
     "mapping",
+    "text",
+    "unique_keys",
 ]
 
 MAX_CTRL = 10_000_000  # control points per direction (more would only exhaust memory)
+MAX_TEXT = 200_000_000  # characters of JSON/CSV text read at most (a 1000 x 1000 net is about 100 MB of CSV)
 
 
 class NetIndexError(IndexError, ValueError):
@@ -214,6 +220,48 @@ def choice(value, name, options, alternative=None):
     if value not in options:
         raise ValueError(f"{name} = {_describe(value)}; {expected}")
     return value
+
+
+def text(value, name):
+    r"""``value`` as a ``str`` (UTF-8 ``bytes`` decoded) without a leading byte-order mark; at most ``MAX_TEXT`` characters.
+
+    Examples
+    --------
+    >>> text("\N{BYTE ORDER MARK}x,y".encode("utf-8"), "text")
+    'x,y'
+    >>> text(3, "text")
+    Traceback (most recent call last):
+    ...
+    TypeError: text must be a str (or UTF-8 bytes), got int
+    """
+    if isinstance(value, (bytes, bytearray)):
+        try:
+            value = bytes(value).decode("utf-8-sig")
+        except UnicodeDecodeError as exc:
+            raise ValueError(f"{name} is not UTF-8: {exc}") from None
+    if not isinstance(value, str):
+        raise TypeError(f"{name} must be a str (or UTF-8 bytes), got {type(value).__name__}")
+    if len(value) > MAX_TEXT:
+        raise ValueError(f"{name} has {len(value)} characters; more than {MAX_TEXT} is refused")
+    return value[1:] if value.startswith("\ufeff") else value
+
+
+def unique_keys(pairs):
+    """``dict(pairs)`` unless a key repeats: the ``object_pairs_hook`` of ``json.loads`` for documents we read.
+
+    Examples
+    --------
+    >>> import json
+    >>> json.loads('{"a": 1, "a": 2}', object_pairs_hook=unique_keys)
+    Traceback (most recent call last):
+    ...
+    ValueError: JSON repeats the keys ['a']; each key may appear once
+    """
+    keys = [k for k, _ in pairs]
+    dup = sorted({k for k in keys if keys.count(k) > 1})
+    if dup:
+        raise ValueError(f"JSON repeats the keys {dup}; each key may appear once")
+    return dict(pairs)
 
 
 def mapping(value, name):

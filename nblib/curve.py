@@ -48,14 +48,6 @@ def _as_polygon_message(exc):
     return type(exc)(text)
 
 
-def _unique_keys(pairs):
-    keys = [k for k, _ in pairs]
-    dup = sorted({k for k in keys if keys.count(k) > 1})
-    if dup:
-        raise ValueError(f"JSON repeats the keys {dup}; each key may appear once")
-    return dict(pairs)
-
-
 def _check_index(i, n):
     return _checks.index(i, "i", n)
 
@@ -288,15 +280,9 @@ class ControlPolygon(Frozen):
         Duplicated keys, an unknown ``version`` and unknown keys are refused
         (``ValueError``), as :meth:`nblib.ControlNet.from_json` does.
         """
-        if isinstance(text, (bytes, bytearray)):
-            try:
-                text = bytes(text).decode("utf-8-sig")
-            except UnicodeDecodeError as exc:
-                raise ValueError(f"text is not UTF-8: {exc}") from None
-        if not isinstance(text, str):
-            raise TypeError(f"text must be a str (or UTF-8 bytes), got {type(text).__name__}")
+        text = _checks.text(text, "text")
         try:
-            doc = json.loads(text.lstrip("\ufeff"), object_pairs_hook=_unique_keys)
+            doc = json.loads(text, object_pairs_hook=_checks.unique_keys)
         except json.JSONDecodeError as exc:
             raise ValueError(f"not valid JSON: {exc}") from None
         except RecursionError:
@@ -342,10 +328,9 @@ class ControlPolygon(Frozen):
     @classmethod
     def from_csv(cls, text):
         """Read :meth:`to_csv` output; every index ``i`` must appear exactly once."""
-        if not isinstance(text, str):
-            raise TypeError(f"text must be a str, got {type(text).__name__}")
+        text = _checks.text(text, "text")
         try:
-            reader = csv.reader(io.StringIO(text.lstrip("\ufeff")))
+            reader = csv.reader(io.StringIO(text))
             table = [(reader.line_num, row) for row in reader if row]  # the line numbers of the text
         except csv.Error as exc:
             raise ValueError(f"not valid CSV: {exc}") from None

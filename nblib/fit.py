@@ -910,140 +910,103 @@ def fit_surface(
             )
     knots_u, knots_w = _resolve_knots(knots, n_u, n_w, order_u, order_w, bbox)
     report = _progress_reporter(progress, n)
-    with _small_dense_blas():
-        return _fit(
-            arrays,
-            n,
-            bbox,
-            n_u,
-            n_w,
+    with _small_dense_blas():  # accumulate, choose the smoothing, solve, residuals
+        gram, rhs, zz = _accumulate(
+            arrays, n, knots_u, knots_w, order_u, order_w, n_u, n_w, chunk, report
+        )
+
+        gcv = None
+        R = None
+        if smoothing == "gcv" or smoothing > 0:
+            R = roughness_matrix(knots_u, order_u, knots_w, order_w, penalty)
+        if smoothing == "gcv":
+            if smoothing_candidates is None:
+                ref = np.trace(gram) / np.trace(R)
+                candidates = ref * np.logspace(-9, 1, 31)
+            else:
+                candidates = smoothing_candidates  # checked by fit_surface
+            gcv = _gcv(gram, rhs, zz, R, n, candidates)
+            lam = gcv.best
+        else:
+            lam = float(smoothing)
+
+        if lam == 0:
+            empty = np.flatnonzero(np.diag(gram) == 0)
+            if empty.size:
+                i, j = divmod(int(empty[0]), n_w)
+                (x0, x1), (y0, y1) = (
+                    _support(knots_u, order_u, i),
+                    _support(knots_w, order_w, j),
+                )
+                raise ValueError(
+                    f"control point [{i}, {j}] has no data in its support x in [{x0:.6g}, {x1:.6g}], "
+                    f"y in [{y0:.6g}, {y1:.6g}] ({empty.size} such control points): its value is undetermined; "
+                    f"use smoothing > 0 or fewer control points"
+                )
+            H = gram
+        else:
+            H = gram + lam * R
+        L = _cholesky(H, f"n_ctrl = ({n_u}, {n_w}), smoothing = {lam:.3g}")
+        free_solution = _cho_solve(L, rhs)  # one factorisation, three right-hand sides
+
+        control, unconstrained, active = {}, {}, {}
+        for m, name in enumerate(MEMBERSHIP_NAMES):
+            c0 = free_solution[:, m]
+            unconstrained[name] = c0.reshape(n_u, n_w)
+            if np.all((c0 >= 0) & (c0 <= 1)):
+                c = c0
+            else:
+                c = _bounded_solve(H, rhs[:, m], L=L, start=c0)
+            control[name] = c.reshape(n_u, n_w)
+            active[name] = int(np.sum(((c == 0.0) | (c == 1.0)) & (c != c0)))
+
+        gx, gw = greville(knots_u, order_u), greville(knots_w, order_w)
+        net = ControlNet(
+            np.repeat(gx[:, None], n_w, axis=1),
+            np.repeat(gw[None, :], n_u, axis=0),
+            **control,
+        )
+        probe = NBSplineSurface(net, order_u, order_w, knots_u, knots_w)
+
+        # second pass: residuals per membership
+        coef = np.stack([control[name] for name in MEMBERSHIP_NAMES], axis=-1)
+        residuals = (
+            {name: np.empty(n) for name in MEMBERSHIP_NAMES} if keep_residuals else None
+        )
+        sq = np.zeros(3)
+        mx = np.zeros(3)
+        memberships = [arrays[name] for name in MEMBERSHIP_NAMES]
+        for start in range(0, n, chunk):
+            sl = slice(start, start + chunk)
+            vals = _evaluate_chunk(probe, coef, arrays["x"][sl], arrays["y"][sl])
+            for m, name in enumerate(MEMBERSHIP_NAMES):
+                r = memberships[m][sl] - vals[:, m]
+                sq[m] += r @ r
+                mx[m] = max(mx[m], float(np.abs(r).max()))
+                if residuals is not None:
+                    residuals[name][sl] = r
+            if report is not None:
+                report("residuals", min(start + chunk, n), n)
+
+        return FittedSurface(
+            net,
             order_u,
             order_w,
             knots_u,
             knots_w,
-            smoothing,
-            penalty,
-            smoothing_candidates,
-            chunk,
-            report,
-            keep_residuals,
+            bbox=bbox,
+            n_points=n,
+            smoothing=lam,
+            penalty=penalty,
+            gcv=gcv,
+            residuals=residuals,
+            rms={
+                name: float(np.sqrt(sq[m] / n)) for m, name in enumerate(MEMBERSHIP_NAMES)
+            },
+            max_abs={name: float(mx[m]) for m, name in enumerate(MEMBERSHIP_NAMES)},
+            unconstrained=unconstrained,
+            active=active,
         )
-
-
-def _fit(
-    arrays,
-    n,
-    bbox,
-    n_u,
-    n_w,
-    order_u,
-    order_w,
-    knots_u,
-    knots_w,
-    smoothing,
-    penalty,
-    smoothing_candidates,
-    chunk,
-    report,
-    keep_residuals,
-):
-    """The checked part of :func:`fit_surface`: accumulate, choose smoothing, solve, residuals."""
-    gram, rhs, zz = _accumulate(
-        arrays, n, knots_u, knots_w, order_u, order_w, n_u, n_w, chunk, report
-    )
-
-    gcv = None
-    R = None
-    if smoothing == "gcv" or smoothing > 0:
-        R = roughness_matrix(knots_u, order_u, knots_w, order_w, penalty)
-    if smoothing == "gcv":
-        if smoothing_candidates is None:
-            ref = np.trace(gram) / np.trace(R)
-            candidates = ref * np.logspace(-9, 1, 31)
-        else:
-            candidates = smoothing_candidates  # checked by fit_surface
-        gcv = _gcv(gram, rhs, zz, R, n, candidates)
-        lam = gcv.best
-    else:
-        lam = float(smoothing)
-
-    if lam == 0:
-        empty = np.flatnonzero(np.diag(gram) == 0)
-        if empty.size:
-            i, j = divmod(int(empty[0]), n_w)
-            (x0, x1), (y0, y1) = (
-                _support(knots_u, order_u, i),
-                _support(knots_w, order_w, j),
-            )
-            raise ValueError(
-                f"control point [{i}, {j}] has no data in its support x in [{x0:.6g}, {x1:.6g}], "
-                f"y in [{y0:.6g}, {y1:.6g}] ({empty.size} such control points): its value is undetermined; "
-                f"use smoothing > 0 or fewer control points"
-            )
-        H = gram
-    else:
-        H = gram + lam * R
-    L = _cholesky(H, f"n_ctrl = ({n_u}, {n_w}), smoothing = {lam:.3g}")
-    free_solution = _cho_solve(L, rhs)  # one factorisation, three right-hand sides
-
-    control, unconstrained, active = {}, {}, {}
-    for m, name in enumerate(MEMBERSHIP_NAMES):
-        c0 = free_solution[:, m]
-        unconstrained[name] = c0.reshape(n_u, n_w)
-        if np.all((c0 >= 0) & (c0 <= 1)):
-            c = c0
-        else:
-            c = _bounded_solve(H, rhs[:, m], L=L, start=c0)
-        control[name] = c.reshape(n_u, n_w)
-        active[name] = int(np.sum(((c == 0.0) | (c == 1.0)) & (c != c0)))
-
-    gx, gw = greville(knots_u, order_u), greville(knots_w, order_w)
-    net = ControlNet(
-        np.repeat(gx[:, None], n_w, axis=1),
-        np.repeat(gw[None, :], n_u, axis=0),
-        **control,
-    )
-    probe = NBSplineSurface(net, order_u, order_w, knots_u, knots_w)
-
-    # second pass: residuals per membership
-    coef = np.stack([control[name] for name in MEMBERSHIP_NAMES], axis=-1)
-    residuals = (
-        {name: np.empty(n) for name in MEMBERSHIP_NAMES} if keep_residuals else None
-    )
-    sq = np.zeros(3)
-    mx = np.zeros(3)
-    memberships = [arrays[name] for name in MEMBERSHIP_NAMES]
-    for start in range(0, n, chunk):
-        sl = slice(start, start + chunk)
-        vals = _evaluate_chunk(probe, coef, arrays["x"][sl], arrays["y"][sl])
-        for m, name in enumerate(MEMBERSHIP_NAMES):
-            r = memberships[m][sl] - vals[:, m]
-            sq[m] += r @ r
-            mx[m] = max(mx[m], float(np.abs(r).max()))
-            if residuals is not None:
-                residuals[name][sl] = r
-        if report is not None:
-            report("residuals", min(start + chunk, n), n)
-
-    return FittedSurface(
-        net,
-        order_u,
-        order_w,
-        knots_u,
-        knots_w,
-        bbox=bbox,
-        n_points=n,
-        smoothing=lam,
-        penalty=penalty,
-        gcv=gcv,
-        residuals=residuals,
-        rms={
-            name: float(np.sqrt(sq[m] / n)) for m, name in enumerate(MEMBERSHIP_NAMES)
-        },
-        max_abs={name: float(mx[m]) for m, name in enumerate(MEMBERSHIP_NAMES)},
-        unconstrained=unconstrained,
-        active=active,
-    )
 
 
 def _support(knots, order, i):

@@ -42,7 +42,6 @@ FIELDS = ("x", "y") + MEMBERSHIP_NAMES
 _LETTERS = {"T": "truth", "I": "indeterminacy", "F": "falsity"}
 PROVENANCE_KINDS = ("printed", "corrected", "reconstructed", "user")
 FORMAT_VERSION = 1  # of the JSON document written by ControlNet.to_json
-_MAX_TEXT = 200_000_000  # characters of JSON/CSV text read at most (a 1000 x 1000 net is about 100 MB of CSV)
 _MAX_FIELD = 1000  # characters in one CSV cell or tuple slot
 
 
@@ -460,9 +459,9 @@ class ControlNet(Frozen):
         ``version``, nesting deeper than a net needs and non-numeric entries
         are refused with a ``ValueError``/``TypeError``.
         """
-        text = _input_text(text, "text")
+        text = _checks.text(text, "text")
         try:
-            doc = json.loads(text, object_pairs_hook=_unique_keys)
+            doc = json.loads(text, object_pairs_hook=_checks.unique_keys)
         except json.JSONDecodeError as exc:
             raise ValueError(f"not valid JSON: {exc}") from None
         except RecursionError:
@@ -511,7 +510,7 @@ class ControlNet(Frozen):
     @classmethod
     def from_csv(cls, text):
         """Read :meth:`to_csv` output; every (i, j) must appear exactly once."""
-        text = _input_text(text, "text")
+        text = _checks.text(text, "text")
         reader = csv.DictReader(io.StringIO(text, newline=""))
         try:
             header = reader.fieldnames or []
@@ -557,25 +556,3 @@ class ControlNet(Frozen):
                 if prov is not None:
                     prov[f][i, j] = row[f"{f}_source"]
         return cls(**cols, provenance=prov)
-
-
-def _input_text(text, name):
-    """``text`` as a str without a leading UTF-8 byte-order mark; bounded length."""
-    if isinstance(text, (bytes, bytearray)):
-        try:
-            text = bytes(text).decode("utf-8-sig")
-        except UnicodeDecodeError as exc:
-            raise ValueError(f"{name} is not UTF-8: {exc}") from None
-    if not isinstance(text, str):
-        raise TypeError(f"{name} must be a str (or UTF-8 bytes), got {type(text).__name__}")
-    if len(text) > _MAX_TEXT:
-        raise ValueError(f"{name} has {len(text)} characters; more than {_MAX_TEXT} is refused")
-    return text[1:] if text.startswith("\ufeff") else text
-
-
-def _unique_keys(pairs):
-    keys = [k for k, _ in pairs]
-    dup = sorted({k for k in keys if keys.count(k) > 1})
-    if dup:
-        raise ValueError(f"JSON repeats the keys {dup}; each key may appear once")
-    return dict(pairs)

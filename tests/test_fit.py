@@ -513,18 +513,21 @@ def test_gcv_with_a_data_gap_matches_its_definition():
         np.linalg.matrix_rank(A.T @ A) < A.shape[1]
     )  # the gap makes the data alone singular
     R = roughness_matrix(s.knots_u, 3, s.knots_w, 3, "curvature")
-    Z = np.stack([t, i, f], axis=1)
-    expected = []
+    expected = gcv_by_definition(A, R, np.stack([t, i, f], axis=1), candidates)
+    np.testing.assert_allclose(s.gcv.scores, expected, rtol=1e-6)
+    assert s.smoothing == candidates[int(np.argmin(expected))]
+
+
+def gcv_by_definition(A, R, Z, candidates):
+    """GCV(lam) = n RSS / (n - tr H)^2 on the dense design matrix ``A`` (RSS averaged over the memberships)."""
+    n = A.shape[0]
+    scores = []
     for lam in candidates:
         Hinv = np.linalg.inv(A.T @ A / n + lam * R)
         trace = np.trace(A @ Hinv @ A.T) / n
         C = Hinv @ (A.T @ Z) / n
-        rss = (
-            np.sum((A @ C - Z) ** 2) / 3
-        )  # residual sum of squares, averaged over the memberships
-        expected.append(n * rss / (n - trace) ** 2)
-    np.testing.assert_allclose(s.gcv.scores, expected, rtol=1e-6)
-    assert s.smoothing == candidates[int(np.argmin(expected))]
+        scores.append(n * (np.sum((A @ C - Z) ** 2) / 3) / (n - trace) ** 2)
+    return scores
 
 
 @pytest.mark.parametrize("banded", [True, False])
@@ -559,13 +562,7 @@ def test_gcv_scores_match_their_definition(banded, monkeypatch):
         "ai,aj->aij", basis_matrix(x, s.knots_u, 4), basis_matrix(y, s.knots_w, 4)
     ).reshape(n, -1)
     R = roughness_matrix(s.knots_u, 4, s.knots_w, 4, "curvature")
-    Z = np.stack([t, i, f], axis=1)
-    expected = []
-    for lam in candidates:
-        Hinv = np.linalg.inv(A.T @ A / n + lam * R)
-        trace = np.trace(A @ Hinv @ A.T) / n
-        C = Hinv @ (A.T @ Z) / n
-        expected.append(n * (np.sum((A @ C - Z) ** 2) / 3) / (n - trace) ** 2)
+    expected = gcv_by_definition(A, R, np.stack([t, i, f], axis=1), candidates)
     np.testing.assert_allclose(s.gcv.scores, expected, rtol=1e-9)
     assert s.smoothing == candidates[int(np.argmin(expected))]
 
