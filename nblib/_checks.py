@@ -223,7 +223,9 @@ def choice(value, name, options, alternative=None):
 
 
 def text(value, name):
-    r"""``value`` as a ``str`` (UTF-8 ``bytes`` decoded) without a leading byte-order mark; at most ``MAX_TEXT`` characters.
+    r"""``value`` as a ``str`` (UTF-8 ``bytes`` decoded) without a leading byte-order mark.
+
+    At most ``MAX_TEXT`` characters are accepted.
 
     Examples
     --------

@@ -7,6 +7,8 @@ Checked helpers (they raise the library's one error per bad input):
     are all equal (equal weights cancel); a ratio smallest/largest below the
     smallest normal float is refused (it would underflow to a zero weight
     once the weights are scaled by the largest, which evaluation does).
+``check_finite(values, where, reason)``
+    one ``ValueError`` naming the field whose values overflowed the float range.
 ``params(values, name, lo, hi)``
     parameters as a new float array inside ``[lo, hi]``; the message names a
     scalar as ``name`` and an entry of a sequence as ``name[a]``.
@@ -56,8 +58,11 @@ import numpy as np
 from . import _checks
 from ._frozen import readonly
 from ._kernels import find_spans_fast, span_values
+from .neutrosophic import FIELDS
 
-__all__ = ["weights", "params", "evaluate", "derivative_control", "blossom_control", "scale_exponent", "TINY"]
+__all__ = [
+    "weights", "params", "check_finite", "evaluate", "derivative_control", "blossom_control", "scale_exponent", "TINY",
+]
 
 TINY = np.finfo(float).tiny
 _HUGE = 1e300  # control values beyond this are scaled by a power of two before the arithmetic
@@ -84,6 +89,17 @@ def params(values, name, lo, hi):
     t = _checks.reals(values, name, ndim=1, finite=False)
     _checks.in_range(t, lo, hi, name, scalar=scalar)
     return t
+
+
+def check_finite(values, where, reason):
+    """Finite control values must give finite results: raise (naming the field) instead of returning inf/NaN.
+
+    ``values`` holds one array per field in the order of ``FIELDS``; ``reason``
+    ends the message (what is too large, what to rescale).
+    """
+    for name, arr in zip(FIELDS, values):
+        if not np.isfinite(arr).all():
+            raise ValueError(f"{where}: the {name} values overflow the float range ({reason}")
 
 
 # -- span-local evaluation -------------------------------------------------------------

@@ -391,14 +391,11 @@ class Hodograph(Frozen):
 
 
 def _check_finite(values, where):
-    """Finite control values must give finite results: say so instead of returning inf/NaN."""
-    for name, row in zip(FIELDS, values):
-        if not np.isfinite(row).all():
-            raise ValueError(
-                f"{where}: the {name} values overflow the float range (the true values are larger "
-                "than 1.8e308: control values near the largest float, or a derivative over very short "
-                "knot spans); rescale the control polygon or the parameters"
-            )
+    _spline.check_finite(
+        values, where,
+        "the true values are larger than 1.8e308: control values near the largest float, or a derivative "
+        "over very short knot spans); rescale the control polygon or the parameters",
+    )
 
 
 def polygon_from_array(control):

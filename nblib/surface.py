@@ -22,7 +22,13 @@ import numpy as np
 
 from . import _checks, _spline
 from ._frozen import Frozen, frozen
-from ._kernels import basis_matrix_fast, find_spans_fast, range_fast, span_band, span_values
+from ._kernels import (
+    basis_matrix_fast,
+    find_spans_fast,
+    range_fast,
+    span_band,
+    span_values,
+)
 from ._results import MembershipPoints, SurfaceGrid, SurfacePoints
 from .basis import support
 from .curve import ControlPolygon, NBSplineCurve
@@ -439,13 +445,10 @@ def _near_overflow(stack):
 
 
 def _check_finite(arrays, where):
-    """Finite control values must give finite surface values; say so instead of returning inf/NaN."""
-    for name, arr in zip(FIELDS, arrays):
-        if not np.isfinite(arr).all():
-            raise ValueError(
-                f"{where}: the {name} values overflow the float range (largest control value "
-                "too close to 1.8e308 for this derivative/weighting); rescale the control net"
-            )
+    _spline.check_finite(
+        arrays, where,
+        "largest control value too close to 1.8e308 for this derivative/weighting); rescale the control net",
+    )
 
 
 # ---------------------------------------------------------------------------
