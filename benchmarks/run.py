@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""nblib benchmarks: everything measured side by side in one run.
+"""nblib benchmarks: every target of issue 20 measured side by side in one run.
 
 Sections (``--only`` picks some):
 
@@ -9,14 +9,30 @@ grid        grid evaluation of all five fields (x, y, truth, indeterminacy,
             (allocating and filling five G x G arrays), the dense numpy
             definition N @ P @ M.T, scipy BSpline.design_matrix + dense
             products, scipy NdBSpline, scipy bisplev, a per-point Python loop
-            and geomdl (the last two at G = 200 only)
+            and geomdl (the last two at G = 200 only); target: nblib within
+            1.5x of the design_matrix path at G = 200, ahead of it at G >= 1000
 symbolic    nblib.symbolic_basis against sympy.bspline_basis_set (polynomials
             checked identical), and the example's exact surface polynomials
 agreement   span-local lambdified basis (nblib.lambdify_basis) against the
             numeric evaluation, and the expanded global power form for contrast
-widget      the worked example's widget update (compute + redraw of three
-            3-D surfaces, Agg) against matplotlib alone drawing them
+fit         fit_bench.py's notebook-13 cases (30x22, 40x30) and its saturating
+            rule (40x30): the whole fit_surface call against scipy's bvls alone
+            on the same normal equations (target <= 0.15x), the active-set
+            optimum against bvls's (objective, KKT)
+curves      curve_bench.py's cases: NBSplineCurve.evaluate against scipy
+            BSpline (<= 3x) and its peak memory (<= 20x the output); refine and
+            elevate_degree when the size doubles (<= 2.5x); 10^5 new knots (< 1 s)
+sea         peak memory of nblib.sea_memberships in grid-sized arrays
+interaction benchmarks/interaction.py --all in a subprocess (real JupyterLab,
+            headless Chromium): every explorer's control -> painted frame
+            (<= 300 ms median; the worked example <= 150 ms and <= 0.5x the
+            PNG path); ``widget`` is an alias
 nbval       (only with --nbval) the notebook collection under pytest --nbval-lax
+
+Every issue-20 target is one row of the "Issue 20 targets" table: the goal,
+the number issue 20 quoted (before), this run's measurement, met or not, and
+os.getloadavg()[0] when that measurement started (2 shared cores: the ratios
+against a baseline measured in the same run are what count).
 
 Timing: median of repeats, interleaved (each round runs every method once, so
 a busy moment on a shared machine hits all of them), BLAS pinned to one
@@ -36,7 +52,7 @@ import argparse
 import os
 import sys
 
-SECTIONS = ("grid", "symbolic", "agreement", "widget")
+SECTIONS = ("grid", "symbolic", "agreement", "fit", "curves", "sea", "interaction")
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 
@@ -44,7 +60,7 @@ ROOT = os.path.dirname(HERE)
 def _parse_args(argv=None):
     p = argparse.ArgumentParser(
         description=(__doc__ or "").split("\n\n")[0],
-        epilog="Default run: all sections except nbval, about 4 minutes on 2 cores.",
+        epilog="Default run: all sections except nbval, about 10-20 minutes on 2 shared cores.",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument(
@@ -84,6 +100,23 @@ def _parse_args(argv=None):
         "--nbval",
         action="store_true",
         help="also time the notebooks under nbval (slow)",
+    )
+    p.add_argument(
+        "--fit-site",
+        default=None,
+        help="an extra site directory with fit_bench's optional candidate solvers (not needed for the targets)",
+    )
+    p.add_argument(
+        "--interaction-steps",
+        type=int,
+        default=4,
+        help="steps per explorer for benchmarks/interaction.py --all (default 4)",
+    )
+    p.add_argument(
+        "--interaction-timeout",
+        type=int,
+        default=1500,
+        help="seconds before the JupyterLab run is given up (default 1500)",
     )
     p.add_argument(
         "--out",
@@ -431,6 +464,7 @@ def bench_grid(report):
                 methods["naive"] = (method_naive(s, u, w), 1)
                 if have_geomdl:
                     methods["geomdl"] = (method_geomdl(s, u, w), 1)
+            load = os.getloadavg()[0]
             med, n, last = interleaved(methods, R)
             ref = last["nblib"]
             err = {
@@ -439,7 +473,7 @@ def bench_grid(report):
                 if k != "floor"
             }
             del last, ref
-            rows.append((name, G, med, n, err))
+            rows.append((name, G, med, n, err, load))
             plot_rows.append((name, G, med))
             print(
                 f"  grid {name:24s} G={G:5d}: "
@@ -594,14 +628,165 @@ def bench_agreement(report):
     report.agreement(rows)
 
 
-# --- widget ---------------------------------------------------------------------------
-def bench_widget(report):
-    """The widgets now update a live WebGL view in the browser; that is timed end to end there."""
-    report.widget_note = (
-        "widget section: the explorers update a live plotly view in the browser, timed key press "
-        "to painted frame by benchmarks/interaction.py (see RESULTS.md)"
+# --- issue-20 sections: the other benchmark scripts' cases, measured in this run ---------
+def _load():
+    return os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+
+
+def _bench_module(name):
+    """benchmarks/<name>.py imported as a module (its cases and helpers, not its main)."""
+    import importlib
+
+    if HERE not in sys.path:
+        sys.path.insert(0, HERE)
+    return importlib.import_module(name)
+
+
+def bench_fit(report):
+    """fit_bench.py's many-active-bounds cases: the whole fit against bvls alone on its normal equations."""
+    import site
+
+    if ARGS.fit_site:
+        site.addsitedir(ARGS.fit_site)
+    fb = _bench_module("fit_bench")
+    wanted = ("nb13 30x22", "nb13 40x30", "saturating 40x30")
+    rows = []
+    for label, data, kwargs in fb.cases(True):
+        if label not in wanted:
+            continue
+        load = _load()
+        s, systems = fb.capture_systems(data, kwargs)
+        active = sum(s.active[m] for m in nblib.MEMBERSHIP_NAMES)
+        fit_t, _ = fb.time_fit(data, kwargs, 1 if ARGS.quick else 3)
+        bvls_t, ref = fb.time_solver(fb.SOLVERS["bvls"][0], systems, 1)
+        aset_t, got = fb.time_solver(fb.SOLVERS["active-set"][0], systems, 1 if ARGS.quick else 3)
+        certified = all(r is not None for r in got)
+        rel = kkt = float("nan")
+        if certified:
+            rel = max(
+                abs(fb.objective(H, b, np.clip(c, 0, 1)) - fb.objective(H, b, np.clip(r, 0, 1)))
+                / abs(fb.objective(H, b, np.clip(r, 0, 1)))
+                for (H, b, _, _), c, r in zip(systems, got, ref)
+            )
+            kkt = max(fb.kkt_violation(H, b, c) for (H, b, _, _), c in zip(systems, got))
+        rows.append((label, s.net.shape, s.n_points, active, len(systems), fit_t, bvls_t, aset_t, rel, kkt, load))
+        print(
+            f"  fit {label}: {active} active bounds, whole fit {fit_t.cpu:.3f} s CPU, bvls alone "
+            f"{bvls_t.cpu:.3f} s CPU -> {fit_t.cpu / bvls_t.cpu:.3f}x; active-set solve {aset_t.cpu:.3f} s, "
+            f"objective vs bvls {rel:.0e}, KKT {kkt:.0e} (load {load:.1f})",
+            flush=True,
+        )
+    report.fit(rows)
+
+
+def bench_curves(report):
+    """curve_bench.py's cases: evaluate vs scipy BSpline, its peak memory, refine and elevate doubling."""
+    cb = _bench_module("curve_bench")
+    from scipy.interpolate import BSpline  # noqa: F401  (curve_bench's reference)
+
+    rep = 3
+    load = _load()
+    curve = cb.make_curve(1000, 4)
+    t = np.sort(np.random.default_rng(1).uniform(0, 1, 20_000))
+    spl = cb.scipy_spline(curve)
+    (ours, got), (theirs, expected) = cb.best_pair(lambda: curve.evaluate(t), lambda: spl(t), 20)
+    peak, _ = cb.peak_bytes(lambda: curve.evaluate(t))
+    out_bytes = 5 * t.size * 8
+    diff = float(np.max(np.abs(cb.values_of(got) - expected)))
+    evaluate = (ours, theirs, peak / out_bytes, diff, load)
+    print(
+        f"  curves evaluate: nblib {fmt_ms(ours)}, scipy BSpline {fmt_ms(theirs)} -> {ours / theirs:.2f}x; "
+        f"peak {peak / out_bytes:.1f}x the output; max diff {diff:.1e} (load {load:.1f})",
+        flush=True,
     )
-    print("  " + report.widget_note)
+    refine = []
+    base = cb.make_curve(200, 4)
+    rng = np.random.default_rng(3)
+    sizes = (1000, 2000) if ARGS.quick else (1000, 2000, 16_000, 32_000, 100_000)
+    for size in sizes:
+        load = _load()
+        values = rng.uniform(0.0, 1.0, size)
+        sec, new = cb.best(lambda values=values: base.refine(values), rep)
+        refine.append((size, sec, cb.check_same(base, new), load))
+        print(f"  curves refine {size:,} new knots: {fmt_ms(sec)} (load {load:.1f})", flush=True)
+    elevate = []
+    for size in (500, 1000, 2000) if ARGS.quick else (500, 1000, 2000, 8000, 16_000):
+        load = _load()
+        c = cb.make_curve(size, 4)
+        sec, new = cb.best(lambda c=c: c.elevate_degree(), rep)
+        elevate.append((size, sec, cb.check_same(c, new), load))
+        print(f"  curves elevate {size:,} control points: {fmt_ms(sec)} (load {load:.1f})", flush=True)
+    report.curves(evaluate, refine, elevate)
+
+
+def bench_sea(report):
+    """Peak memory of nblib.sea_memberships over the bytes of one grid-sized array (tracemalloc)."""
+    import tracemalloc
+
+    grid = nblib.load_topobathy()
+    h = np.asarray(grid.height, dtype=float)
+    rows = []
+    for label, heights in (
+        (f"notebook 13 grid {h.shape[0]} x {h.shape[1]}", h),
+        (f"the same tiled 8 x 8 ({8 * h.shape[0]} x {8 * h.shape[1]})", np.tile(h, (8, 8))),
+    ):
+        load = _load()
+        nblib.sea_memberships(heights)  # warm
+        tracemalloc.start()
+        try:
+            nblib.sea_memberships(heights)
+            peak = tracemalloc.get_traced_memory()[1]
+        finally:
+            tracemalloc.stop()
+        med, _, _ = interleaved(
+            {"sea": (lambda heights=heights: nblib.sea_memberships(heights), 5),
+             "floor": (lambda heights=heights: [np.full(heights.shape, 1.0) for _ in range(3)], 5)}, 5)
+        rows.append((label, peak / heights.nbytes, med["sea"], med["floor"], load))
+        print(f"  sea_memberships {label}: peak {peak / heights.nbytes:.1f} grid arrays, "
+              f"{fmt_ms(med['sea'])} (load {load:.1f})", flush=True)
+    report.sea(rows)
+
+
+def bench_interaction(report):
+    """benchmarks/interaction.py --all (every explorer in real JupyterLab) in a subprocess; its JSON read back."""
+    import datetime
+    import json
+
+    os.makedirs(ARGS.out, exist_ok=True)
+    out_json = os.path.join(ARGS.out, "interaction.json")
+    cmd = [sys.executable, os.path.join(HERE, "interaction.py"), "--all", "--steps",
+           str(ARGS.interaction_steps), "--json", out_json]
+    shown = f".venv/bin/python benchmarks/interaction.py --all --steps {ARGS.interaction_steps}"
+    if os.path.exists(out_json):
+        os.remove(out_json)
+    env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
+    load = _load()
+    started = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    t0 = time.perf_counter()
+    try:
+        res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env,
+                             timeout=ARGS.interaction_timeout)
+        rc, log = res.returncode, res.stdout + res.stderr
+    except subprocess.TimeoutExpired as e:
+        rc, log = "timeout", f"timed out after {ARGS.interaction_timeout} s\n{e.stdout or ''}{e.stderr or ''}"
+    dt = time.perf_counter() - t0
+    with open(os.path.join(ARGS.out, "interaction.log"), "w", encoding="utf-8") as fh:
+        fh.write(log if isinstance(log, str) else str(log))
+    data = None
+    if os.path.exists(out_json):
+        with open(out_json, encoding="utf-8") as fh:
+            data = json.load(fh)
+    report.interaction = dict(command=shown, started=started, seconds=dt, rc=rc, data=data, load=load,
+                              tail="\n".join(str(log).strip().splitlines()[-6:]))
+    print(f"  interaction: {shown}: exit {rc} after {dt:.0f} s"
+          + (f", {len(data['rows'])} explorers timed" if data else ", no numbers"), flush=True)
+    if data:
+        report.interaction_targets()
+    else:
+        report.goal("widget interaction (benchmarks/interaction.py --all)", "<= 300 ms; worked example <= 150 ms",
+                    f"no numbers: the run failed (exit {rc}; last lines in RESULTS.md)", False, load,
+                    "156 ms worked example; 1.2-1.8 s coast; 0.5-2.2 s curve")
+
 
 
 # --- nbval ----------------------------------------------------------------------------
@@ -647,8 +832,9 @@ class Report:
         self.parts = []
         self.targets = []
         self.grid_plot = None
-        self.widget_note = None
         self.nbval = None
+        self.goals = []
+        self.interaction = None
 
     def grid(self, rows, regime_rows, other):
         lines = [
@@ -662,7 +848,7 @@ class Report:
             + " | nblib / scipy dm | max abs diff |",
             "|---|---|" + "---|" * len(GRID_COLUMNS) + "---|---|",
         ]
-        for name, G, med, n, err in rows:
+        for name, G, med, n, err, load in rows:
             cells = []
             for key, _ in GRID_COLUMNS:
                 if key not in med:
@@ -680,19 +866,19 @@ class Report:
                 + " | ".join(cells)
                 + f" | {ratio_dm:.2f} | {max(err.values()):.1e} |"
             )
+            if G == 200:
+                self.goal(f"grid evaluation {name}, G = 200: nblib / scipy design_matrix", "<= 1.5x",
+                          f"{ratio_dm:.2f}x ({fmt_ms(med['nblib'])} / {fmt_ms(med['scipy_dm'])})", ratio_dm <= 1.5,
+                          load, "not quoted")
+            elif G >= 1000:
+                self.goal(f"grid evaluation {name}, G = {G}: nblib / scipy design_matrix", "< 1 (ahead)",
+                          f"{ratio_dm:.2f}x ({fmt_ms(med['nblib'])} / {fmt_ms(med['scipy_dm'])})", ratio_dm < 1,
+                          load, "1.6-2.0x the floor at G = 2000" if G == 2000 else "not quoted")
             if G >= 1000:
                 self.targets.append(
                     (
                         f"grid {name}, G={G}: nblib <= 1.5x floor ({ARGS.memory} memory)",
                         med["nblib"] / med["floor"],
-                        1.5,
-                    )
-                )
-            if G == 200:
-                self.targets.append(
-                    (
-                        f"grid {name}, G=200: nblib <= 1.5x scipy design_matrix",
-                        ratio_dm,
                         1.5,
                     )
                 )
@@ -785,11 +971,179 @@ class Report:
             )
         self.parts.append("\n".join(lines))
 
+    # -- issue 20: one table of goals, each with its target, measurement, verdict and load --
+    def goal(self, what, target, measured, ok, load, before="–"):
+        self.goals.append((what, target, measured, ok, load, before))
+
+    def fit(self, rows):
+        lines = [
+            "### Bounded fit, many active bounds (cases of `benchmarks/fit_bench.py`)",
+            "",
+            "CPU seconds, best of 3 (bvls: 1 run). *bvls alone*: `scipy.optimize.lsq_linear(method='bvls')` on the "
+            "same normal equations the fit solves (captured from the fit); the ratio is the whole `fit_surface` "
+            "call over that. Objective and KKT: the library's active-set results against bvls's.",
+            "",
+            "| case | points | net | active bounds | bounded solves | whole fit | bvls alone | ratio | "
+            "active-set solves | objective vs bvls (rel.) | KKT violation | load at start |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        ]
+        before = {"nb13 30x22": "2.0 s whole fit on bvls (replaced solver: 0.19 s)",
+                  "nb13 40x30": "8.8 s whole fit on bvls, about 1x bvls alone (replaced solver: 0.53 s, 0.06x)",
+                  "saturating 40x30": "about 1x bvls alone (about 3,000 active bounds)"}
+        for label, shape, n_pts, active, n_sys, fit_t, bvls_t, aset_t, rel, kkt, load in rows:
+            ratio = fit_t.cpu / bvls_t.cpu
+            lines.append(
+                f"| {label} | {n_pts:,} | {shape[0]} x {shape[1]} | {active} | {n_sys} | {fit_t.cpu:.3f} s | "
+                f"{bvls_t.cpu:.3f} s | **{ratio:.3f}x** | {aset_t.cpu:.3f} s | {rel:.0e} | {kkt:.0e} | {load:.1f} |"
+            )
+            exact = rel <= 1e-10 and kkt <= 1e-9
+            self.goal(f"bounded fit {label}: whole fit / bvls alone (CPU)", "<= 0.15x",
+                      f"{ratio:.3f}x ({fit_t.cpu:.2f} s / {bvls_t.cpu:.2f} s)", ratio <= 0.15, load,
+                      before.get(label, "–"))
+            self.goal(f"bounded fit {label}: objective equal to bvls's, KKT verified", "<= 1e-10 rel.",
+                      f"{rel:.0e} rel., KKT {kkt:.0e}", exact, load)
+        self.parts.append("\n".join(lines))
+
+    def curves(self, evaluate, refine, elevate):
+        ours, theirs, peak, diff, load = evaluate
+        lines = [
+            "### Curves (cases of `benchmarks/curve_bench.py`)",
+            "",
+            "CPU time, best of repeats (evaluate: 20, nblib and scipy alternating; others: 3). Evaluate: "
+            "`NBSplineCurve.evaluate` of the five fields of a 1,000-point order-4 curve at 20,000 sorted "
+            "parameters against `scipy.interpolate.BSpline` with the five fields as coefficient columns; peak: "
+            "tracemalloc peak of the nblib call over the output's bytes (5 x 20,000 float64).",
+            "",
+            "| what | nblib | scipy BSpline | ratio | peak / output | max abs diff | load at start |",
+            "|---|---|---|---|---|---|---|",
+            f"| evaluate, 1,000 ctrl, 20,000 params | {fmt_ms(ours)} | {fmt_ms(theirs)} | **{ours / theirs:.2f}x** | "
+            f"{peak:.1f}x | {diff:.1e} | {load:.1f} |",
+            "",
+            "Refine (`NBSplineCurve.refine`, a 200-point order-4 curve, the new knots inserted at once) and degree "
+            "elevation (`elevate_degree`, order 4 -> 5); *x prev*: the time over the previous row's when the size "
+            "doubled. Max abs diff: the new curve against scipy's BSpline of the original at 200 parameters.",
+            "",
+            "| operation | size | time | x prev | max abs diff | load at start |",
+            "|---|---|---|---|---|---|",
+        ]
+        self.goal("curve evaluate vs scipy BSpline (1,000 ctrl, order 4, 20,000 params)", "<= 3x",
+                  f"{ours / theirs:.2f}x", ours / theirs <= 3, load, "~600x")
+        self.goal("curve evaluate peak memory / output", "<= 20x", f"{peak:.1f}x", peak <= 20, load, "~1,400x")
+        for op, rows, unit, before in (("refine", refine, "new knots", {2000: "3.7x"}),
+                                       ("elevate_degree", elevate, "control points", {1000: "2.8x",
+                                                                                      2000: "2,000 took 54 s"})):
+            prev = None
+            for size, sec, d, ld in rows:
+                doubled = prev is not None and size == 2 * prev[0]
+                x = sec / prev[1] if doubled else None
+                lines.append(f"| {op} | {size:,} {unit} | {fmt_ms(sec)} | {f'{x:.2f}x' if x else ''} | {d:.1e} | "
+                             f"{ld:.1f} |")
+                if doubled:
+                    self.goal(f"{op} doubling {prev[0]:,} -> {size:,} {unit}", "<= 2.5x", f"{x:.2f}x", x <= 2.5,
+                              ld, before.get(size, "–"))
+                if op == "refine" and size == 100_000:
+                    self.goal("refine 10^5 new knots", "< 1 s", fmt_ms(sec), sec < 1, ld, "minutes")
+                prev = (size, sec)
+        self.parts.append("\n".join(lines))
+
+    def sea(self, rows):
+        lines = [
+            "### `sea_memberships` memory",
+            "",
+            "tracemalloc peak of one call over the bytes of the height grid (the three memberships it returns are "
+            "three grid-sized arrays of that peak); time against allocating and filling three grid arrays.",
+            "",
+            "| grid | peak (grid arrays) | time | three grid arrays | load at start |",
+            "|---|---|---|---|---|",
+        ]
+        for label, peak, sec, floor, load in rows:
+            lines.append(f"| {label} | {peak:.1f} | {fmt_ms(sec)} | {fmt_ms(floor)} | {load:.1f} |")
+            self.goal(f"sea_memberships peak memory, {label}", "a few grid arrays (<= 8: 3 outputs + temporaries)",
+                      f"{peak:.1f} grid arrays", peak <= 8, load, "17x")
+        self.parts.append("\n".join(lines))
+
+    def interaction_targets(self):
+        it = self.interaction
+        before = {"surface": "156 ms (PNG path ratio not quoted)", "coast": "1.2-1.8 s", "curve": "0.5-2.2 s",
+                  "view07": "3.3 s", "bump": "3.1 s"}
+        try:  # the explorers interaction.py --all times (a failed one has no row in its JSON)
+            expected = [c[0] for c in _bench_module("interaction").ALL_CASES[1:]]
+        except Exception:  # noqa: BLE001 -- the rows it wrote are still reported
+            expected = []
+        timed = {r["explorer"] for r in it["data"]["rows"]}
+        for name in expected:
+            if name not in timed:
+                rerun = name in ("view07", "bump")
+                self.goal(f"{name}: control -> painted frame", "no number in issue 20" if rerun else "<= 300 ms",
+                          "failed: no frame (see the log)", False, it["load"], before.get(name, "–"))
+        for r in it["data"]["rows"]:
+            name, med = r["explorer"], r["median_ms"]
+            if name == "surface":
+                self.goal("worked example (surface_explorer) control -> painted frame, median", "<= 150 ms",
+                          f"{med:.0f} ms (n={r['n']})", med <= 150, it["load"], before["surface"])
+                self.goal("worked example: live view / PNG path", "<= 0.5x", f"{r['ratio']:.2f}x",
+                          r["ratio"] <= 0.5, it["load"])
+            elif name in ("view07", "bump"):
+                self.goal(f"{name}: {r['action']} (cell re-run -> painted)", "no number in issue 20",
+                          f"{med:.0f} ms (n={r['n']})", None, it["load"], before[name])
+            else:
+                self.goal(f"{name}: {r['action']} -> painted frame, median", "<= 300 ms",
+                          f"{med:.0f} ms (n={r['n']})", med <= 300, it["load"], before.get(name, "–"))
+
+    def interaction_md(self):
+        it = self.interaction
+        lines = [
+            "### Widgets in real JupyterLab (`benchmarks/interaction.py --all`)",
+            "",
+            f"Command: `{it['command']}`, started {it['started']} (load {it['load']:.1f}), exit {it['rc']} after "
+            f"{it['seconds']:.0f} s. Headless Chromium with software WebGL; each explorer step is followed by one "
+            "step of the baseline (the worked example's matplotlib-PNG path), so both see the same load.",
+        ]
+        data = it["data"]
+        if not data:
+            lines += ["", "**No numbers**: the run did not finish. Its last lines:", "", "```", it["tail"], "```"]
+            return "\n".join(lines)
+        lines += [
+            "",
+            f"Load average {data['load_before']:.1f} -> {data['load_after']:.1f} during the run."
+            + (f" Problems reported by the page: {'; '.join(data['problems'])[:400]}" if data.get("problems") else ""),
+            "",
+            "| explorer | action | median ms | min-max ms | PNG baseline ms | ratio | n |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        timed = {r["explorer"] for r in data["rows"]}
+        failed = [w.split(":")[0] for w, *_ in self.goals
+                  if w.endswith(": control -> painted frame") and w.split(":")[0] not in timed]
+        if failed:
+            lines[-3:-3] = ["Failed, no painted frame (see `benchmarks/results/interaction.log`): "
+                            + ", ".join(failed) + ".", ""]
+        for r in data["rows"]:
+            lines.append(f"| {r['explorer']} | {r['action']} | {r['median_ms']:.0f} | {r['min_ms']:.0f} - "
+                         f"{r['max_ms']:.0f} | {r['baseline_ms']:.0f} | {r['ratio']:.2f} | {r['n']} |")
+        return "\n".join(lines)
+
+    def goals_md(self):
+        lines = [
+            "### Issue 20 targets",
+            "",
+            "Before: the numbers quoted in issue 20 (its machine and method); after: this run. Load: "
+            "`os.getloadavg()[0]` when the row's measurement started (2 shared cores: ratios are what count).",
+            "",
+            "| target | goal | before (issue 20) | measured now | met | load at start |",
+            "|---|---|---|---|---|---|",
+        ]
+        for what, target, measured, ok, load, before in self.goals:
+            verdict = "–" if ok is None else ("yes" if ok else "**no**")
+            lines.append(f"| {what} | {target} | {before} | {measured} | {verdict} | {load:.1f} |")
+        return "\n".join(lines)
+
     def markdown(self, header):
         out = [header]
+        if self.goals:
+            out += ["", *self.goals_md().splitlines()]
         out += ["", *("\n\n".join(self.parts).splitlines())]
-        if self.widget_note:
-            out += ["", self.widget_note]
+        if self.interaction:
+            out += ["", *self.interaction_md().splitlines()]
         if self.nbval:
             dt, rc, tail = self.nbval
             out += [
@@ -802,7 +1156,11 @@ class Report:
         if self.targets:
             out += [
                 "",
-                "### Targets",
+                "### Other checks (the charter's)",
+                "",
+                "Grid evaluation against the memory floor (the charter's 1.5x; issue 20 found 1.6-2.0x at G = 2000 "
+                "on this machine for old and new code alike), the symbolic basis and the symbolic-to-numeric "
+                "agreement.",
                 "",
                 "| target | measured | met |",
                 "|---|---|---|",
@@ -921,7 +1279,7 @@ def header_text(regime_ok):
 
 
 def main():
-    only = [s.strip() for s in ARGS.only.split(",") if s.strip()]
+    only = [{"widget": "interaction"}.get(s.strip(), s.strip()) for s in ARGS.only.split(",") if s.strip()]
     bad = [s for s in only if s not in SECTIONS and s != "nbval"]
     if bad:
         sys.exit(f"unknown section(s) {bad}; expected some of {SECTIONS}")
@@ -934,7 +1292,10 @@ def main():
         ("grid", bench_grid),
         ("symbolic", bench_symbolic),
         ("agreement", bench_agreement),
-        ("widget", bench_widget),
+        ("fit", bench_fit),
+        ("curves", bench_curves),
+        ("sea", bench_sea),
+        ("interaction", bench_interaction),
     ):
         if name in only:
             print(f"[{name}]", flush=True)
