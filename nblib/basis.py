@@ -18,8 +18,6 @@ from ._kernels import check_in_range as _check_in_range
 from ._kernels import find_spans_fast as _find_spans_fast
 from ._kernels import nonzero_basis_fast as _nonzero_basis_fast
 from ._kernels import range_fast as _range_fast
-from ._kernels import span_band as _span_band  # noqa: F401 (old private names: fit, surface, tests)
-from ._kernels import span_values as _span_values  # noqa: F401
 from .knots import validate_knots_for_order
 
 __all__ = ["basis_matrix", "find_spans", "support", "as_params", "nonzero_basis"]

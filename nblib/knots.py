@@ -13,7 +13,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from . import _checks
-from ._kernels import range_fast as _range_fast  # the old private name (surface)
+from ._kernels import range_fast
 
 __all__ = [
     "clamped_knots",
@@ -272,7 +272,7 @@ def parameter_range(knots, order):
     (0.0, 1.0)
     """
     t, order = validate_knots_for_order(knots, order)
-    return _range_fast(t, order)
+    return range_fast(t, order)
 
 
 def greville(knots, order):

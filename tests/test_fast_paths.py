@@ -19,7 +19,7 @@ from nblib import (
     paper_example,
     tensor_product,
 )
-from nblib.basis import _span_band, _span_values
+from nblib._kernels import span_band, span_values
 from nblib.neutrosophic import FIELDS
 
 RTOL = 4e-15  # relative to the size of the control values (sums of <= 64 products)
@@ -72,7 +72,7 @@ def test_span_band_is_the_dense_band_bitwise(order, n_ctrl):
     spans = find_spans(t, knots, order)
     for d in range(order):
         dense = basis_matrix(t, knots, order, d)
-        band = _span_band(t, knots, spans, order, d)
+        band = span_band(t, knots, spans, order, d)
         rebuilt = np.zeros_like(dense)
         for a, s in enumerate(spans):
             rebuilt[a, s - order + 1 : s + 1] = band[a]
@@ -84,7 +84,7 @@ def test_span_values_match_dense_basis_with_repeated_knots():
     order = 4
     t = np.r_[np.linspace(0, 1, 301), [0.2, 0.5, 0.7, 1.0]]
     spans = find_spans(t, knots, order)
-    values = _span_values(t, knots, spans, order)
+    values = span_values(t, knots, spans, order)
     dense = basis_matrix(t, knots, order)
     band = np.take_along_axis(dense, (spans - order + 1)[:, None] + np.arange(order), axis=1)
     np.testing.assert_allclose(values, band, rtol=0, atol=1e-15)
