@@ -163,32 +163,24 @@ GRID_FIELDS = ("lon", "lat", "height", "x", "y")
 RULE_FIELDS = ("truth", "indeterminacy", "falsity", "evidence", "crossing", "flagged")
 
 
-@pytest.mark.parametrize("field", GRID_FIELDS)
-def test_elevation_grid_arrays_cannot_be_written_or_unlocked(field):
-    g = small_grid()
-    arr = getattr(g, field)
-    before = arr.copy()
-    with pytest.raises(ValueError):
-        arr.flat[0] = 7.0
-    with pytest.raises(ValueError):
-        arr.flags.writeable = True
-    with pytest.raises(AttributeError):
-        setattr(g, field, before)
-    np.testing.assert_array_equal(getattr(g, field), before)
-
-
-@pytest.mark.parametrize("field", RULE_FIELDS)
-def test_grid_memberships_arrays_cannot_be_written_or_unlocked(field):
-    m = sea_memberships([[-40.0, 10.0], [-1.0, -90.0]])
-    arr = getattr(m, field)
+@pytest.mark.parametrize(
+    "make, field",
+    [(small_grid, f) for f in GRID_FIELDS]
+    + [(lambda: sea_memberships([[-40.0, 10.0], [-1.0, -90.0]]), f) for f in RULE_FIELDS],
+    ids=[f"grid-{f}" for f in GRID_FIELDS] + [f"memberships-{f}" for f in RULE_FIELDS],
+)
+def test_geodata_arrays_cannot_be_written_or_unlocked(make, field):
+    # an ElevationGrid and a GridMemberships alike: entries, the writeable flag and the attribute refused
+    obj = make()
+    arr = getattr(obj, field)
     before = arr.copy()
     with pytest.raises(ValueError):
         arr.flat[0] = 0
     with pytest.raises(ValueError):
         arr.flags.writeable = True
     with pytest.raises(AttributeError):
-        setattr(m, field, before)
-    np.testing.assert_array_equal(getattr(m, field), before)
+        setattr(obj, field, before)
+    np.testing.assert_array_equal(getattr(obj, field), before)
 
 
 def test_the_grid_keeps_its_own_copy_of_the_callers_arrays():
