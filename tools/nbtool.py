@@ -165,6 +165,9 @@ def is_check(cell):
     )
 
 
+KERNELSPEC = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
+
+
 def merge_streams(outputs):
     """Consecutive ``stream`` outputs of one stream joined into one.
 
@@ -201,6 +204,9 @@ def tidy(nb):
     hidden by nbgrader's means only (``ClearSolutions``).
     """
     nb.metadata.pop("widgets", None)
+    # what JupyterLab writes back from the running kernel: anything else marks every notebook
+    # "unsaved" the moment it is opened
+    nb.metadata["kernelspec"] = dict(KERNELSPEC)
     for cell in nb.cells:
         if cell.cell_type == "code":
             cell.outputs = merge_streams(cell.get("outputs", []))
@@ -436,6 +442,8 @@ def check(nb, name):
         problems.append("no nav cell (tag 'nav') among the first three cells")
     if "widgets" in nb.metadata:
         problems.append("notebook-level widget state is stored")
+    if nb.metadata.get("kernelspec") != KERNELSPEC:
+        problems.append("kernelspec differs from what JupyterLab writes back (the notebook opens 'unsaved')")
     for c in code:
         for o in c.get("outputs", []):
             if o.output_type == "error":
