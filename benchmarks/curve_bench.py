@@ -27,6 +27,7 @@ One process, one BLAS thread, best of ``--repeat`` runs (CPU time; nblib and sci
 
 This is a measurement, not a test: nothing here fails on time.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -40,7 +41,7 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 import numpy as np  # noqa: E402
 from scipy.interpolate import BSpline, insert  # noqa: E402
 
-from nblib import ControlPolygon, NBSplineCurve, clamped_knots  # noqa: E402
+from nblib import ControlPolygon, NBSplineCurve  # noqa: E402
 from nblib.neutrosophic import FIELDS  # noqa: E402
 
 
@@ -53,13 +54,19 @@ def make_curve(n_ctrl, order, rational=False, seed=0):
         indeterminacy=rng.uniform(0, 1, n_ctrl),
         falsity=rng.uniform(0, 1, n_ctrl),
     )
-    knots = np.sort(np.concatenate([np.zeros(order), rng.uniform(0, 1, n_ctrl - order), np.ones(order)]))
+    knots = np.sort(
+        np.concatenate(
+            [np.zeros(order), rng.uniform(0, 1, n_ctrl - order), np.ones(order)]
+        )
+    )
     weights = rng.uniform(0.5, 2.0, n_ctrl) if rational else None
     return NBSplineCurve(poly, order, knots, weights)
 
 
 def scipy_spline(curve):
-    return BSpline(curve.knots, curve.polygon.as_array(), curve.order - 1, extrapolate=False)
+    return BSpline(
+        curve.knots, curve.polygon.as_array(), curve.order - 1, extrapolate=False
+    )
 
 
 def best(fn, repeat):
@@ -99,11 +106,18 @@ def values_of(points):
 
 
 def bench_evaluate(n_ctrl, n_params, order, repeat):
-    print(f"\n## evaluate: {n_ctrl:,} control points, order {order}, {n_params:,} parameters, five fields")
-    print(f"{'case':<22}{'nblib s':>10}{'scipy s':>10}{'ratio':>8}{'peak/out':>10}{'max diff':>11}")
+    print(
+        f"\n## evaluate: {n_ctrl:,} control points, order {order}, {n_params:,} parameters, five fields"
+    )
+    print(
+        f"{'case':<22}{'nblib s':>10}{'scipy s':>10}{'ratio':>8}{'peak/out':>10}{'max diff':>11}"
+    )
     t = np.sort(np.random.default_rng(1).uniform(0, 1, n_params))
-    for label, rational, derivative in (("values", False, 0), ("1st derivative", False, 1),
-                                        ("rational values", True, 0)):
+    for label, rational, derivative in (
+        ("values", False, 0),
+        ("1st derivative", False, 1),
+        ("rational values", True, 0),
+    ):
         curve = make_curve(n_ctrl, order, rational)
         if rational:
             w = curve.weights
@@ -118,13 +132,21 @@ def bench_evaluate(n_ctrl, n_params, order, repeat):
 
             def ref(spl=spl):
                 return spl(t)
+
         (ours, got), (theirs, expected) = best_pair(
-            lambda curve=curve, derivative=derivative: curve.evaluate(t, derivative), ref, repeat)
-        peak, _ = peak_bytes(lambda curve=curve, derivative=derivative: curve.evaluate(t, derivative))
+            lambda curve=curve, derivative=derivative: curve.evaluate(t, derivative),
+            ref,
+            repeat,
+        )
+        peak, _ = peak_bytes(
+            lambda curve=curve, derivative=derivative: curve.evaluate(t, derivative)
+        )
         out_bytes = 5 * n_params * 8
         diff = np.max(np.abs(values_of(got) - expected))
-        print(f"{label:<22}{ours:>10.4f}{theirs:>10.4f}{ours / theirs:>8.2f}{peak / out_bytes:>10.1f}"
-              f"{diff:>11.2e}")
+        print(
+            f"{label:<22}{ours:>10.4f}{theirs:>10.4f}{ours / theirs:>8.2f}{peak / out_bytes:>10.1f}"
+            f"{diff:>11.2e}"
+        )
 
 
 def check_same(curve, new, n=200):
@@ -140,15 +162,23 @@ def scipy_insert_loop(curve, values):
 
 
 def bench_refine(n_ctrl, sizes, order, repeat, scipy_upto, big=0):
-    print(f"\n## refine: {n_ctrl:,} control points, order {order}, new knots inserted at once")
-    print(f"{'new knots':>10}{'nblib s':>10}{'x prev':>8}{'scipy loop s':>14}{'max diff':>11}")
+    print(
+        f"\n## refine: {n_ctrl:,} control points, order {order}, new knots inserted at once"
+    )
+    print(
+        f"{'new knots':>10}{'nblib s':>10}{'x prev':>8}{'scipy loop s':>14}{'max diff':>11}"
+    )
     curve = make_curve(n_ctrl, order)
     previous = None
     rng = np.random.default_rng(3)
     for size in sizes + ((big,) if big else ()):
         values = rng.uniform(0.0, 1.0, size)
         ours, new = best(lambda values=values: curve.refine(values), repeat)
-        theirs = best(lambda values=values: scipy_insert_loop(curve, values), 1)[0] if size <= scipy_upto else None
+        theirs = (
+            best(lambda values=values: scipy_insert_loop(curve, values), 1)[0]
+            if size <= scipy_upto
+            else None
+        )
         doubled = previous is not None and size == 2 * previous[0]
         ratio = f"{ours / previous[1]:8.2f}" if doubled else f"{'':>8}"
         ref = f"{theirs:14.4f}" if theirs is not None else f"{'-':>14}"
@@ -170,9 +200,13 @@ def bench_elevate(sizes, order, repeat):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="smaller sizes (a development loop)")
+    parser.add_argument(
+        "--quick", action="store_true", help="smaller sizes (a development loop)"
+    )
     parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--big", type=int, default=100_000, help="the large refinement (0: skip)")
+    parser.add_argument(
+        "--big", type=int, default=100_000, help="the large refinement (0: skip)"
+    )
     args = parser.parse_args()
     if args.quick:
         bench_evaluate(1000, 20_000, 4, max(args.repeat, 20))
@@ -180,7 +214,14 @@ def main():
         bench_elevate((250, 500, 1000), 4, args.repeat)
         return
     bench_evaluate(1000, 20_000, 4, max(args.repeat, 20))
-    bench_refine(200, (1000, 2000, 4000, 8000, 16_000, 32_000), 4, args.repeat, 4000, big=args.big)
+    bench_refine(
+        200,
+        (1000, 2000, 4000, 8000, 16_000, 32_000),
+        4,
+        args.repeat,
+        4000,
+        big=args.big,
+    )
     bench_elevate((500, 1000, 2000, 4000, 8000, 16_000), 4, args.repeat)
 
 

@@ -39,6 +39,7 @@ median, the baseline's median over the same run and the ratio.
 Usage: ``.venv/bin/python benchmarks/interaction.py [--steps 20] [--json out.json]``
        ``.venv/bin/python benchmarks/interaction.py --all [--steps 6] [--json out.json]``
 """
+
 from __future__ import annotations
 
 import argparse
@@ -115,27 +116,42 @@ def write_notebook(folder: Path):
 
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(src) for src in (SETUP, NEW, PNG)]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nb.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3",
+        "language": "python",
+    }
     nbformat.write(nb, folder / "interaction.ipynb")
 
 
 def slider_handle(page, box, label):
-    return page.locator(f'{box} .widget-slider:has(> .widget-label:text-is("{label}")) .noUi-handle[role=slider]').first
+    return page.locator(
+        f'{box} .widget-slider:has(> .widget-label:text-is("{label}")) .noUi-handle[role=slider]'
+    ).first
 
 
 def step(page, mon, handle, kind, direction, timeout_s=60):
     """Press one arrow key on ``handle``; ms from key press to the next painted frame of ``kind``."""
-    now, low, high = (handle.get_attribute(f"aria-value{a}") for a in ("now", "min", "max"))
-    if direction[0] == "ArrowRight" and now == high or direction[0] == "ArrowLeft" and now == low:
+    now, low, high = (
+        handle.get_attribute(f"aria-value{a}") for a in ("now", "min", "max")
+    )
+    if (
+        direction[0] == "ArrowRight"
+        and now == high
+        or direction[0] == "ArrowLeft"
+        and now == low
+    ):
         direction[0] = "ArrowLeft" if direction[0] == "ArrowRight" else "ArrowRight"
     n_frames = page.evaluate("() => window.__bench.frames.length")
     handle.focus()
     handle.press(direction[0])
     deadline = time.monotonic() + timeout_s
     while True:
-        got = page.evaluate("""([n, kind]) => { const B = window.__bench;
+        got = page.evaluate(
+            """([n, kind]) => { const B = window.__bench;
             const f = B.frames.slice(n).find(f => f[0] === kind && f[1] > B.kd); return f ? f[1] - B.kd : null; }""",
-                            [n_frames, kind])
+            [n_frames, kind],
+        )
         if got is not None:
             break
         if time.monotonic() > deadline:
@@ -160,8 +176,10 @@ def settle(page, mon, quiet_s=0.4):
 
 def drag(page, moves=60, dx=5):
     """Rotate the new view with the mouse; returns (frames, ms per frame median, fps)."""
-    canvas = page.locator(".nblib-bench-new .js-plotly-plot .gl-container canvas, "
-                          ".nblib-bench-new .js-plotly-plot canvas").first
+    canvas = page.locator(
+        ".nblib-bench-new .js-plotly-plot .gl-container canvas, "
+        ".nblib-bench-new .js-plotly-plot canvas"
+    ).first
     canvas.scroll_into_view_if_needed()
     box = canvas.bounding_box()
     x0, y0 = box["x"] + box["width"] * 0.4, box["y"] + box["height"] * 0.55
@@ -183,12 +201,18 @@ def drag(page, moves=60, dx=5):
 
 
 def spread(xs):
-    q = statistics.quantiles(xs, n=4) if len(xs) >= 4 else [min(xs), statistics.median(xs), max(xs)]
+    q = (
+        statistics.quantiles(xs, n=4)
+        if len(xs) >= 4
+        else [min(xs), statistics.median(xs), max(xs)]
+    )
     return q[0], q[-1]
 
 
 # --------------------------------------------------------------------------- --all: every explorer
-ALL_SETUP = SETUP + """\
+ALL_SETUP = (
+    SETUP
+    + """\
 import numpy as np
 import matplotlib.pyplot as plt
 %matplotlib inline
@@ -200,7 +224,10 @@ surface = NBSplineSurface(net, 4, 3)
 rng = np.random.default_rng(1)
 fx, fy = rng.random(2000), rng.random(2000)
 ft = 0.5 + 0.4 * np.sin(3 * fx) * np.cos(2 * fy)
-""" + PNG.rsplit("\n\n", 1)[0] + "\n"
+"""
+    + PNG.rsplit("\n\n", 1)[0]
+    + "\n"
+)
 # (name, cell source, action, control); the cell's output holds the explorer
 ALL_CASES = [
     ("png", "png_explorer(net)", "key", "point i"),
@@ -212,15 +239,25 @@ ALL_CASES = [
     ("basis", "basis_explorer()", "key", "n_ctrl"),
     ("triple", "triple_checker()", "key", "T (truth)"),
     ("fit", "fit_explorer(fx, fy, ft, 0.2 + 0.1 * fx, 1 - ft)", "key", "net n_u"),
-    ("view07", "view = MembershipView(fields=('truth',), title='truth surface and the isocurve at fixed u')\n"
-               "view.set_surface(surface)\nLiveBox([view.figure], png=view.static_png)", "rerun", None),
-    ("bump", "g = np.linspace(0, 1, 41)\nN, M = surface.basis(g, g)\nU, W = np.meshgrid(g, g, indexing='ij')\n"
-             "fig, axes = plt.subplots(4, 4, figsize=(12, 11), subplot_kw={'projection': '3d'})\n"
-             "for (i, j), ax in np.ndenumerate(axes):\n"
-             "    bump = ax.plot_surface(U, W, np.outer(N[:, i], M[:, j]), cmap='viridis', vmin=0, vmax=1, linewidth=0)\n"
-             "    ax.set(title=f'$N_{{{i},4}}(u)\\\\,M_{{{j},3}}(w)$', zlim=(0, 1), xlabel='u', ylabel='w')\n"
-             "    ax.view_init(30, -60)\n"
-             "fig.colorbar(bump, ax=axes, shrink=0.5, label='basis value'); plt.show()", "rerun", None),
+    (
+        "view07",
+        "view = MembershipView(fields=('truth',), title='truth surface and the isocurve at fixed u')\n"
+        "view.set_surface(surface)\nLiveBox([view.figure], png=view.static_png)",
+        "rerun",
+        None,
+    ),
+    (
+        "bump",
+        "g = np.linspace(0, 1, 41)\nN, M = surface.basis(g, g)\nU, W = np.meshgrid(g, g, indexing='ij')\n"
+        "fig, axes = plt.subplots(4, 4, figsize=(12, 11), subplot_kw={'projection': '3d'})\n"
+        "for (i, j), ax in np.ndenumerate(axes):\n"
+        "    bump = ax.plot_surface(U, W, np.outer(N[:, i], M[:, j]), cmap='viridis', vmin=0, vmax=1, linewidth=0)\n"
+        "    ax.set(title=f'$N_{{{i},4}}(u)\\\\,M_{{{j},3}}(w)$', zlim=(0, 1), xlabel='u', ylabel='w')\n"
+        "    ax.view_init(30, -60)\n"
+        "fig.colorbar(bump, ax=axes, shrink=0.5, label='basis value'); plt.show()",
+        "rerun",
+        None,
+    ),
 ]
 
 ALL_INSTRUMENT_JS = """(names) => {
@@ -256,8 +293,11 @@ ALL_INSTRUMENT_JS = """(names) => {
 def _frame_after_mark(page, name, timeout_s=90):
     deadline = time.monotonic() + timeout_s
     while True:
-        got = page.evaluate("""(name) => { const B = window.__bench;
-            const f = B.frames.find(f => f[0] === name && f[1] > B.mark); return f ? f[1] - B.mark : null; }""", name)
+        got = page.evaluate(
+            """(name) => { const B = window.__bench;
+            const f = B.frames.find(f => f[0] === name && f[1] > B.mark); return f ? f[1] - B.mark : null; }""",
+            name,
+        )
         if got is not None:
             return got
         if time.monotonic() > deadline:
@@ -271,17 +311,23 @@ def _all_step(page, mon, case, k, state):
     cell = f'[data-bench="{name}"]'
     settle(page, mon, 0.4)
     if action == "key":
-        handle = page.locator(f'{cell} .widget-slider:has(> .widget-label:text-is("{control}")) '
-                              f'.noUi-handle[role=slider]').first
+        handle = page.locator(
+            f'{cell} .widget-slider:has(> .widget-label:text-is("{control}")) '
+            f".noUi-handle[role=slider]"
+        ).first
         handle.scroll_into_view_if_needed()
         d = state.setdefault(name, ["ArrowRight"])
-        now, low, high = (handle.get_attribute(f"aria-value{a}") for a in ("now", "min", "max"))
+        now, low, high = (
+            handle.get_attribute(f"aria-value{a}") for a in ("now", "min", "max")
+        )
         if d[0] == "ArrowRight" and now == high or d[0] == "ArrowLeft" and now == low:
             d[0] = "ArrowLeft" if d[0] == "ArrowRight" else "ArrowRight"
         handle.focus()
         handle.press(d[0])
     elif action == "fill":
-        box = page.locator(f'{cell} .widget-text:has(> .widget-label:text-is("{control}")) input').first
+        box = page.locator(
+            f'{cell} .widget-text:has(> .widget-label:text-is("{control}")) input'
+        ).first
         box.scroll_into_view_if_needed()
         box.fill(str(200 + 10 * (k % 2)))
         box.press("Enter")
@@ -298,64 +344,97 @@ def _all_step(page, mon, case, k, state):
     elif action == "rerun":
         index = state["index"][name]
         page.locator(cell).first.scroll_into_view_if_needed()
-        page.evaluate("""(k) => { const nb = window.jupyterapp.shell.currentWidget.content; nb.activeCellIndex = k;
+        page.evaluate(
+            """(k) => { const nb = window.jupyterapp.shell.currentWidget.content; nb.activeCellIndex = k;
             window.__bench.mark = performance.now(); return window.jupyterapp.commands.execute('notebook:run-cell'); }""",
-                      index)
+            index,
+        )
     first = _frame_after_mark(page, name)
     if action != "drag":
         return first
     # a drag: plotly first redraws the moved handle itself; the frame that counts is the kernel's answer,
     # the last one before the page settles
     settle(page, mon, 0.6)
-    return page.evaluate("""(name) => { const B = window.__bench;
-        const f = B.frames.filter(f => f[0] === name && f[1] > B.mark); return f[f.length - 1][1] - B.mark; }""", name)
+    return page.evaluate(
+        """(name) => { const B = window.__bench;
+        const f = B.frames.filter(f => f[0] === name && f[1] > B.mark); return f[f.length - 1][1] - B.mark; }""",
+        name,
+    )
 
 
 def main_all(args):
-    import nbformat
-
     import e2e_harness as H
+    import nbformat
     from playwright.sync_api import sync_playwright
 
     base = Path(tempfile.mkdtemp(prefix="nblib-interaction-all-"))
     (base / "nb").mkdir()
     nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(ALL_SETUP)] + [nbformat.v4.new_code_cell(c[1]) for c in ALL_CASES]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nb.cells = [nbformat.v4.new_code_cell(ALL_SETUP)] + [
+        nbformat.v4.new_code_cell(c[1]) for c in ALL_CASES
+    ]
+    nb.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3",
+        "language": "python",
+    }
     nbformat.write(nb, base / "nb" / "all.ipynb")
     H.NOTEBOOKS = base / "nb"
     ledger = H.ProcessLedger()
     tracker = base / "lab" / "lab-settings" / "@jupyterlab" / "notebook-extension"
     tracker.mkdir(parents=True)
-    (tracker / "tracker.jupyterlab-settings").write_text(json.dumps({"windowingMode": "none"}))
+    (tracker / "tracker.jupyterlab-settings").write_text(
+        json.dumps({"windowingMode": "none"})
+    )
     server = H.LabServer(base / "lab", ledger, base / "lab.log")
     results = {"load_before": os.getloadavg()[0]}
     times: dict[str, list] = {}
     base_times: dict[str, list] = {}
     try:
         with sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=H.CHROMIUM, args=H.CHROMIUM_ARGS, headless=True)
+            browser = pw.chromium.launch(
+                executable_path=H.CHROMIUM, args=H.CHROMIUM_ARGS, headless=True
+            )
             ledger.snapshot()
             ctx = browser.new_context(viewport={"width": 1600, "height": 1300})
-            ctx.route("**/*", lambda r: r.continue_() if H.LOCAL_URL.match(r.request.url)
-                      or r.request.url.startswith(("data:", "blob:")) else r.abort())
+            ctx.route(
+                "**/*",
+                lambda r: (
+                    r.continue_()
+                    if H.LOCAL_URL.match(r.request.url)
+                    or r.request.url.startswith(("data:", "blob:"))
+                    else r.abort()
+                ),
+            )
             page = ctx.new_page()
             mon = H.PageMonitor(page)
             page.goto(server.url("all.ipynb"))
-            page.wait_for_function("() => { const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;"
-                                   " const k = w && w.sessionContext && w.sessionContext.session"
-                                   " && w.sessionContext.session.kernel; return k && k.status === 'idle'; }",
-                                   timeout=120_000)
+            page.wait_for_function(
+                "() => { const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;"
+                " const k = w && w.sessionContext && w.sessionContext.session"
+                " && w.sessionContext.session.kernel; return k && k.status === 'idle'; }",
+                timeout=120_000,
+            )
             names = [None] + [c[0] for c in ALL_CASES]
             assert page.evaluate(ALL_INSTRUMENT_JS, names) == len(names)
-            page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
-            page.wait_for_function(f"() => {{ const s = ({H.NOTEBOOK_STATE_JS})(); return s && s.pending === 0"
-                                   f" && s.kernel === 'idle'; }}", timeout=300_000)
-            for name in names[1:]:  # every explorer is on the page (a drawn plotly view or a picture)
-                page.wait_for_function("""(n) => { const c = document.querySelector(`[data-bench="${n}"]`);
+            page.evaluate(
+                "() => window.jupyterapp.commands.execute('notebook:run-all-cells')"
+            )
+            page.wait_for_function(
+                f"() => {{ const s = ({H.NOTEBOOK_STATE_JS})(); return s && s.pending === 0"
+                f" && s.kernel === 'idle'; }}",
+                timeout=300_000,
+            )
+            for name in names[
+                1:
+            ]:  # every explorer is on the page (a drawn plotly view or a picture)
+                page.wait_for_function(
+                    """(n) => { const c = document.querySelector(`[data-bench="${n}"]`);
                     if (!c) return false; const g = c.querySelector('.js-plotly-plot');
                     return (g && g._fullLayout && g.__benchHooked) || !!c.querySelector('.jp-OutputArea-output img'); }""",
-                                       arg=name, timeout=180_000)
+                    arg=name,
+                    timeout=180_000,
+                )
             state = {"index": {n: k for k, n in enumerate(names) if n}}
             baseline = ALL_CASES[0]
             for k in range(args.steps):
@@ -363,11 +442,15 @@ def main_all(args):
                     if case[2] == "rerun" and k >= max(2, args.steps // 2):
                         continue  # cell re-runs are slow: fewer of them
                     try:
-                        times.setdefault(case[0], []).append(_all_step(page, mon, case, k, state))
+                        times.setdefault(case[0], []).append(
+                            _all_step(page, mon, case, k, state)
+                        )
                     except Exception as e:  # noqa: BLE001 -- report, go on with the others
                         times.setdefault(case[0], []).append(float("nan"))
                         print(f"{case[0]}: {e}", file=sys.stderr)
-                    base_times.setdefault(case[0], []).append(_all_step(page, mon, baseline, k, state))
+                    base_times.setdefault(case[0], []).append(
+                        _all_step(page, mon, baseline, k, state)
+                    )
             problems = mon.problems()
             page.screenshot(path=str(base / "all.png"), full_page=True)
             ctx.close()
@@ -377,12 +460,20 @@ def main_all(args):
         server.stop()
         ledger.reap()
     results["load_after"] = os.getloadavg()[0]
-    print(f"\nevery explorer in JupyterLab {'' if not problems else '(PROBLEMS: ' + '; '.join(problems)[:800] + ')'}")
-    print(f"load average {results['load_before']:.1f} -> {results['load_after']:.1f}; each step followed by one "
-          "baseline step (worked example, PNG path); control -> frame painted")
-    print(f"| {'explorer':<9} | {'action':<28} | {'median ms':>9} | {'min-max ms':>13} | {'baseline ms':>11} | "
-          f"{'ratio':>5} | n |")
-    print("|-----------|------------------------------|-----------|---------------|-------------|-------|---|")
+    print(
+        f"\nevery explorer in JupyterLab {'' if not problems else '(PROBLEMS: ' + '; '.join(problems)[:800] + ')'}"
+    )
+    print(
+        f"load average {results['load_before']:.1f} -> {results['load_after']:.1f}; each step followed by one "
+        "baseline step (worked example, PNG path); control -> frame painted"
+    )
+    print(
+        f"| {'explorer':<9} | {'action':<28} | {'median ms':>9} | {'min-max ms':>13} | {'baseline ms':>11} | "
+        f"{'ratio':>5} | n |"
+    )
+    print(
+        "|-----------|------------------------------|-----------|---------------|-------------|-------|---|"
+    )
     rows = []
     for name, _, action, control in ALL_CASES[1:]:
         xs = [x for x in times.get(name, []) if x == x]
@@ -392,10 +483,22 @@ def main_all(args):
             continue
         med, bmed = statistics.median(xs), statistics.median(bs)
         what = f"{action} {control or ''}".strip()
-        rows.append({"explorer": name, "action": what, "median_ms": med, "min_ms": min(xs), "max_ms": max(xs),
-                     "baseline_ms": bmed, "ratio": med / bmed, "n": len(xs)})
-        print(f"| {name:<9} | {what:<28} | {med:9.0f} | {min(xs):5.0f} - {max(xs):5.0f} | {bmed:11.0f} | "
-              f"{med / bmed:5.2f} | {len(xs)} |")
+        rows.append(
+            {
+                "explorer": name,
+                "action": what,
+                "median_ms": med,
+                "min_ms": min(xs),
+                "max_ms": max(xs),
+                "baseline_ms": bmed,
+                "ratio": med / bmed,
+                "n": len(xs),
+            }
+        )
+        print(
+            f"| {name:<9} | {what:<28} | {med:9.0f} | {min(xs):5.0f} - {max(xs):5.0f} | {bmed:11.0f} | "
+            f"{med / bmed:5.2f} | {len(xs)} |"
+        )
     results.update(rows=rows, problems=problems, screenshot=str(base / "all.png"))
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=2))
@@ -404,9 +507,15 @@ def main_all(args):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--steps", type=int, default=20, help="key presses per slider and path")
+    ap.add_argument(
+        "--steps", type=int, default=20, help="key presses per slider and path"
+    )
     ap.add_argument("--json", help="also write the numbers to this file")
-    ap.add_argument("--all", action="store_true", help="every explorer, each against the PNG baseline")
+    ap.add_argument(
+        "--all",
+        action="store_true",
+        help="every explorer, each against the PNG baseline",
+    )
     args = ap.parse_args()
     if args.all:
         return main_all(args)
@@ -422,45 +531,69 @@ def main():
     # every cell in the DOM (JupyterLab 4 otherwise leaves cells out of view unrendered)
     tracker = base / "lab" / "lab-settings" / "@jupyterlab" / "notebook-extension"
     tracker.mkdir(parents=True)
-    (tracker / "tracker.jupyterlab-settings").write_text(json.dumps({"windowingMode": "none"}))
+    (tracker / "tracker.jupyterlab-settings").write_text(
+        json.dumps({"windowingMode": "none"})
+    )
     server = H.LabServer(base / "lab", ledger, base / "lab.log")
     results = {"load_before": os.getloadavg()[0]}
     try:
         with sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=H.CHROMIUM, args=H.CHROMIUM_ARGS, headless=True)
+            browser = pw.chromium.launch(
+                executable_path=H.CHROMIUM, args=H.CHROMIUM_ARGS, headless=True
+            )
             ledger.snapshot()
             ctx = browser.new_context(viewport={"width": 2500, "height": 1300})
-            ctx.route("**/*", lambda r: r.continue_() if H.LOCAL_URL.match(r.request.url)
-                      or r.request.url.startswith(("data:", "blob:")) else r.abort())
+            ctx.route(
+                "**/*",
+                lambda r: (
+                    r.continue_()
+                    if H.LOCAL_URL.match(r.request.url)
+                    or r.request.url.startswith(("data:", "blob:"))
+                    else r.abort()
+                ),
+            )
             page = ctx.new_page()
             mon = H.PageMonitor(page)
             page.goto(server.url("interaction.ipynb"))
-            page.wait_for_function("() => { const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;"
-                                   " const k = w && w.sessionContext && w.sessionContext.session"
-                                   " && w.sessionContext.session.kernel; return k && k.status === 'idle'; }",
-                                   timeout=120_000)
-            page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+            page.wait_for_function(
+                "() => { const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;"
+                " const k = w && w.sessionContext && w.sessionContext.session"
+                " && w.sessionContext.session.kernel; return k && k.status === 'idle'; }",
+                timeout=120_000,
+            )
+            page.evaluate(
+                "() => window.jupyterapp.commands.execute('notebook:run-all-cells')"
+            )
             page.wait_for_selector(".nblib-bench-new .js-plotly-plot", timeout=120_000)
             try:
-                page.wait_for_selector(".nblib-bench-png .nblib-plot img", timeout=120_000)
+                page.wait_for_selector(
+                    ".nblib-bench-png .nblib-plot img", timeout=120_000
+                )
             except Exception:
                 page.screenshot(path=str(base / "failed.png"), full_page=True)
                 print("failed; screenshot", base / "failed.png", mon.problems())
                 raise
-            page.wait_for_function("() => { const g = document.querySelector('.nblib-bench-new .js-plotly-plot');"
-                                   " return g && g.on && g._fullLayout; }", timeout=60_000)
+            page.wait_for_function(
+                "() => { const g = document.querySelector('.nblib-bench-new .js-plotly-plot');"
+                " return g && g.on && g._fullLayout; }",
+                timeout=60_000,
+            )
             assert page.evaluate(INSTRUMENT_JS)
             settle(page, mon, 1.0)
             times = {}
             for label in ("point i", "order_w"):
-                handles = {"new": slider_handle(page, ".nblib-bench-new", label),
-                           "png": slider_handle(page, ".nblib-bench-png", label)}
+                handles = {
+                    "new": slider_handle(page, ".nblib-bench-new", label),
+                    "png": slider_handle(page, ".nblib-bench-png", label),
+                }
                 dirs = {"new": ["ArrowRight"], "png": ["ArrowRight"]}
                 for k in range(args.steps):
                     order = ("new", "png") if k % 2 == 0 else ("png", "new")
                     for kind in order:
                         handles[kind].scroll_into_view_if_needed()
-                        times.setdefault((label, kind), []).append(step(page, mon, handles[kind], kind, dirs[kind]))
+                        times.setdefault((label, kind), []).append(
+                            step(page, mon, handles[kind], kind, dirs[kind])
+                        )
             page.locator(".nblib-bench-new").scroll_into_view_if_needed()
             frames, per, fps, wall = drag(page)
             page.locator(".nblib-bench-new").screenshot(path=str(base / "rotated.png"))
@@ -474,24 +607,57 @@ def main():
     results["load_after"] = os.getloadavg()[0]
 
     rows = []
-    print(f"\nworked-example explorer in JupyterLab {'' if not problems else '(PROBLEMS: ' + '; '.join(problems) + ')'}")
-    print(f"load average {results['load_before']:.1f} -> {results['load_after']:.1f}; {args.steps} steps per slider "
-          "and path, interleaved; key press -> frame painted")
-    print(f"| {'slider':<8} | {'path':<4} | {'median ms':>9} | {'quartiles ms':>15} | {'min-max ms':>13} |")
+    print(
+        f"\nworked-example explorer in JupyterLab {'' if not problems else '(PROBLEMS: ' + '; '.join(problems) + ')'}"
+    )
+    print(
+        f"load average {results['load_before']:.1f} -> {results['load_after']:.1f}; {args.steps} steps per slider "
+        "and path, interleaved; key press -> frame painted"
+    )
+    print(
+        f"| {'slider':<8} | {'path':<4} | {'median ms':>9} | {'quartiles ms':>15} | {'min-max ms':>13} |"
+    )
     print("|----------|------|-----------|-----------------|---------------|")
     for (label, kind), xs in times.items():
         lo, hi = spread(xs)
-        rows.append({"slider": label, "path": kind, "median_ms": statistics.median(xs), "q1_ms": lo, "q3_ms": hi,
-                     "min_ms": min(xs), "max_ms": max(xs), "n": len(xs)})
-        print(f"| {label:<8} | {kind:<4} | {statistics.median(xs):9.0f} | {lo:6.0f} - {hi:6.0f} | "
-              f"{min(xs):5.0f} - {max(xs):5.0f} |")
-    new = statistics.median([x for (_, k), xs in times.items() if k == "new" for x in xs])
-    png = statistics.median([x for (_, k), xs in times.items() if k == "png" for x in xs])
-    print(f"| rotate   | new  | {per:9.1f} | {frames} frames in a 60-move drag, {fps:.0f} frames/s "
-          f"(drag took {wall * 1000:.0f} ms) |")
+        rows.append(
+            {
+                "slider": label,
+                "path": kind,
+                "median_ms": statistics.median(xs),
+                "q1_ms": lo,
+                "q3_ms": hi,
+                "min_ms": min(xs),
+                "max_ms": max(xs),
+                "n": len(xs),
+            }
+        )
+        print(
+            f"| {label:<8} | {kind:<4} | {statistics.median(xs):9.0f} | {lo:6.0f} - {hi:6.0f} | "
+            f"{min(xs):5.0f} - {max(xs):5.0f} |"
+        )
+    new = statistics.median(
+        [x for (_, k), xs in times.items() if k == "new" for x in xs]
+    )
+    png = statistics.median(
+        [x for (_, k), xs in times.items() if k == "png" for x in xs]
+    )
+    print(
+        f"| rotate   | new  | {per:9.1f} | {frames} frames in a 60-move drag, {fps:.0f} frames/s "
+        f"(drag took {wall * 1000:.0f} ms) |"
+    )
     print(f"screenshot after the drag: {base / 'rotated.png'}")
-    results.update(rows=rows, new_ms=new, png_ms=png, ratio=new / png, rotate_ms_per_frame=per, rotate_fps=fps,
-                   rotate_frames=frames, problems=problems, screenshot=str(base / "rotated.png"))
+    results.update(
+        rows=rows,
+        new_ms=new,
+        png_ms=png,
+        ratio=new / png,
+        rotate_ms_per_frame=per,
+        rotate_fps=fps,
+        rotate_frames=frames,
+        problems=problems,
+        screenshot=str(base / "rotated.png"),
+    )
     if args.json:
         Path(args.json).write_text(json.dumps(results, indent=2))
     print(f"interaction: new {new:.0f} ms, png {png:.0f} ms, ratio {new / png:.2f}")

@@ -659,17 +659,38 @@ def bench_fit(report):
         active = sum(s.active[m] for m in nblib.MEMBERSHIP_NAMES)
         fit_t, _ = fb.time_fit(data, kwargs, 1 if ARGS.quick else 3)
         bvls_t, ref = fb.time_solver(fb.SOLVERS["bvls"][0], systems, 1)
-        aset_t, got = fb.time_solver(fb.SOLVERS["active-set"][0], systems, 1 if ARGS.quick else 3)
+        aset_t, got = fb.time_solver(
+            fb.SOLVERS["active-set"][0], systems, 1 if ARGS.quick else 3
+        )
         certified = all(r is not None for r in got)
         rel = kkt = float("nan")
         if certified:
             rel = max(
-                abs(fb.objective(H, b, np.clip(c, 0, 1)) - fb.objective(H, b, np.clip(r, 0, 1)))
+                abs(
+                    fb.objective(H, b, np.clip(c, 0, 1))
+                    - fb.objective(H, b, np.clip(r, 0, 1))
+                )
                 / abs(fb.objective(H, b, np.clip(r, 0, 1)))
                 for (H, b, _, _), c, r in zip(systems, got, ref)
             )
-            kkt = max(fb.kkt_violation(H, b, c) for (H, b, _, _), c in zip(systems, got))
-        rows.append((label, s.net.shape, s.n_points, active, len(systems), fit_t, bvls_t, aset_t, rel, kkt, load))
+            kkt = max(
+                fb.kkt_violation(H, b, c) for (H, b, _, _), c in zip(systems, got)
+            )
+        rows.append(
+            (
+                label,
+                s.net.shape,
+                s.n_points,
+                active,
+                len(systems),
+                fit_t,
+                bvls_t,
+                aset_t,
+                rel,
+                kkt,
+                load,
+            )
+        )
         print(
             f"  fit {label}: {active} active bounds, whole fit {fit_t.cpu:.3f} s CPU, bvls alone "
             f"{bvls_t.cpu:.3f} s CPU -> {fit_t.cpu / bvls_t.cpu:.3f}x; active-set solve {aset_t.cpu:.3f} s, "
@@ -689,7 +710,9 @@ def bench_curves(report):
     curve = cb.make_curve(1000, 4)
     t = np.sort(np.random.default_rng(1).uniform(0, 1, 20_000))
     spl = cb.scipy_spline(curve)
-    (ours, got), (theirs, expected) = cb.best_pair(lambda: curve.evaluate(t), lambda: spl(t), 20)
+    (ours, got), (theirs, expected) = cb.best_pair(
+        lambda: curve.evaluate(t), lambda: spl(t), 20
+    )
     peak, _ = cb.peak_bytes(lambda: curve.evaluate(t))
     out_bytes = 5 * t.size * 8
     diff = float(np.max(np.abs(cb.values_of(got) - expected)))
@@ -708,14 +731,20 @@ def bench_curves(report):
         values = rng.uniform(0.0, 1.0, size)
         sec, new = cb.best(lambda values=values: base.refine(values), rep)
         refine.append((size, sec, cb.check_same(base, new), load))
-        print(f"  curves refine {size:,} new knots: {fmt_ms(sec)} (load {load:.1f})", flush=True)
+        print(
+            f"  curves refine {size:,} new knots: {fmt_ms(sec)} (load {load:.1f})",
+            flush=True,
+        )
     elevate = []
     for size in (500, 1000, 2000) if ARGS.quick else (500, 1000, 2000, 8000, 16_000):
         load = _load()
         c = cb.make_curve(size, 4)
         sec, new = cb.best(lambda c=c: c.elevate_degree(), rep)
         elevate.append((size, sec, cb.check_same(c, new), load))
-        print(f"  curves elevate {size:,} control points: {fmt_ms(sec)} (load {load:.1f})", flush=True)
+        print(
+            f"  curves elevate {size:,} control points: {fmt_ms(sec)} (load {load:.1f})",
+            flush=True,
+        )
     report.curves(evaluate, refine, elevate)
 
 
@@ -728,7 +757,10 @@ def bench_sea(report):
     rows = []
     for label, heights in (
         (f"notebook 13 grid {h.shape[0]} x {h.shape[1]}", h),
-        (f"the same tiled 8 x 8 ({8 * h.shape[0]} x {8 * h.shape[1]})", np.tile(h, (8, 8))),
+        (
+            f"the same tiled 8 x 8 ({8 * h.shape[0]} x {8 * h.shape[1]})",
+            np.tile(h, (8, 8)),
+        ),
     ):
         load = _load()
         nblib.sea_memberships(heights)  # warm
@@ -739,11 +771,23 @@ def bench_sea(report):
         finally:
             tracemalloc.stop()
         med, _, _ = interleaved(
-            {"sea": (lambda heights=heights: nblib.sea_memberships(heights), 5),
-             "floor": (lambda heights=heights: [np.full(heights.shape, 1.0) for _ in range(3)], 5)}, 5)
+            {
+                "sea": (lambda heights=heights: nblib.sea_memberships(heights), 5),
+                "floor": (
+                    lambda heights=heights: [
+                        np.full(heights.shape, 1.0) for _ in range(3)
+                    ],
+                    5,
+                ),
+            },
+            5,
+        )
         rows.append((label, peak / heights.nbytes, med["sea"], med["floor"], load))
-        print(f"  sea_memberships {label}: peak {peak / heights.nbytes:.1f} grid arrays, "
-              f"{fmt_ms(med['sea'])} (load {load:.1f})", flush=True)
+        print(
+            f"  sea_memberships {label}: peak {peak / heights.nbytes:.1f} grid arrays, "
+            f"{fmt_ms(med['sea'])} (load {load:.1f})",
+            flush=True,
+        )
     report.sea(rows)
 
 
@@ -754,21 +798,39 @@ def bench_interaction(report):
 
     os.makedirs(ARGS.out, exist_ok=True)
     out_json = os.path.join(ARGS.out, "interaction.json")
-    cmd = [sys.executable, os.path.join(HERE, "interaction.py"), "--all", "--steps",
-           str(ARGS.interaction_steps), "--json", out_json]
+    cmd = [
+        sys.executable,
+        os.path.join(HERE, "interaction.py"),
+        "--all",
+        "--steps",
+        str(ARGS.interaction_steps),
+        "--json",
+        out_json,
+    ]
     shown = f".venv/bin/python benchmarks/interaction.py --all --steps {ARGS.interaction_steps}"
     if os.path.exists(out_json):
         os.remove(out_json)
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     load = _load()
-    started = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    started = datetime.datetime.now(datetime.timezone.utc).strftime(
+        "%Y-%m-%d %H:%M UTC"
+    )
     t0 = time.perf_counter()
     try:
-        res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env,
-                             timeout=ARGS.interaction_timeout)
+        res = subprocess.run(
+            cmd,
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+            env=env,
+            timeout=ARGS.interaction_timeout,
+        )
         rc, log = res.returncode, res.stdout + res.stderr
     except subprocess.TimeoutExpired as e:
-        rc, log = "timeout", f"timed out after {ARGS.interaction_timeout} s\n{e.stdout or ''}{e.stderr or ''}"
+        rc, log = (
+            "timeout",
+            f"timed out after {ARGS.interaction_timeout} s\n{e.stdout or ''}{e.stderr or ''}",
+        )
     dt = time.perf_counter() - t0
     with open(os.path.join(ARGS.out, "interaction.log"), "w", encoding="utf-8") as fh:
         fh.write(log if isinstance(log, str) else str(log))
@@ -776,17 +838,31 @@ def bench_interaction(report):
     if os.path.exists(out_json):
         with open(out_json, encoding="utf-8") as fh:
             data = json.load(fh)
-    report.interaction = dict(command=shown, started=started, seconds=dt, rc=rc, data=data, load=load,
-                              tail="\n".join(str(log).strip().splitlines()[-6:]))
-    print(f"  interaction: {shown}: exit {rc} after {dt:.0f} s"
-          + (f", {len(data['rows'])} explorers timed" if data else ", no numbers"), flush=True)
+    report.interaction = dict(
+        command=shown,
+        started=started,
+        seconds=dt,
+        rc=rc,
+        data=data,
+        load=load,
+        tail="\n".join(str(log).strip().splitlines()[-6:]),
+    )
+    print(
+        f"  interaction: {shown}: exit {rc} after {dt:.0f} s"
+        + (f", {len(data['rows'])} explorers timed" if data else ", no numbers"),
+        flush=True,
+    )
     if data:
         report.interaction_targets()
     else:
-        report.goal("widget interaction (benchmarks/interaction.py --all)", "<= 300 ms; worked example <= 150 ms",
-                    f"no numbers: the run failed (exit {rc}; last lines in RESULTS.md)", False, load,
-                    "156 ms worked example; 1.2-1.8 s coast; 0.5-2.2 s curve")
-
+        report.goal(
+            "widget interaction (benchmarks/interaction.py --all)",
+            "<= 300 ms; worked example <= 150 ms",
+            f"no numbers: the run failed (exit {rc}; last lines in RESULTS.md)",
+            False,
+            load,
+            "156 ms worked example; 1.2-1.8 s coast; 0.5-2.2 s curve",
+        )
 
 
 # --- nbval ----------------------------------------------------------------------------
@@ -867,13 +943,23 @@ class Report:
                 + f" | {ratio_dm:.2f} | {max(err.values()):.1e} |"
             )
             if G == 200:
-                self.goal(f"grid evaluation {name}, G = 200: nblib / scipy design_matrix", "<= 1.5x",
-                          f"{ratio_dm:.2f}x ({fmt_ms(med['nblib'])} / {fmt_ms(med['scipy_dm'])})", ratio_dm <= 1.5,
-                          load, "not quoted")
+                self.goal(
+                    f"grid evaluation {name}, G = 200: nblib / scipy design_matrix",
+                    "<= 1.5x",
+                    f"{ratio_dm:.2f}x ({fmt_ms(med['nblib'])} / {fmt_ms(med['scipy_dm'])})",
+                    ratio_dm <= 1.5,
+                    load,
+                    "not quoted",
+                )
             elif G >= 1000:
-                self.goal(f"grid evaluation {name}, G = {G}: nblib / scipy design_matrix", "< 1 (ahead)",
-                          f"{ratio_dm:.2f}x ({fmt_ms(med['nblib'])} / {fmt_ms(med['scipy_dm'])})", ratio_dm < 1,
-                          load, "1.6-2.0x the floor at G = 2000" if G == 2000 else "not quoted")
+                self.goal(
+                    f"grid evaluation {name}, G = {G}: nblib / scipy design_matrix",
+                    "< 1 (ahead)",
+                    f"{ratio_dm:.2f}x ({fmt_ms(med['nblib'])} / {fmt_ms(med['scipy_dm'])})",
+                    ratio_dm < 1,
+                    load,
+                    "1.6-2.0x the floor at G = 2000" if G == 2000 else "not quoted",
+                )
             if G >= 1000:
                 self.targets.append(
                     (
@@ -987,21 +1073,45 @@ class Report:
             "active-set solves | objective vs bvls (rel.) | KKT violation | load at start |",
             "|---|---|---|---|---|---|---|---|---|---|---|---|",
         ]
-        before = {"nb13 30x22": "2.0 s whole fit on bvls (replaced solver: 0.19 s)",
-                  "nb13 40x30": "8.8 s whole fit on bvls, about 1x bvls alone (replaced solver: 0.53 s, 0.06x)",
-                  "saturating 40x30": "about 1x bvls alone (about 3,000 active bounds)"}
-        for label, shape, n_pts, active, n_sys, fit_t, bvls_t, aset_t, rel, kkt, load in rows:
+        before = {
+            "nb13 30x22": "2.0 s whole fit on bvls (replaced solver: 0.19 s)",
+            "nb13 40x30": "8.8 s whole fit on bvls, about 1x bvls alone (replaced solver: 0.53 s, 0.06x)",
+            "saturating 40x30": "about 1x bvls alone (about 3,000 active bounds)",
+        }
+        for (
+            label,
+            shape,
+            n_pts,
+            active,
+            n_sys,
+            fit_t,
+            bvls_t,
+            aset_t,
+            rel,
+            kkt,
+            load,
+        ) in rows:
             ratio = fit_t.cpu / bvls_t.cpu
             lines.append(
                 f"| {label} | {n_pts:,} | {shape[0]} x {shape[1]} | {active} | {n_sys} | {fit_t.cpu:.3f} s | "
                 f"{bvls_t.cpu:.3f} s | **{ratio:.3f}x** | {aset_t.cpu:.3f} s | {rel:.0e} | {kkt:.0e} | {load:.1f} |"
             )
             exact = rel <= 1e-10 and kkt <= 1e-9
-            self.goal(f"bounded fit {label}: whole fit / bvls alone (CPU)", "<= 0.15x",
-                      f"{ratio:.3f}x ({fit_t.cpu:.2f} s / {bvls_t.cpu:.2f} s)", ratio <= 0.15, load,
-                      before.get(label, "–"))
-            self.goal(f"bounded fit {label}: objective equal to bvls's, KKT verified", "<= 1e-10 rel.",
-                      f"{rel:.0e} rel., KKT {kkt:.0e}", exact, load)
+            self.goal(
+                f"bounded fit {label}: whole fit / bvls alone (CPU)",
+                "<= 0.15x",
+                f"{ratio:.3f}x ({fit_t.cpu:.2f} s / {bvls_t.cpu:.2f} s)",
+                ratio <= 0.15,
+                load,
+                before.get(label, "–"),
+            )
+            self.goal(
+                f"bounded fit {label}: objective equal to bvls's, KKT verified",
+                "<= 1e-10 rel.",
+                f"{rel:.0e} rel., KKT {kkt:.0e}",
+                exact,
+                load,
+            )
         self.parts.append("\n".join(lines))
 
     def curves(self, evaluate, refine, elevate):
@@ -1026,23 +1136,57 @@ class Report:
             "| operation | size | time | x prev | max abs diff | load at start |",
             "|---|---|---|---|---|---|",
         ]
-        self.goal("curve evaluate vs scipy BSpline (1,000 ctrl, order 4, 20,000 params)", "<= 3x",
-                  f"{ours / theirs:.2f}x", ours / theirs <= 3, load, "~600x")
-        self.goal("curve evaluate peak memory / output", "<= 20x", f"{peak:.1f}x", peak <= 20, load, "~1,400x")
-        for op, rows, unit, before in (("refine", refine, "new knots", {2000: "3.7x"}),
-                                       ("elevate_degree", elevate, "control points", {1000: "2.8x",
-                                                                                      2000: "2,000 took 54 s"})):
+        self.goal(
+            "curve evaluate vs scipy BSpline (1,000 ctrl, order 4, 20,000 params)",
+            "<= 3x",
+            f"{ours / theirs:.2f}x",
+            ours / theirs <= 3,
+            load,
+            "~600x",
+        )
+        self.goal(
+            "curve evaluate peak memory / output",
+            "<= 20x",
+            f"{peak:.1f}x",
+            peak <= 20,
+            load,
+            "~1,400x",
+        )
+        for op, rows, unit, before in (
+            ("refine", refine, "new knots", {2000: "3.7x"}),
+            (
+                "elevate_degree",
+                elevate,
+                "control points",
+                {1000: "2.8x", 2000: "2,000 took 54 s"},
+            ),
+        ):
             prev = None
             for size, sec, d, ld in rows:
                 doubled = prev is not None and size == 2 * prev[0]
                 x = sec / prev[1] if doubled else None
-                lines.append(f"| {op} | {size:,} {unit} | {fmt_ms(sec)} | {f'{x:.2f}x' if x else ''} | {d:.1e} | "
-                             f"{ld:.1f} |")
+                lines.append(
+                    f"| {op} | {size:,} {unit} | {fmt_ms(sec)} | {f'{x:.2f}x' if x else ''} | {d:.1e} | "
+                    f"{ld:.1f} |"
+                )
                 if doubled:
-                    self.goal(f"{op} doubling {prev[0]:,} -> {size:,} {unit}", "<= 2.5x", f"{x:.2f}x", x <= 2.5,
-                              ld, before.get(size, "–"))
+                    self.goal(
+                        f"{op} doubling {prev[0]:,} -> {size:,} {unit}",
+                        "<= 2.5x",
+                        f"{x:.2f}x",
+                        x <= 2.5,
+                        ld,
+                        before.get(size, "–"),
+                    )
                 if op == "refine" and size == 100_000:
-                    self.goal("refine 10^5 new knots", "< 1 s", fmt_ms(sec), sec < 1, ld, "minutes")
+                    self.goal(
+                        "refine 10^5 new knots",
+                        "< 1 s",
+                        fmt_ms(sec),
+                        sec < 1,
+                        ld,
+                        "minutes",
+                    )
                 prev = (size, sec)
         self.parts.append("\n".join(lines))
 
@@ -1057,15 +1201,28 @@ class Report:
             "|---|---|---|---|---|",
         ]
         for label, peak, sec, floor, load in rows:
-            lines.append(f"| {label} | {peak:.1f} | {fmt_ms(sec)} | {fmt_ms(floor)} | {load:.1f} |")
-            self.goal(f"sea_memberships peak memory, {label}", "a few grid arrays (<= 8: 3 outputs + temporaries)",
-                      f"{peak:.1f} grid arrays", peak <= 8, load, "17x")
+            lines.append(
+                f"| {label} | {peak:.1f} | {fmt_ms(sec)} | {fmt_ms(floor)} | {load:.1f} |"
+            )
+            self.goal(
+                f"sea_memberships peak memory, {label}",
+                "a few grid arrays (<= 8: 3 outputs + temporaries)",
+                f"{peak:.1f} grid arrays",
+                peak <= 8,
+                load,
+                "17x",
+            )
         self.parts.append("\n".join(lines))
 
     def interaction_targets(self):
         it = self.interaction
-        before = {"surface": "156 ms (PNG path ratio not quoted)", "coast": "1.2-1.8 s", "curve": "0.5-2.2 s",
-                  "view07": "3.3 s", "bump": "3.1 s"}
+        before = {
+            "surface": "156 ms (PNG path ratio not quoted)",
+            "coast": "1.2-1.8 s",
+            "curve": "0.5-2.2 s",
+            "view07": "3.3 s",
+            "bump": "3.1 s",
+        }
         try:  # the explorers interaction.py --all times (a failed one has no row in its JSON)
             expected = [c[0] for c in _bench_module("interaction").ALL_CASES[1:]]
         except Exception:  # noqa: BLE001 -- the rows it wrote are still reported
@@ -1074,21 +1231,50 @@ class Report:
         for name in expected:
             if name not in timed:
                 rerun = name in ("view07", "bump")
-                self.goal(f"{name}: control -> painted frame", "no number in issue 20" if rerun else "<= 300 ms",
-                          "failed: no frame (see the log)", False, it["load"], before.get(name, "–"))
+                self.goal(
+                    f"{name}: control -> painted frame",
+                    "no number in issue 20" if rerun else "<= 300 ms",
+                    "failed: no frame (see the log)",
+                    False,
+                    it["load"],
+                    before.get(name, "–"),
+                )
         for r in it["data"]["rows"]:
             name, med = r["explorer"], r["median_ms"]
             if name == "surface":
-                self.goal("worked example (surface_explorer) control -> painted frame, median", "<= 150 ms",
-                          f"{med:.0f} ms (n={r['n']})", med <= 150, it["load"], before["surface"])
-                self.goal("worked example: live view / PNG path", "<= 0.5x", f"{r['ratio']:.2f}x",
-                          r["ratio"] <= 0.5, it["load"])
+                self.goal(
+                    "worked example (surface_explorer) control -> painted frame, median",
+                    "<= 150 ms",
+                    f"{med:.0f} ms (n={r['n']})",
+                    med <= 150,
+                    it["load"],
+                    before["surface"],
+                )
+                self.goal(
+                    "worked example: live view / PNG path",
+                    "<= 0.5x",
+                    f"{r['ratio']:.2f}x",
+                    r["ratio"] <= 0.5,
+                    it["load"],
+                )
             elif name in ("view07", "bump"):
-                self.goal(f"{name}: {r['action']} (cell re-run -> painted)", "no number in issue 20",
-                          f"{med:.0f} ms (n={r['n']})", None, it["load"], before[name])
+                self.goal(
+                    f"{name}: {r['action']} (cell re-run -> painted)",
+                    "no number in issue 20",
+                    f"{med:.0f} ms (n={r['n']})",
+                    None,
+                    it["load"],
+                    before[name],
+                )
             else:
-                self.goal(f"{name}: {r['action']} -> painted frame, median", "<= 300 ms",
-                          f"{med:.0f} ms (n={r['n']})", med <= 300, it["load"], before.get(name, "–"))
+                self.goal(
+                    f"{name}: {r['action']} -> painted frame, median",
+                    "<= 300 ms",
+                    f"{med:.0f} ms (n={r['n']})",
+                    med <= 300,
+                    it["load"],
+                    before.get(name, "–"),
+                )
 
     def interaction_md(self):
         it = self.interaction
@@ -1101,25 +1287,45 @@ class Report:
         ]
         data = it["data"]
         if not data:
-            lines += ["", "**No numbers**: the run did not finish. Its last lines:", "", "```", it["tail"], "```"]
+            lines += [
+                "",
+                "**No numbers**: the run did not finish. Its last lines:",
+                "",
+                "```",
+                it["tail"],
+                "```",
+            ]
             return "\n".join(lines)
         lines += [
             "",
             f"Load average {data['load_before']:.1f} -> {data['load_after']:.1f} during the run."
-            + (f" Problems reported by the page: {'; '.join(data['problems'])[:400]}" if data.get("problems") else ""),
+            + (
+                f" Problems reported by the page: {'; '.join(data['problems'])[:400]}"
+                if data.get("problems")
+                else ""
+            ),
             "",
             "| explorer | action | median ms | min-max ms | PNG baseline ms | ratio | n |",
             "|---|---|---|---|---|---|---|",
         ]
         timed = {r["explorer"] for r in data["rows"]}
-        failed = [w.split(":")[0] for w, *_ in self.goals
-                  if w.endswith(": control -> painted frame") and w.split(":")[0] not in timed]
+        failed = [
+            w.split(":")[0]
+            for w, *_ in self.goals
+            if w.endswith(": control -> painted frame") and w.split(":")[0] not in timed
+        ]
         if failed:
-            lines[-3:-3] = ["Failed, no painted frame (see `benchmarks/results/interaction.log`): "
-                            + ", ".join(failed) + ".", ""]
+            lines[-3:-3] = [
+                "Failed, no painted frame (see `benchmarks/results/interaction.log`): "
+                + ", ".join(failed)
+                + ".",
+                "",
+            ]
         for r in data["rows"]:
-            lines.append(f"| {r['explorer']} | {r['action']} | {r['median_ms']:.0f} | {r['min_ms']:.0f} - "
-                         f"{r['max_ms']:.0f} | {r['baseline_ms']:.0f} | {r['ratio']:.2f} | {r['n']} |")
+            lines.append(
+                f"| {r['explorer']} | {r['action']} | {r['median_ms']:.0f} | {r['min_ms']:.0f} - "
+                f"{r['max_ms']:.0f} | {r['baseline_ms']:.0f} | {r['ratio']:.2f} | {r['n']} |"
+            )
         return "\n".join(lines)
 
     def goals_md(self):
@@ -1134,7 +1340,9 @@ class Report:
         ]
         for what, target, measured, ok, load, before in self.goals:
             verdict = "–" if ok is None else ("yes" if ok else "**no**")
-            lines.append(f"| {what} | {target} | {before} | {measured} | {verdict} | {load:.1f} |")
+            lines.append(
+                f"| {what} | {target} | {before} | {measured} | {verdict} | {load:.1f} |"
+            )
         return "\n".join(lines)
 
     def markdown(self, header):
@@ -1279,7 +1487,11 @@ def header_text(regime_ok):
 
 
 def main():
-    only = [{"widget": "interaction"}.get(s.strip(), s.strip()) for s in ARGS.only.split(",") if s.strip()]
+    only = [
+        {"widget": "interaction"}.get(s.strip(), s.strip())
+        for s in ARGS.only.split(",")
+        if s.strip()
+    ]
     bad = [s for s in only if s not in SECTIONS and s != "nbval"]
     if bad:
         sys.exit(f"unknown section(s) {bad}; expected some of {SECTIONS}")

@@ -58,7 +58,7 @@ html_theme_options = {
     "show_toc_level": 2,
     "extra_footer": f'<p class="nblib-edition">{EDITION_NOTE}</p>'
     '<p class="nblib-licence">Code: BSD 3-Clause licence. Text and figures: Creative Commons '
-    'Attribution 4.0 International (CC BY 4.0).</p>',
+    "Attribution 4.0 International (CC BY 4.0).</p>",
 }
 html_last_updated_fmt = None
 html_show_sourcelink = False

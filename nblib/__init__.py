@@ -11,20 +11,64 @@ Examples
 >>> round(float(s.evaluate([0.5], [0.5]).truth[0, 0]), 12)  # N = (1, 3, 3, 1)/8, M = (0, 1, 1, 0)/2
 0.74375
 """
+
 from importlib import import_module
 
 from .basis import basis_matrix, find_spans, nonzero_basis, support
-from .examples import EXAMPLE_ORDERS, PAPER_ORDER, PRINTED_TUPLES, paper_example, varied_example
-from .knots import KNOT_KINDS, clamped_knots, greville, parameter_range, uniform_knots, validate_knots
-from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet, NetIndexError, NeutrosophicPoint
-from .surface import MatrixForm, MembershipPoints, NBSplineSurface, SurfaceGrid, SurfacePoints, tensor_product
-from .decision import accuracy, certainty, rank_regions, score, score_surface
-from .nurbs import cylinder_patch, quarter_circle, quarter_circle_net, rational_basis, rational_field
-from .fit import FittedSurface, fit_surface
-from .interpolate import InterpolatedSurface, NeutrosophicValidityWarning, interpolate_surface
 from .curve import ControlPolygon, CurvePoints, Hodograph, NBSplineCurve
 from .deboor import DeBoorScheme, de_boor
-from .geodata import ElevationGrid, GridMemberships, level_memberships, load_topobathy, project_lonlat, sea_memberships
+from .decision import accuracy, certainty, rank_regions, score, score_surface
+from .examples import (
+    EXAMPLE_ORDERS,
+    PAPER_ORDER,
+    PRINTED_TUPLES,
+    paper_example,
+    varied_example,
+)
+from .fit import FittedSurface, fit_surface
+from .geodata import (
+    ElevationGrid,
+    GridMemberships,
+    level_memberships,
+    load_topobathy,
+    project_lonlat,
+    sea_memberships,
+)
+from .interpolate import (
+    InterpolatedSurface,
+    NeutrosophicValidityWarning,
+    interpolate_surface,
+)
+from .knots import (
+    KNOT_KINDS,
+    clamped_knots,
+    greville,
+    parameter_range,
+    uniform_knots,
+    validate_knots,
+)
+from .neutrosophic import (
+    FIELDS,
+    MEMBERSHIP_NAMES,
+    ControlNet,
+    NetIndexError,
+    NeutrosophicPoint,
+)
+from .nurbs import (
+    cylinder_patch,
+    quarter_circle,
+    quarter_circle_net,
+    rational_basis,
+    rational_field,
+)
+from .surface import (
+    MatrixForm,
+    MembershipPoints,
+    NBSplineSurface,
+    SurfaceGrid,
+    SurfacePoints,
+    tensor_product,
+)
 
 __version__ = "0.1.0"
 

@@ -1,4 +1,5 @@
 """``python -m nblib``: see :mod:`nblib.cli` (``python -m nblib --help``)."""
+
 import sys
 
 from .cli import main

@@ -82,6 +82,7 @@ Traceback (most recent call last):
 ...
 ValueError: radius = -1.0; expected a finite number > 0
 """
+
 from __future__ import annotations
 
 import numbers
@@ -136,7 +137,9 @@ def integer(value, name, minimum=None, maximum=None):
     if _is_bool(value):
         raise TypeError(f"{name} = {value!r} is a bool; expected an integer")
     if not isinstance(value, numbers.Integral):
-        raise TypeError(f"{name} = {_describe(value)} ({type(value).__name__}) is not an integer")
+        raise TypeError(
+            f"{name} = {_describe(value)} ({type(value).__name__}) is not an integer"
+        )
     value = int(value)
     if minimum is not None and value < minimum:
         raise ValueError(f"{name} = {value}; expected {name} >= {minimum}")
@@ -150,10 +153,14 @@ def index(value, name, size):
     if _is_bool(value):
         raise TypeError(f"{name} = {value!r} is a bool, not an integer index")
     if not isinstance(value, numbers.Integral):
-        raise TypeError(f"{name} = {_describe(value)} ({type(value).__name__}) is not an integer index")
+        raise TypeError(
+            f"{name} = {_describe(value)} ({type(value).__name__}) is not an integer index"
+        )
     value = int(value)
     if not 0 <= value < size:
-        raise NetIndexError(f"{name} = {value} is out of range; expected 0 <= {name} < {size}")
+        raise NetIndexError(
+            f"{name} = {value} is out of range; expected 0 <= {name} < {size}"
+        )
     return value
 
 
@@ -165,15 +172,22 @@ def _real_scalar(value, name):
         return float(value)
     if not isinstance(value, numbers.Real) and not (
         # exact sympy reals that are not numbers.Real subclasses (sqrt(2), pi)
-        getattr(value, "is_number", False) is True and getattr(value, "is_extended_real", False) is True
+        getattr(value, "is_number", False) is True
+        and getattr(value, "is_extended_real", False) is True
     ):
-        raise TypeError(f"{name} = {_describe(value)} is not a real number ({type(value).__name__})")
+        raise TypeError(
+            f"{name} = {_describe(value)} is not a real number ({type(value).__name__})"
+        )
     try:
         out = float(value)
     except OverflowError:
-        raise ValueError(f"{name} = {_describe(value)} is too large for a float") from None
+        raise ValueError(
+            f"{name} = {_describe(value)} is too large for a float"
+        ) from None
     except (TypeError, ValueError):
-        raise TypeError(f"{name} = {_describe(value)} is not a real number ({type(value).__name__})") from None
+        raise TypeError(
+            f"{name} = {_describe(value)} is not a real number ({type(value).__name__})"
+        ) from None
     return out
 
 
@@ -181,7 +195,9 @@ def real(value, name, minimum=None, maximum=None, finite=True):
     """``float(value)`` for a real (finite, if asked) number in ``[minimum, maximum]``."""
     out = _real_scalar(value, name)
     if finite and not np.isfinite(out):
-        raise ValueError(f"{name} = {out!r} is not finite; expected a finite real number")
+        raise ValueError(
+            f"{name} = {out!r} is not finite; expected a finite real number"
+        )
     if minimum is not None and not out >= minimum:
         raise ValueError(f"{name} = {out!r}; expected {name} >= {minimum}")
     if maximum is not None and not out <= maximum:
@@ -214,9 +230,13 @@ def choice(value, name, options, alternative=None):
     ...
     ValueError: knots_u = 'periodic'; expected one of ('clamped', 'uniform') or a knot vector
     """
-    expected = f"expected one of {tuple(options)}" + (f" or {alternative}" if alternative else "")
+    expected = f"expected one of {tuple(options)}" + (
+        f" or {alternative}" if alternative else ""
+    )
     if all(isinstance(o, str) for o in options) and not isinstance(value, str):
-        raise TypeError(f"{name} = {_describe(value)} ({type(value).__name__}); {expected}")
+        raise TypeError(
+            f"{name} = {_describe(value)} ({type(value).__name__}); {expected}"
+        )
     if value not in options:
         raise ValueError(f"{name} = {_describe(value)}; {expected}")
     return value
@@ -242,9 +262,13 @@ def text(value, name):
         except UnicodeDecodeError as exc:
             raise ValueError(f"{name} is not UTF-8: {exc}") from None
     if not isinstance(value, str):
-        raise TypeError(f"{name} must be a str (or UTF-8 bytes), got {type(value).__name__}")
+        raise TypeError(
+            f"{name} must be a str (or UTF-8 bytes), got {type(value).__name__}"
+        )
     if len(value) > MAX_TEXT:
-        raise ValueError(f"{name} has {len(value)} characters; more than {MAX_TEXT} is refused")
+        raise ValueError(
+            f"{name} has {len(value)} characters; more than {MAX_TEXT} is refused"
+        )
     return value[1:] if value.startswith("\ufeff") else value
 
 
@@ -269,7 +293,9 @@ def unique_keys(pairs):
 def mapping(value, name):
     """``value`` if it is a mapping."""
     if not isinstance(value, Mapping):
-        raise TypeError(f"{name} must be a mapping (e.g. a dict), got {type(value).__name__}")
+        raise TypeError(
+            f"{name} must be a mapping (e.g. a dict), got {type(value).__name__}"
+        )
     return value
 
 
@@ -280,31 +306,46 @@ def _where(name, idx):
 
 def reals(values, name, ndim=1, shape=None, finite=True):
     """A new float64 array of real numbers with ``ndim`` dimensions (and ``shape``)."""
-    kind = "a 2-D array of real numbers" if ndim == 2 else "real numbers"  # ndim=None: any shape
+    kind = (
+        "a 2-D array of real numbers" if ndim == 2 else "real numbers"
+    )  # ndim=None: any shape
     if isinstance(values, (str, bytes)):
         raise TypeError(f"{name} must be {kind}, got a string {_describe(values)}")
     if values is None:
         raise TypeError(f"{name} = None is not a real number (NoneType)")
     if isinstance(values, (set, frozenset, Mapping)):
-        raise TypeError(f"{name} must be an ordered sequence of real numbers, got {type(values).__name__}")
+        raise TypeError(
+            f"{name} must be an ordered sequence of real numbers, got {type(values).__name__}"
+        )
     if np.ma.isMaskedArray(values) and np.ma.getmaskarray(values).any():
         idx = tuple(int(v) for v in np.argwhere(np.ma.getmaskarray(values))[0])
-        raise ValueError(f"{_where(name, idx) if idx else name} is masked; give the values to use, not a mask")
-    if not isinstance(values, (np.ndarray, list, tuple)) and hasattr(values, "__array__"):
-        values = np.asarray(values)  # pandas, xarray...: their dtype says whether they are real numbers
+        raise ValueError(
+            f"{_where(name, idx) if idx else name} is masked; give the values to use, not a mask"
+        )
+    if not isinstance(values, (np.ndarray, list, tuple)) and hasattr(
+        values, "__array__"
+    ):
+        values = np.asarray(
+            values
+        )  # pandas, xarray...: their dtype says whether they are real numbers
     if isinstance(values, np.ndarray) and values.dtype.kind in "iuf":
         out = np.array(values, dtype=np.float64, copy=True, subok=False)
     else:
         try:
             arr = np.array(values, dtype=object)
         except ValueError:
-            raise ValueError(f"{name} is ragged: its rows have different lengths") from None
+            raise ValueError(
+                f"{name} is ragged: its rows have different lengths"
+            ) from None
         except RecursionError:
             raise ValueError(f"{name} is nested too deeply; expected {kind}") from None
         if arr.ndim > 8:  # deep nesting: refuse before looking at every entry
-            raise ValueError(f"{name} is nested {arr.ndim} levels deep; expected {kind}")
+            raise ValueError(
+                f"{name} is nested {arr.ndim} levels deep; expected {kind}"
+            )
         if arr.dtype == object and any(
-            isinstance(v, (list, tuple, np.ndarray, set, frozenset, Mapping)) for v in arr.flat
+            isinstance(v, (list, tuple, np.ndarray, set, frozenset, Mapping))
+            for v in arr.flat
         ):
             raise ValueError(f"{name} is ragged: its rows have different lengths")
         out = np.empty(arr.shape, dtype=np.float64)
@@ -321,7 +362,9 @@ def reals(values, name, ndim=1, shape=None, finite=True):
         bad = np.argwhere(~np.isfinite(np.atleast_1d(out)))
         if bad.size:
             idx = tuple(bad[0]) if out.ndim else ()
-            raise ValueError(f"{_where(name, idx) if idx else name} = {float(out[idx])!r} is not finite")
+            raise ValueError(
+                f"{_where(name, idx) if idx else name} = {float(out[idx])!r} is not finite"
+            )
     return out
 
 
@@ -333,17 +376,26 @@ def memberships(values, name, ndim=2, shape=None):
     """
     if isinstance(values, np.ndarray) and values.dtype == np.float64:
         out = values
-        if ndim is not None and out.ndim != ndim or shape is not None and out.shape != tuple(shape):
+        if (
+            ndim is not None
+            and out.ndim != ndim
+            or shape is not None
+            and out.shape != tuple(shape)
+        ):
             out = reals(values, name, ndim=ndim, shape=shape, finite=False)
     else:
         out = reals(values, name, ndim=ndim, shape=shape, finite=False)
-    bad = np.argwhere(np.atleast_1d(~((out >= 0) & (out <= 1))))  # NaN fails both comparisons
+    bad = np.argwhere(
+        np.atleast_1d(~((out >= 0) & (out <= 1)))
+    )  # NaN fails both comparisons
     if bad.size:
         idx = tuple(bad[0]) if out.ndim else ()
         where = _where(name, idx) if idx else name
         value = float(out[idx])
         if not np.isfinite(value):
-            raise ValueError(f"{where} = {value!r} is not finite; expected a number in [0, 1]")
+            raise ValueError(
+                f"{where} = {value!r} is not finite; expected a number in [0, 1]"
+            )
         raise ValueError(
             f"{where} = {value!r} is outside [0, 1]; a membership degree must satisfy 0 <= value <= 1"
         )
@@ -371,7 +423,9 @@ def in_range(t, lo, hi, name, detail="", scalar=False):
     if bad.size:
         a = int(bad[0])
         where = name if scalar else f"{name}[{a}]"
-        raise ValueError(f"{where} = {float(t[a])!r} is outside the parameter range [{lo!r}, {hi!r}]{detail}")
+        raise ValueError(
+            f"{where} = {float(t[a])!r} is outside the parameter range [{lo!r}, {hi!r}]{detail}"
+        )
 
 
 # -- orders ----------------------------------------------------------------
@@ -386,7 +440,9 @@ def order(value, n_ctrl, name="order", minimum=1, along=None, what="control poin
     if n_ctrl < 1:
         raise ValueError(f"n_ctrl = {n_ctrl}; expected at least 1 control point")
     if n_ctrl > MAX_CTRL:
-        raise ValueError(f"n_ctrl = {n_ctrl}; at most {MAX_CTRL:,} control points per direction are supported")
+        raise ValueError(
+            f"n_ctrl = {n_ctrl}; at most {MAX_CTRL:,} control points per direction are supported"
+        )
     if along is not None:
         if not minimum <= value <= n_ctrl:
             raise ValueError(
@@ -394,7 +450,9 @@ def order(value, n_ctrl, name="order", minimum=1, along=None, what="control poin
             )
         return value, n_ctrl
     if value < minimum:
-        raise ValueError(f"{name} = {value}; expected an order >= {minimum} (order = degree + 1)")
+        raise ValueError(
+            f"{name} = {value}; expected an order >= {minimum} (order = degree + 1)"
+        )
     if value > n_ctrl:
         raise ValueError(
             f"{name} = {value} is larger than the number of control points n_ctrl = {n_ctrl}; "
@@ -417,7 +475,9 @@ def positive(value, name, finite=True):
     """
     out = real(value, name, finite=finite)
     if not out > 0:  # NaN fails too
-        raise ValueError(f"{name} = {out!r}; expected a {'finite ' if finite else ''}number > 0")
+        raise ValueError(
+            f"{name} = {out!r}; expected a {'finite ' if finite else ''}number > 0"
+        )
     return out
 
 
@@ -441,11 +501,15 @@ def weights(values, name="weights", shape=None):
     ndim = 2 if shape is None else len(shape)
     arr = reals(values, name, ndim=ndim, finite=False)
     if shape is not None and arr.shape != tuple(shape):
-        raise ValueError(f"{name} has shape {arr.shape}, expected {tuple(shape)} (one per control point)")
+        raise ValueError(
+            f"{name} has shape {arr.shape}, expected {tuple(shape)} (one per control point)"
+        )
     bad = np.argwhere(~(np.isfinite(arr) & (arr > 0)))
     if bad.size:
         idx = tuple(bad[0])
-        raise ValueError(f"{_where(name, idx)} = {float(arr[idx])!r}; expected a finite weight > 0")
+        raise ValueError(
+            f"{_where(name, idx)} = {float(arr[idx])!r}; expected a finite weight > 0"
+        )
     if arr.size:
         ratio = arr.min() / arr.max()
         if not ratio >= np.finfo(float).tiny:

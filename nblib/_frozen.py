@@ -56,6 +56,7 @@ TypeError: 'mappingproxy' object does not support item assignment
 >>> copy.deepcopy(p).t.tolist()
 [0.0, 1.0]
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -100,7 +101,9 @@ def readonly(value, dtype=None):
         base.flags.writeable = False
         out = base.view()
     else:
-        out = np.frombuffer(np.ascontiguousarray(arr).tobytes(), dtype=arr.dtype).reshape(arr.shape)
+        out = np.frombuffer(
+            np.ascontiguousarray(arr).tobytes(), dtype=arr.dtype
+        ).reshape(arr.shape)
     out.flags.writeable = False
     return out
 
@@ -165,7 +168,11 @@ class Frozen:
             object.__setattr__(self, f.name, freeze(getattr(self, f.name)))
 
     def __reduce__(self):
-        kwargs = {f.name: _thaw(getattr(self, f.name)) for f in dataclasses.fields(self) if f.init}
+        kwargs = {
+            f.name: _thaw(getattr(self, f.name))
+            for f in dataclasses.fields(self)
+            if f.init
+        }
         return (_rebuild, (type(self), kwargs))
 
 
@@ -176,7 +183,9 @@ def _refuse_set(self, name, value):
 
 
 def _refuse_delete(self, name):
-    raise dataclasses.FrozenInstanceError(f"{type(self).__name__} is immutable: cannot delete {name!r}")
+    raise dataclasses.FrozenInstanceError(
+        f"{type(self).__name__} is immutable: cannot delete {name!r}"
+    )
 
 
 def frozen(cls=None, /, **options):
@@ -188,7 +197,9 @@ def frozen(cls=None, /, **options):
 
     def wrap(cls):
         if not issubclass(cls, Frozen):
-            raise TypeError(f"@frozen needs a subclass of nblib._frozen.Frozen, got {cls.__name__}")
+            raise TypeError(
+                f"@frozen needs a subclass of nblib._frozen.Frozen, got {cls.__name__}"
+            )
         cls = dataclasses.dataclass(frozen=True, **options)(cls)
         cls.__setattr__ = _refuse_set
         cls.__delattr__ = _refuse_delete

@@ -28,6 +28,7 @@ Examples
 >>> basis_matrix_fast(np.array([2.5]), t, 3)[0, 2:5].tolist()
 [0.125, 0.75, 0.125]
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -52,7 +53,9 @@ def range_fast(t, order):
 
 def check_in_range(t, knots, order, name):
     lo, hi = range_fast(knots, order)
-    _checks.in_range(t, lo, hi, name, f" = [knots[{order - 1}], knots[{len(knots) - order}]]")
+    _checks.in_range(
+        t, lo, hi, name, f" = [knots[{order - 1}], knots[{len(knots) - order}]]"
+    )
 
 
 def find_spans_fast(t, knots, order):
@@ -82,8 +85,16 @@ def _cox_de_boor(t, knots, order, stop_order):
         left_den = knots[q - 1 : q - 1 + n_all - q + 1] - knots[: n_all - q + 1]
         right_den = knots[q : q + n_all - q + 1] - knots[1 : n_all - q + 2]
         with np.errstate(divide="ignore", invalid="ignore"):
-            left = np.where(left_den > 0, (t[:, None] - knots[None, : n_all - q + 1]) / left_den, 0.0)
-            right = np.where(right_den > 0, (knots[None, q : q + n_all - q + 1] - t[:, None]) / right_den, 0.0)
+            left = np.where(
+                left_den > 0,
+                (t[:, None] - knots[None, : n_all - q + 1]) / left_den,
+                0.0,
+            )
+            right = np.where(
+                right_den > 0,
+                (knots[None, q : q + n_all - q + 1] - t[:, None]) / right_den,
+                0.0,
+            )
         b = left * b[:, :-1] + right * b[:, 1:]
         table[q] = b
     return table

@@ -23,6 +23,7 @@ Traceback (most recent call last):
 ...
 ValueError: assignment destination is read-only
 """
+
 from __future__ import annotations
 
 from collections.abc import Mapping
@@ -53,7 +54,9 @@ class _Values(Frozen, Mapping):
     def _adopt(cls, **fields):
         """The result over arrays the library has just made and holds nowhere else (no copy)."""
         if set(fields) != set(cls.__dataclass_fields__):
-            raise TypeError(f"{cls.__name__} needs the fields {tuple(cls.__dataclass_fields__)}")
+            raise TypeError(
+                f"{cls.__name__} needs the fields {tuple(cls.__dataclass_fields__)}"
+            )
         obj = cls.__new__(cls)
         for name, value in fields.items():
             object.__setattr__(obj, name, adopt(value))

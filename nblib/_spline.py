@@ -48,6 +48,7 @@ level is linear in the one below), so the cost is ``q * p`` vectorised
 corner cuts for all ``j`` together.  The knots must be clamped (the caller
 pads them with zero control values).
 """
+
 from __future__ import annotations
 
 from fractions import Fraction
@@ -61,7 +62,14 @@ from ._kernels import find_spans_fast, span_values
 from .neutrosophic import FIELDS
 
 __all__ = [
-    "weights", "params", "check_finite", "evaluate", "derivative_control", "blossom_control", "scale_exponent", "TINY",
+    "weights",
+    "params",
+    "check_finite",
+    "evaluate",
+    "derivative_control",
+    "blossom_control",
+    "scale_exponent",
+    "TINY",
 ]
 
 TINY = np.finfo(float).tiny
@@ -99,7 +107,9 @@ def check_finite(values, where, reason):
     """
     for name, arr in zip(FIELDS, values):
         if not np.isfinite(arr).all():
-            raise ValueError(f"{where}: the {name} values overflow the float range ({reason}")
+            raise ValueError(
+                f"{where}: the {name} values overflow the float range ({reason}"
+            )
 
 
 # -- span-local evaluation -------------------------------------------------------------
@@ -110,10 +120,14 @@ def evaluate(t, knots, order, control):
     range, ``control`` a float array ``(n_ctrl, d)``.
     """
     spans = find_spans_fast(t, knots, order)
-    values = span_values(t, knots, spans, order)           # (len(t), order), N_{s-order+1+r}(t)
+    values = span_values(t, knots, spans, order)  # (len(t), order), N_{s-order+1+r}(t)
     first = spans - (order - 1)
-    columns = np.ascontiguousarray(control.T)              # (d, n_ctrl): each field's row is contiguous
-    out = np.take(columns, first, axis=1, mode="clip")     # the indices are in range: skip the raise path
+    columns = np.ascontiguousarray(
+        control.T
+    )  # (d, n_ctrl): each field's row is contiguous
+    out = np.take(
+        columns, first, axis=1, mode="clip"
+    )  # the indices are in range: skip the raise path
     out *= values[:, 0]
     term = np.empty_like(out)
     for r in range(1, order):
@@ -145,7 +159,11 @@ def derivative_control(knots, order, control, d):
         gaps = knots[order:-1] - knots[1 : knots.size - order]
         diff = np.diff(control, axis=0)
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            q = np.where((gaps > 0)[:, None], (order - 1) * diff / np.where(gaps > 0, gaps, 1.0)[:, None], 0.0)
+            q = np.where(
+                (gaps > 0)[:, None],
+                (order - 1) * diff / np.where(gaps > 0, gaps, 1.0)[:, None],
+                0.0,
+            )
         knots, order, control = knots[1:-1], order - 1, q
     return knots, order, control
 
@@ -173,14 +191,20 @@ def blossom_control(knots, degree, control, new_knots, new_degree):
     j = np.arange(n_new)
     # level 0: the order points P_{mu-p} .. P_mu, shape (n_new, p + 1, d)
     levels = [control[(mu - p)[:, None] + np.arange(p + 1)]] + [None] * p
-    lo = [None] + [knots[(mu - p + r)[:, None] + np.arange(p + 1 - r)][:, :, None] for r in range(1, p + 1)]
-    hi = [None] + [knots[(mu + 1)[:, None] + np.arange(p + 1 - r)][:, :, None] for r in range(1, p + 1)]
+    lo = [None] + [
+        knots[(mu - p + r)[:, None] + np.arange(p + 1 - r)][:, :, None]
+        for r in range(1, p + 1)
+    ]
+    hi = [None] + [
+        knots[(mu + 1)[:, None] + np.arange(p + 1 - r)][:, :, None]
+        for r in range(1, p + 1)
+    ]
     width = [None] + [hi[r] - lo[r] for r in range(1, p + 1)]
     # the arguments tau_{j+q} .. tau_{j+1}: the farthest goes to the widest level (Oslo's order,
     # whose ratios stay in [0, 1] for knot insertion)
     for done, k in enumerate(range(q, 0, -1)):
         u = tau[j + k][:, None, None]
-        remaining = k - 1                                    # arguments still to come
+        remaining = k - 1  # arguments still to come
         for r in range(min(done + 1, p), 0, -1):
             if levels[r - 1] is None or r + remaining < p:
                 continue

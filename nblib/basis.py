@@ -10,6 +10,7 @@ with every term whose denominator vanishes taken as 0 (the 0/0 := 0 rule).
 At the right end of the parameter range the last non-empty span is closed,
 so the basis sums to one on the whole closed range.
 """
+
 from __future__ import annotations
 
 from . import _checks

@@ -3,6 +3,7 @@
 :func:`basis_state` validates one set-up and writes its knot vector out;
 the explorer in :mod:`nblib.widgets` only draws what it returns.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -50,8 +51,10 @@ class BasisState(Frozen):
     def text(self):
         knots = ", ".join(f"{v:g}" for v in self.knots)
         lo, hi = self.parameter_range
-        return (f"order {self.order} (degree {self.degree}), {self.n_ctrl} basis functions, {self.kind} knots "
-                f"[{knots}]; parameter range [{lo:g}, {hi:g}]")
+        return (
+            f"order {self.order} (degree {self.degree}), {self.n_ctrl} basis functions, {self.kind} knots "
+            f"[{knots}]; parameter range [{lo:g}, {hi:g}]"
+        )
 
     def __str__(self):
         return self.text
@@ -119,12 +122,21 @@ def basis_state(order=3, n_ctrl=4, kind="clamped", interior=None, max_ctrl=None)
     kind = _checks.choice(kind, "kind", KNOT_KINDS)
     if kind != "custom":
         if interior is not None:
-            raise ValueError(f"interior = {interior!r:.60} is only used with kind = 'custom', not {kind!r}")
+            raise ValueError(
+                f"interior = {interior!r:.60} is only used with kind = 'custom', not {kind!r}"
+            )
         knots = knots_of_kind(kind, n_ctrl, order, name="kind")
     else:
-        knots = validate_knots(_custom_knots(order, n_ctrl, interior), n_ctrl, order, name="knots")
-    return BasisState(order=order, n_ctrl=n_ctrl, kind=kind, knots=tuple(float(v) for v in knots),
-                      parameter_range=parameter_range(knots, order))
+        knots = validate_knots(
+            _custom_knots(order, n_ctrl, interior), n_ctrl, order, name="knots"
+        )
+    return BasisState(
+        order=order,
+        n_ctrl=n_ctrl,
+        kind=kind,
+        knots=tuple(float(v) for v in knots),
+        parameter_range=parameter_range(knots, order),
+    )
 
 
 def _custom_knots(order, n_ctrl, interior):
@@ -145,7 +157,9 @@ def _custom_knots(order, n_ctrl, interior):
         )
     for a, v in enumerate(inner):
         if not 0.0 <= v <= 1.0:
-            raise ValueError(f"interior[{a}] = {float(v)!r} (knot t_{order + a}) is outside [0, 1]")
+            raise ValueError(
+                f"interior[{a}] = {float(v)!r} (knot t_{order + a}) is outside [0, 1]"
+            )
         if a and v < inner[a - 1]:
             raise ValueError(
                 f"interior[{a}] = {float(v):g} (knot t_{order + a}) is smaller than its left neighbour "

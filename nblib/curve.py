@@ -14,6 +14,7 @@ positive weights it is rational: ``C_f = sum(w_i N_i P^f_i) / sum(w_i N_i)``.
 Everything is immutable: refinement (:meth:`NBSplineCurve.insert_knot`,
 :meth:`NBSplineCurve.elevate_degree`) returns a new curve.
 """
+
 from __future__ import annotations
 
 import csv
@@ -34,7 +35,13 @@ from .deboor import de_boor
 from .knots import parameter_range, resolve_knots
 from .neutrosophic import FIELDS, ControlNet, NeutrosophicPoint  # noqa: F401 (the doctests use NeutrosophicPoint)
 
-__all__ = ["ControlPolygon", "NBSplineCurve", "CurvePoints", "Hodograph", "polygon_from_array"]
+__all__ = [
+    "ControlPolygon",
+    "NBSplineCurve",
+    "CurvePoints",
+    "Hodograph",
+    "polygon_from_array",
+]
 
 _NET_INDEX = re.compile(r"\[(\d+), 0\]")
 _POLYGON_VERSION = 1
@@ -44,7 +51,9 @@ _POLYGON_KEYS = ("format", "version", "length", *FIELDS, "provenance")
 def _as_polygon_message(exc):
     """The same error with a column net's ``[i, 0]`` indices written as ``[i]``."""
     text = _NET_INDEX.sub(r"[\1]", str(exc))
-    text = re.sub(r"every \(i, j\) of a (\d+) x 1 grid", r"every index i of \1 points", text)
+    text = re.sub(
+        r"every \(i, j\) of a (\d+) x 1 grid", r"every index i of \1 points", text
+    )
     return type(exc)(text)
 
 
@@ -100,20 +109,36 @@ class ControlPolygon(Frozen):
         length = None
         for name, values in zip(FIELDS, (x, y, truth, indeterminacy, falsity)):
             if isinstance(values, (str, bytes)):
-                raise TypeError(f"{name} must be a sequence of real numbers, got a string")
-            arr = np.asarray(values, dtype=object) if not isinstance(values, np.ndarray) else values
+                raise TypeError(
+                    f"{name} must be a sequence of real numbers, got a string"
+                )
+            arr = (
+                np.asarray(values, dtype=object)
+                if not isinstance(values, np.ndarray)
+                else values
+            )
             if arr.ndim != 1:
-                raise ValueError(f"{name} must be one-dimensional (n+1,), got shape {arr.shape}")
+                raise ValueError(
+                    f"{name} must be one-dimensional (n+1,), got shape {arr.shape}"
+                )
             if length is None:
                 length = arr.shape[0]
                 if length == 0:
-                    raise ValueError("x is empty; a control polygon needs at least one point")
+                    raise ValueError(
+                        "x is empty; a control polygon needs at least one point"
+                    )
             elif arr.shape[0] != length:
-                raise ValueError(f"{name} has length {arr.shape[0]}, expected {length} (the length of x)")
+                raise ValueError(
+                    f"{name} has length {arr.shape[0]}, expected {length} (the length of x)"
+                )
             columns[name] = arr.reshape(-1, 1)
         if provenance is not None:
-            provenance = {f: np.array(v, dtype=object).reshape(-1, 1) if not isinstance(v, str) else v
-                          for f, v in _checks.mapping(provenance, "provenance").items()}
+            provenance = {
+                f: np.array(v, dtype=object).reshape(-1, 1)
+                if not isinstance(v, str)
+                else v
+                for f, v in _checks.mapping(provenance, "provenance").items()
+            }
         try:
             net = ControlNet(**columns, provenance=provenance)
         except (TypeError, ValueError) as exc:
@@ -121,11 +146,20 @@ class ControlPolygon(Frozen):
         object.__setattr__(self, "_net", net)
 
     # -- access ---------------------------------------------------------
-    x = property(lambda self: self._net.x[:, 0], doc="x coordinates, shape (n+1,), read-only")
-    y = property(lambda self: self._net.y[:, 0], doc="y coordinates, shape (n+1,), read-only")
+    x = property(
+        lambda self: self._net.x[:, 0], doc="x coordinates, shape (n+1,), read-only"
+    )
+    y = property(
+        lambda self: self._net.y[:, 0], doc="y coordinates, shape (n+1,), read-only"
+    )
     truth = property(lambda self: self._net.truth[:, 0], doc="truth degrees in [0, 1]")
-    indeterminacy = property(lambda self: self._net.indeterminacy[:, 0], doc="indeterminacy degrees in [0, 1]")
-    falsity = property(lambda self: self._net.falsity[:, 0], doc="falsity degrees in [0, 1]")
+    indeterminacy = property(
+        lambda self: self._net.indeterminacy[:, 0],
+        doc="indeterminacy degrees in [0, 1]",
+    )
+    falsity = property(
+        lambda self: self._net.falsity[:, 0], doc="falsity degrees in [0, 1]"
+    )
 
     @property
     def provenance(self):
@@ -226,10 +260,14 @@ class ControlPolygon(Frozen):
         3
         """
         if isinstance(points, (str, bytes)) or not hasattr(points, "__iter__"):
-            raise TypeError(f"points must be a sequence of NeutrosophicPoint objects, got {type(points).__name__}")
+            raise TypeError(
+                f"points must be a sequence of NeutrosophicPoint objects, got {type(points).__name__}"
+            )
         points = list(points)
         if not points:
-            raise ValueError("points is empty; a control polygon needs at least one point")
+            raise ValueError(
+                "points is empty; a control polygon needs at least one point"
+            )
         try:
             net = ControlNet.from_points(points, (len(points), 1))
         except (TypeError, ValueError) as exc:
@@ -267,7 +305,11 @@ class ControlPolygon(Frozen):
         >>> ControlPolygon.from_json(poly.to_json()) == poly
         True
         """
-        doc = {"format": "nblib.ControlPolygon", "version": _POLYGON_VERSION, "length": len(self)}
+        doc = {
+            "format": "nblib.ControlPolygon",
+            "version": _POLYGON_VERSION,
+            "length": len(self),
+        }
         doc.update({f: self.field(f).tolist() for f in FIELDS})
         if self.provenance is not None:
             doc["provenance"] = {f: self.provenance[f].tolist() for f in FIELDS}
@@ -286,16 +328,24 @@ class ControlPolygon(Frozen):
         except json.JSONDecodeError as exc:
             raise ValueError(f"not valid JSON: {exc}") from None
         except RecursionError:
-            raise ValueError("not a ControlPolygon document: JSON nested too deeply") from None
+            raise ValueError(
+                "not a ControlPolygon document: JSON nested too deeply"
+            ) from None
         if not isinstance(doc, dict) or doc.get("format") != "nblib.ControlPolygon":
-            raise ValueError("JSON is not an nblib.ControlPolygon document (missing 'format': 'nblib.ControlPolygon')")
+            raise ValueError(
+                "JSON is not an nblib.ControlPolygon document (missing 'format': 'nblib.ControlPolygon')"
+            )
         version = doc.get("version", _POLYGON_VERSION)
         if isinstance(version, bool) or version != _POLYGON_VERSION:
-            raise ValueError(f"JSON version = {version!r}; this nblib reads version {_POLYGON_VERSION}")
+            raise ValueError(
+                f"JSON version = {version!r}; this nblib reads version {_POLYGON_VERSION}"
+            )
         unknown = sorted(str(k) for k in set(doc) - set(_POLYGON_KEYS))
         if unknown:
-            raise ValueError(f"JSON has unknown keys {unknown[:5]}; an nblib.ControlPolygon document has "
-                             f"{', '.join(_POLYGON_KEYS)}")
+            raise ValueError(
+                f"JSON has unknown keys {unknown[:5]}; an nblib.ControlPolygon document has "
+                f"{', '.join(_POLYGON_KEYS)}"
+            )
         missing = [f for f in FIELDS if f not in doc]
         if missing:
             raise ValueError(f"JSON lacks the fields {missing}")
@@ -303,8 +353,12 @@ class ControlPolygon(Frozen):
         if provenance is not None:
             _checks.mapping(provenance, "provenance")
         poly = cls(**{f: doc[f] for f in FIELDS}, provenance=provenance)
-        if "length" in doc and (isinstance(doc["length"], bool) or doc["length"] != len(poly)):
-            raise ValueError(f"JSON says length {doc['length']!r:.40} but the arrays have length {len(poly)}")
+        if "length" in doc and (
+            isinstance(doc["length"], bool) or doc["length"] != len(poly)
+        ):
+            raise ValueError(
+                f"JSON says length {doc['length']!r:.40} but the arrays have length {len(poly)}"
+            )
         return poly
 
     def to_csv(self):
@@ -331,14 +385,18 @@ class ControlPolygon(Frozen):
         text = _checks.text(text, "text")
         try:
             reader = csv.reader(io.StringIO(text))
-            table = [(reader.line_num, row) for row in reader if row]  # the line numbers of the text
+            table = [
+                (reader.line_num, row) for row in reader if row
+            ]  # the line numbers of the text
         except csv.Error as exc:
             raise ValueError(f"not valid CSV: {exc}") from None
         if not table:
             raise ValueError("CSV is empty")
         header = [h.strip() for h in table[0][1]]
         if "j" in header:
-            raise ValueError("CSV has a column j: that is a control net (use ControlNet.from_csv)")
+            raise ValueError(
+                "CSV has a column j: that is a control net (use ControlNet.from_csv)"
+            )
         if "i" not in header:
             raise ValueError(f"CSV lacks the column 'i'; header is {header}")
         # reuse the net reader: add j = 0 after the column i
@@ -348,14 +406,25 @@ class ControlPolygon(Frozen):
         writer.writerow(header[: at + 1] + ["j"] + header[at + 1 :])
         for number, cells in table[1:]:
             if len(cells) != len(header):
-                raise ValueError(f"CSV line {number} has {len(cells)} cells; the header has {len(header)}")
+                raise ValueError(
+                    f"CSV line {number} has {len(cells)} cells; the header has {len(header)}"
+                )
             writer.writerow(cells[: at + 1] + ["0"] + cells[at + 1 :])
-        lines = [table[0][0]] + [number for number, _ in table[1:]]   # rebuilt line k+1 is the text's lines[k]
+        lines = [table[0][0]] + [
+            number for number, _ in table[1:]
+        ]  # rebuilt line k+1 is the text's lines[k]
         try:
             net = ControlNet.from_csv(buffer.getvalue())
         except (TypeError, ValueError) as exc:
-            text = re.sub(r"CSV line (\d+)", lambda m: f"CSV line {lines[int(m.group(1)) - 1]}"
-                          if 0 < int(m.group(1)) <= len(lines) else m.group(0), str(exc))
+            text = re.sub(
+                r"CSV line (\d+)",
+                lambda m: (
+                    f"CSV line {lines[int(m.group(1)) - 1]}"
+                    if 0 < int(m.group(1)) <= len(lines)
+                    else m.group(0)
+                ),
+                str(exc),
+            )
             raise _as_polygon_message(type(exc)(text)) from None
         return cls._from_net(net)
 
@@ -383,16 +452,21 @@ class Hodograph(Frozen):
         knots = np.asarray(self.knots, dtype=np.float64)
         t = _spline.params(t, "t", *parameter_range(knots, self.order))
         control = np.stack([self.control[f] for f in FIELDS], axis=1)
-        e = _spline.scale_exponent(control)             # exact power-of-two scaling near the largest float
+        e = _spline.scale_exponent(
+            control
+        )  # exact power-of-two scaling near the largest float
         with np.errstate(over="ignore", invalid="ignore"):
-            values = np.ldexp(_spline.evaluate(t, knots, self.order, np.ldexp(control, -e)), e)
+            values = np.ldexp(
+                _spline.evaluate(t, knots, self.order, np.ldexp(control, -e)), e
+            )
         _check_finite(values, "Hodograph.evaluate")
         return CurvePoints._adopt(t=t, **dict(zip(FIELDS, values)))
 
 
 def _check_finite(values, where):
     _spline.check_finite(
-        values, where,
+        values,
+        where,
         "the true values are larger than 1.8e308: control values near the largest float, or a derivative "
         "over very short knot spans); rescale the control polygon or the parameters",
     )
@@ -405,7 +479,9 @@ def polygon_from_array(control):
     :func:`nblib.refine.clean_memberships`).
     """
     control = np.asarray(control, dtype=np.float64)
-    return ControlPolygon(**_refine.clean_memberships({f: control[:, a] for a, f in enumerate(FIELDS)}))
+    return ControlPolygon(
+        **_refine.clean_memberships({f: control[:, a] for a, f in enumerate(FIELDS)})
+    )
 
 
 @frozen(eq=False, repr=False)
@@ -475,7 +551,9 @@ class NBSplineCurve(Frozen):
 
     def __post_init__(self):
         if not isinstance(self.polygon, ControlPolygon):
-            raise TypeError(f"polygon must be a ControlPolygon, got {type(self.polygon).__name__}")
+            raise TypeError(
+                f"polygon must be a ControlPolygon, got {type(self.polygon).__name__}"
+            )
         n_ctrl = len(self.polygon)
         order, _ = _checks.order(self.order, n_ctrl)
         object.__setattr__(self, "order", order)
@@ -498,7 +576,10 @@ class NBSplineCurve(Frozen):
         return np.linspace(*self.range, n)
 
     def basis(self, t, derivative=0):
-        """The dense basis matrix ``N`` (``len(t) x (n+1)``) at ``t`` (the lesson; :meth:`evaluate` does not need it)."""
+        """The dense basis matrix ``N`` (``len(t) x (n+1)``) at ``t``.
+
+        The lesson's matrix; :meth:`evaluate` does not need it.
+        """
         return basis_matrix(t, self.knots, self.order, derivative, name="t")
 
     def influence(self, i):
@@ -534,7 +615,9 @@ class NBSplineCurve(Frozen):
         >>> curve.evaluate([0.0, 1.0], derivative=1).x.tolist()  # 2 (P1 - P0), 2 (P2 - P1)
         [2.0, 4.0]
         """
-        derivative = _checks.integer(derivative, "derivative", minimum=0, maximum=self.degree)
+        derivative = _checks.integer(
+            derivative, "derivative", minimum=0, maximum=self.degree
+        )
         t = _spline.params(t, "t", *self.range)
         values = self._values(t, derivative)
         return CurvePoints._adopt(t=t, **dict(zip(FIELDS, values)))
@@ -544,9 +627,13 @@ class NBSplineCurve(Frozen):
         P = self.polygon.as_array()
         rational = self.weights is not None
         if rational:
-            w = self.weights / np.max(self.weights)        # scale-free quotient; keeps w * P finite
+            w = self.weights / np.max(
+                self.weights
+            )  # scale-free quotient; keeps w * P finite
             P = np.concatenate([P * w[:, None], w[:, None]], axis=1)
-        e = _spline.scale_exponent(P[:, :5])                 # a power of two (exact); 0 unless near overflow
+        e = _spline.scale_exponent(
+            P[:, :5]
+        )  # a power of two (exact); 0 unless near overflow
         if e:
             P[:, :5] = np.ldexp(P[:, :5], -e)
         with np.errstate(over="ignore", invalid="ignore"):
@@ -557,7 +644,9 @@ class NBSplineCurve(Frozen):
                 # quotient rule: C^(d) = (A^(d) - sum_{a=1}^{d} binom(d, a) w^(a) C^(d-a)) / w
                 C = []
                 for d in range(derivative + 1):
-                    value = parts[d][:-1] - sum(comb(d, a) * parts[a][-1] * C[d - a] for a in range(1, d + 1))
+                    value = parts[d][:-1] - sum(
+                        comb(d, a) * parts[a][-1] * C[d - a] for a in range(1, d + 1)
+                    )
                     C.append(value / parts[0][-1])
                 values = C[derivative]
             if e:
@@ -574,7 +663,9 @@ class NBSplineCurve(Frozen):
         """``(d, len(t))`` values of the ``derivative``-th derivative of the spline with control ``P``."""
         knots, order, control = self.knots, self.order, P
         if derivative:
-            knots, order, control = _spline.derivative_control(np.asarray(knots), order, control, derivative)
+            knots, order, control = _spline.derivative_control(
+                np.asarray(knots), order, control, derivative
+            )
         return _spline.evaluate(t, knots, order, control)
 
     def de_boor(self, t):
@@ -590,11 +681,15 @@ class NBSplineCurve(Frozen):
         [1.25, 1.0, 0.55, 0.1, 0.5]
         """
         if self.weights is not None:
-            raise ValueError("de_boor() is for non-rational curves; use nblib.de_boor on (w*P, w) for a rational one")
+            raise ValueError(
+                "de_boor() is for non-rational curves; use nblib.de_boor on (w*P, w) for a rational one"
+            )
         return de_boor(self.knots.tolist(), self.order, self.polygon.as_array(), t)
 
     def _from_refinement(self, result, order):
-        return NBSplineCurve(polygon_from_array(result.control), order, result.knots, result.weights)
+        return NBSplineCurve(
+            polygon_from_array(result.control), order, result.knots, result.weights
+        )
 
     def insert_knot(self, t, times=1):
         """The same curve with the knot ``t`` inserted ``times`` times (Boehm's algorithm).
@@ -611,7 +706,9 @@ class NBSplineCurve(Frozen):
         >>> new.knots.tolist(), new.polygon.x.tolist()
         ([0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0], [0.0, 0.5, 2.0, 3.0])
         """
-        result = _refine.insert_knot(self.knots, self.order, self.polygon.as_array(), t, times, self.weights)
+        result = _refine.insert_knot(
+            self.knots, self.order, self.polygon.as_array(), t, times, self.weights
+        )
         return self._from_refinement(result, self.order)
 
     def refine(self, values):
@@ -623,7 +720,9 @@ class NBSplineCurve(Frozen):
         >>> len(NBSplineCurve(poly, 3).refine([0.25, 0.5, 0.75]).polygon)
         6
         """
-        result = _refine.refine(self.knots, self.order, self.polygon.as_array(), values, self.weights)
+        result = _refine.refine(
+            self.knots, self.order, self.polygon.as_array(), values, self.weights
+        )
         return self._from_refinement(result, self.order)
 
     def elevate_degree(self, times=1):
@@ -642,8 +741,14 @@ class NBSplineCurve(Frozen):
         [0.2, 0.6, 0.666666666667, 0.4]
         """
         times = _checks.integer(times, "times", minimum=1)
-        result = _refine.elevate_degree(self.knots, self.order, self.polygon.as_array(), times, self.weights,
-                                        keep_range=True)
+        result = _refine.elevate_degree(
+            self.knots,
+            self.order,
+            self.polygon.as_array(),
+            times,
+            self.weights,
+            keep_range=True,
+        )
         return self._from_refinement(result, self.order + times)
 
     def hodograph(self):
@@ -657,15 +762,20 @@ class NBSplineCurve(Frozen):
         (2, [2.0, 4.0], [1.2, -0.8])
         """
         if self.weights is not None:
-            raise ValueError("hodograph() is for non-rational curves; use evaluate(t, derivative=1) for a rational one")
+            raise ValueError(
+                "hodograph() is for non-rational curves; use evaluate(t, derivative=1) for a rational one"
+            )
         P = self.polygon.as_array()
-        e = _spline.scale_exponent(P)                    # exact power of two; 0 unless near overflow
+        e = _spline.scale_exponent(P)  # exact power of two; 0 unless near overflow
         result = _refine.hodograph(self.knots, self.order, np.ldexp(P, -e))
         with np.errstate(over="ignore", invalid="ignore"):
             control = np.ldexp(np.asarray(result.control, dtype=np.float64), e)
         _check_finite(control.T, "hodograph")
-        return Hodograph(knots=np.asarray(result.knots, dtype=np.float64), order=self.order - 1,
-                         control={f: control[:, a] for a, f in enumerate(FIELDS)})
+        return Hodograph(
+            knots=np.asarray(result.knots, dtype=np.float64),
+            order=self.order - 1,
+            control={f: control[:, a] for a, f in enumerate(FIELDS)},
+        )
 
     def __repr__(self):
         kind = "rational " if self.weights is not None else ""

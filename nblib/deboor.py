@@ -21,6 +21,7 @@ The code is written plainly, one loop per level, because it *is* the lesson
 of notebook 06; :func:`nblib.basis_matrix` is the fast path for many
 parameters.
 """
+
 from __future__ import annotations
 
 import numbers
@@ -49,7 +50,9 @@ def is_exact(values):
     """
     flat = np.asarray(values, dtype=object).ravel()
     return all(
-        isinstance(v, (numbers.Integral, Fraction)) and not isinstance(v, (bool, np.bool_)) for v in flat
+        isinstance(v, (numbers.Integral, Fraction))
+        and not isinstance(v, (bool, np.bool_))
+        for v in flat
     )
 
 
@@ -143,7 +146,9 @@ def _find_span(t, knots, order):
     s = order - 1
     while s + 1 < n_ctrl and knots[s + 1] <= t:
         s += 1
-    while knots[s] == knots[s + 1]:  # t at the right end: step back to the last non-empty span
+    while (
+        knots[s] == knots[s + 1]
+    ):  # t at the right end: step back to the last non-empty span
         s -= 1
     return s
 
@@ -208,13 +213,19 @@ def de_boor(knots, order, control, t):
     True
     """
     order = _checks.integer(order, "order", minimum=1)
-    validate_knots_for_order(knots, order)  # real, finite, length, monotone, multiplicity, range
+    validate_knots_for_order(
+        knots, order
+    )  # real, finite, length, monotone, multiplicity, range
     n_ctrl = len(knots) - order
     _checks.real(t, "t")
     ctrl = np.asarray(control, dtype=object)
     if ctrl.ndim not in (1, 2):
-        raise ValueError(f"control must have shape (n_ctrl,) or (n_ctrl, d), got shape {ctrl.shape}")
-    _checks.reals(control, "control", ndim=ctrl.ndim)  # real and finite, first bad entry named
+        raise ValueError(
+            f"control must have shape (n_ctrl,) or (n_ctrl, d), got shape {ctrl.shape}"
+        )
+    _checks.reals(
+        control, "control", ndim=ctrl.ndim
+    )  # real and finite, first bad entry named
     if ctrl.shape[0] != n_ctrl:
         raise ValueError(
             f"control has {ctrl.shape[0]} rows; the knots and order need n_ctrl = len(knots) - order "
@@ -223,22 +234,28 @@ def de_boor(knots, order, control, t):
 
     exact = is_exact(list(knots)) and is_exact(ctrl) and is_exact([t])
     if exact:
-        knots, ctrl, t = list(_exact_array(list(knots))), _exact_array(ctrl), Fraction(t)
+        knots, ctrl, t = (
+            list(_exact_array(list(knots))),
+            _exact_array(ctrl),
+            Fraction(t),
+        )
         _check_exact_knots(knots)
     else:
         knots, ctrl, t = [float(v) for v in knots], ctrl.astype(np.float64), float(t)
 
     degree = order - 1
     s = _find_span(t, knots, order)
-    levels = [ctrl[s - degree : s + 1].copy()]          # level 0: P_{s-p} .. P_s
+    levels = [ctrl[s - degree : s + 1].copy()]  # level 0: P_{s-p} .. P_s
     alphas = [np.array([], dtype=object if exact else np.float64)]
-    for r in range(1, order):                           # one level per corner cut
+    for r in range(1, order):  # one level per corner cut
         previous = levels[-1]
         rows, ratios = [], []
         for a, i in enumerate(range(s - degree + r, s + 1)):
             alpha = (t - knots[i]) / (knots[i + degree + 1 - r] - knots[i])
             rows.append((1 - alpha) * previous[a] + alpha * previous[a + 1])
             ratios.append(alpha)
-        levels.append(np.array(rows, dtype=ctrl.dtype).reshape((len(rows),) + ctrl.shape[1:]))
+        levels.append(
+            np.array(rows, dtype=ctrl.dtype).reshape((len(rows),) + ctrl.shape[1:])
+        )
         alphas.append(np.array(ratios, dtype=object if exact else np.float64))
     return DeBoorScheme(t=t, span=s, levels=levels, alphas=alphas)

@@ -44,6 +44,7 @@ References
    problems based on vague set theory", *Fuzzy Sets and Systems* 67(2),
    163-172 (1994).
 """
+
 from __future__ import annotations
 
 import numbers
@@ -73,12 +74,17 @@ _ROUNDING = 1e-12  # evaluated memberships may overshoot [0, 1] by rounding only
 
 
 def _triple(truth, indeterminacy, falsity):
-    arrays = [_checks.memberships(v, n, ndim=None) for v, n in zip((truth, indeterminacy, falsity), MEMBERSHIP_NAMES)]
+    arrays = [
+        _checks.memberships(v, n, ndim=None)
+        for v, n in zip((truth, indeterminacy, falsity), MEMBERSHIP_NAMES)
+    ]
     try:
         return np.broadcast_arrays(*arrays)
     except ValueError:
         shapes = ", ".join(f"{n} {a.shape}" for n, a in zip(MEMBERSHIP_NAMES, arrays))
-        raise ValueError(f"the memberships do not broadcast to one shape: {shapes}") from None
+        raise ValueError(
+            f"the memberships do not broadcast to one shape: {shapes}"
+        ) from None
 
 
 def _out(arr):
@@ -180,7 +186,9 @@ def _memberships_of(grid):
     for name in MEMBERSHIP_NAMES:
         arr = np.asarray(grid[name], dtype=float)
         if np.any(arr < -_ROUNDING) or np.any(arr > 1 + _ROUNDING):
-            raise ValueError(f"evaluated {name} leaves [0, 1] by more than rounding ({arr.min()}, {arr.max()})")
+            raise ValueError(
+                f"evaluated {name} leaves [0, 1] by more than rounding ({arr.min()}, {arr.max()})"
+            )
         out[name] = np.clip(arr, 0.0, 1.0)
     return out
 
@@ -291,11 +299,14 @@ class RegionRanking(Frozen):
 
     def table(self, limit=None):
         """A plain-text table of the ranking (``limit`` rows)."""
+
         def span(lo, hi):
             return f"[{lo:.4g}, {hi:.4g}]"
 
-        rows = [f"{'rank':>4}  {'region':>8}  {'u':>16}  {'w':>16}  {'score':>6}  {'acc.':>6}  "
-                f"{'T':>5}  {'I':>5}  {'F':>5}"]
+        rows = [
+            f"{'rank':>4}  {'region':>8}  {'u':>16}  {'w':>16}  {'score':>6}  {'acc.':>6}  "
+            f"{'T':>5}  {'I':>5}  {'F':>5}"
+        ]
         for r in self.regions[:limit]:
             rows.append(
                 f"{r.rank:>4}  {str(r.index):>8}  {span(*r.u_range):>16}  {span(*r.w_range):>16}  "
@@ -308,7 +319,9 @@ def _check_surface(surface):
     from .surface import NBSplineSurface
 
     if not isinstance(surface, NBSplineSurface):
-        raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
+        raise TypeError(
+            f"surface must be an NBSplineSurface, got {type(surface).__name__}"
+        )
 
 
 def _check_count(value, name):
@@ -356,12 +369,22 @@ def rank_regions(surface, n_regions=(4, 4), key="score", samples=6):
     """
     _check_surface(surface)
     _checks.choice(key, "key", RANKING_KEYS)
-    if isinstance(n_regions, numbers.Integral) and not isinstance(n_regions, (bool, np.bool_)):
+    if isinstance(n_regions, numbers.Integral) and not isinstance(
+        n_regions, (bool, np.bool_)
+    ):
         n_regions = (n_regions, n_regions)
-    if isinstance(n_regions, (str, bytes, set, frozenset, dict)) or not hasattr(n_regions, "__len__") \
-            or len(n_regions) != 2:
-        raise TypeError(f"n_regions = {n_regions!r}; expected an integer or a pair of integers")
-    n_u, n_w = _check_count(n_regions[0], "n_regions[0]"), _check_count(n_regions[1], "n_regions[1]")
+    if (
+        isinstance(n_regions, (str, bytes, set, frozenset, dict))
+        or not hasattr(n_regions, "__len__")
+        or len(n_regions) != 2
+    ):
+        raise TypeError(
+            f"n_regions = {n_regions!r}; expected an integer or a pair of integers"
+        )
+    n_u, n_w = (
+        _check_count(n_regions[0], "n_regions[0]"),
+        _check_count(n_regions[1], "n_regions[1]"),
+    )
     samples = _check_count(samples, "samples")
     if n_u * samples * n_w * samples > _MAX_SAMPLED:
         raise ValueError(
@@ -378,7 +401,9 @@ def rank_regions(surface, n_regions=(4, 4), key="score", samples=6):
 
     grid = surface.evaluate(points(edges_u), points(edges_w))
     m = _memberships_of(grid)
-    weight = np.outer(gw, gw) / 4.0  # Gauss weights on [-1, 1]^2 -> mean over the rectangle
+    weight = (
+        np.outer(gw, gw) / 4.0
+    )  # Gauss weights on [-1, 1]^2 -> mean over the rectangle
     means = {}
     for name, arr in m.items():
         blocks = arr.reshape(n_u, samples, n_w, samples)

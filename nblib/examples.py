@@ -25,6 +25,7 @@ text, so both readings are available:
 Every entry carries a provenance label: ``printed``, ``corrected`` or
 ``reconstructed``.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -32,7 +33,14 @@ import numpy as np
 from . import _checks
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
 
-__all__ = ["PRINTED_TUPLES", "PAPER_ORDER", "paper_example", "EXAMPLE_ORDERS", "VARIANTS", "varied_example"]
+__all__ = [
+    "PRINTED_TUPLES",
+    "PAPER_ORDER",
+    "paper_example",
+    "EXAMPLE_ORDERS",
+    "VARIANTS",
+    "varied_example",
+]
 
 PAPER_ORDER = "TFI"
 """The membership order of the paper's tuples: truth, falsity, indeterminacy."""
@@ -66,7 +74,8 @@ _GRID_Y = (16.0, 6.0, -6.0, -16.0)
 def _printed_columns():
     """The printed tuples as three columns of (x, y, truth, falsity, indeterminacy)."""
     net = ControlNet.from_tuples(
-        [[PRINTED_TUPLES[4 * j + i][1] for j in range(3)] for i in range(4)], order=PAPER_ORDER
+        [[PRINTED_TUPLES[4 * j + i][1] for j in range(3)] for i in range(4)],
+        order=PAPER_ORDER,
     )
     return net
 
@@ -200,4 +209,6 @@ def varied_example():
     x = np.array([[gx] * 4 for gx in _GRID_X])
     y = np.array([list(_GRID_Y)] * 4)
     prov = {f: np.full((4, 4), "user", dtype=object) for f in FIELDS}
-    return ControlNet(x, y, _VARIED_TRUTH, _VARIED_INDETERMINACY, _VARIED_FALSITY, provenance=prov)
+    return ControlNet(
+        x, y, _VARIED_TRUTH, _VARIED_INDETERMINACY, _VARIED_FALSITY, provenance=prov
+    )

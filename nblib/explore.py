@@ -4,6 +4,7 @@ The explorers in :mod:`nblib.widgets` call these functions and only draw what
 they return; a notebook prints the same functions next to the widget cell so
 that nbval checks the numbers.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -15,8 +16,19 @@ from .knots import KNOT_KINDS, greville, knots_of_kind
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
 from .surface import NBSplineSurface
 
-__all__ = ["EXPLORER_MEMBERSHIPS", "ExplorerState", "explorer_state", "edit_membership", "param_grid",
-           "NurbsState", "nurbs_state", "DecisionState", "decision_state", "CurveState", "curve_state"]
+__all__ = [
+    "EXPLORER_MEMBERSHIPS",
+    "ExplorerState",
+    "explorer_state",
+    "edit_membership",
+    "param_grid",
+    "NurbsState",
+    "nurbs_state",
+    "DecisionState",
+    "decision_state",
+    "CurveState",
+    "curve_state",
+]
 
 EXPLORER_MEMBERSHIPS = (*MEMBERSHIP_NAMES, "all")
 """What the surface explorer can show: one membership by name, or ``"all"`` of them."""
@@ -55,17 +67,26 @@ class ExplorerState(Frozen):
         i, j = self.point
         (u0, u1), (w0, w1) = self.influence
         p = self.net.point(i, j)
-        return (f"{', '.join(self.memberships)}; order_u = {self.surface.order_u}, order_w = "
-                f"{self.surface.order_w}, {self.knot_kind} knots. P[{i}, {j}] at (x, y) = ({p.x:g}, {p.y:g}) "
-                f"has T = {p.truth:g}, I = {p.indeterminacy:g}, F = {p.falsity:g} and influences "
-                f"u in [{u0:g}, {u1:g}], w in [{w0:g}, {w1:g}].")
+        return (
+            f"{', '.join(self.memberships)}; order_u = {self.surface.order_u}, order_w = "
+            f"{self.surface.order_w}, {self.knot_kind} knots. P[{i}, {j}] at (x, y) = ({p.x:g}, {p.y:g}) "
+            f"has T = {p.truth:g}, I = {p.indeterminacy:g}, F = {p.falsity:g} and influences "
+            f"u in [{u0:g}, {u1:g}], w in [{w0:g}, {w1:g}]."
+        )
 
     def __str__(self):
         return self.text
 
 
-def explorer_state(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPLE_ORDERS["order_w"],
-                   knots="clamped", membership="truth", i=1, j=3):
+def explorer_state(
+    net=None,
+    order_u=EXAMPLE_ORDERS["order_u"],
+    order_w=EXAMPLE_ORDERS["order_w"],
+    knots="clamped",
+    membership="truth",
+    i=1,
+    j=3,
+):
     """The surface explorer's computation, without widgets.
 
     Parameters
@@ -116,8 +137,13 @@ def explorer_state(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPLE_
     i, j = _point(i, j, net.shape)
     surface = NBSplineSurface(net, order_u, order_w, knots_u=knots, knots_w=knots)
     fields = MEMBERSHIP_NAMES if membership == "all" else (membership,)
-    return ExplorerState(surface=surface, memberships=fields, point=(i, j),
-                         influence=surface.influence(i, j), knot_kind=knots)
+    return ExplorerState(
+        surface=surface,
+        memberships=fields,
+        point=(i, j),
+        influence=surface.influence(i, j),
+        knot_kind=knots,
+    )
 
 
 def edit_membership(net, field, i, j, text):
@@ -164,8 +190,10 @@ def edit_membership(net, field, i, j, text):
         try:
             value = float(text.strip())
         except ValueError:
-            raise ValueError(f"{field}[{i}, {j}] = {text.strip()!r} is not a number; "
-                             "type a degree between 0 and 1") from None
+            raise ValueError(
+                f"{field}[{i}, {j}] = {text.strip()!r} is not a number; "
+                "type a degree between 0 and 1"
+            ) from None
     else:
         value = text
     return net.replace(field, i, j, value)
@@ -183,10 +211,15 @@ def param_grid(surface, n=33):
     [0.0, 0.333, 0.5, 0.667, 1.0]
     """
     if not isinstance(surface, NBSplineSurface):
-        raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
+        raise TypeError(
+            f"surface must be an NBSplineSurface, got {type(surface).__name__}"
+        )
     n = _checks.integer(n, "n", minimum=2, maximum=_MAX_DRAWN)
     grids = []
-    for knots, (lo, hi) in ((surface.knots_u, surface.range_u), (surface.knots_w, surface.range_w)):
+    for knots, (lo, hi) in (
+        (surface.knots_u, surface.range_u),
+        (surface.knots_w, surface.range_w),
+    ):
         inner = [float(v) for v in knots if lo <= v <= hi]
         grids.append(np.unique(np.concatenate([np.linspace(lo, hi, n), inner])))
     return grids
@@ -211,9 +244,11 @@ class NurbsState(Frozen):
     def text(self):
         i, j = self.point
         v = self.values
-        return (f"h[{i}, {j}] = {self.weight:.3g} (every other weight 1): the Greville point of P[{i}, {j}] "
-                f"lands at (x, y) = ({v['x']:.3f}, {v['y']:.3f}); truth {v['truth']:.4f}, indeterminacy "
-                f"{v['indeterminacy']:.4f}, falsity {v['falsity']:.4f}")
+        return (
+            f"h[{i}, {j}] = {self.weight:.3g} (every other weight 1): the Greville point of P[{i}, {j}] "
+            f"lands at (x, y) = ({v['x']:.3f}, {v['y']:.3f}); truth {v['truth']:.4f}, indeterminacy "
+            f"{v['indeterminacy']:.4f}, falsity {v['falsity']:.4f}"
+        )
 
 
 def nurbs_state(net=None, order_u=4, order_w=3, i=1, j=1, weight=4.0):
@@ -261,7 +296,9 @@ def nurbs_state(net=None, order_u=4, order_w=3, i=1, j=1, weight=4.0):
     gw = float(greville(surface.knots_w, surface.order_w)[j])
     g = surface.evaluate([gu], [gw])
     values = {f: float(g[f][0, 0]) for f in FIELDS}
-    return NurbsState(surface=surface, point=(i, j), weight=weight, greville=(gu, gw), values=values)
+    return NurbsState(
+        surface=surface, point=(i, j), weight=weight, greville=(gu, gw), values=values
+    )
 
 
 # --------------------------------------------------------------------------- notebook 15: decisions
@@ -282,12 +319,16 @@ class DecisionState(Frozen):
     def text(self):
         r = self.ranking
         i, j = self.point
-        return (f"I of P[{i}, {j}] = {float(self.net.indeterminacy[i, j]):g}; ranked by {self.key}: best region "
-                f"{r.best.index} (mean score {r.best.score:.3f}), most indeterminate region "
-                f"{r.most_indeterminate.index}")
+        return (
+            f"I of P[{i}, {j}] = {float(self.net.indeterminacy[i, j]):g}; ranked by {self.key}: best region "
+            f"{r.best.index} (mean score {r.best.score:.3f}), most indeterminate region "
+            f"{r.most_indeterminate.index}"
+        )
 
 
-def decision_state(surface=None, i=0, j=1, indeterminacy=None, key="score", n_regions=(4, 4)):
+def decision_state(
+    surface=None, i=0, j=1, indeterminacy=None, key="score", n_regions=(4, 4)
+):
     """The ranking of regions after setting the indeterminacy of ``P_ij`` (notebook 15's explorer).
 
     Parameters
@@ -314,16 +355,25 @@ def decision_state(surface=None, i=0, j=1, indeterminacy=None, key="score", n_re
     from .decision import RANKING_KEYS, rank_regions
 
     if surface is None:
-        surface = NBSplineSurface(paper_example(), EXAMPLE_ORDERS["order_u"], EXAMPLE_ORDERS["order_w"])
+        surface = NBSplineSurface(
+            paper_example(), EXAMPLE_ORDERS["order_u"], EXAMPLE_ORDERS["order_w"]
+        )
     if not isinstance(surface, NBSplineSurface):
-        raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
+        raise TypeError(
+            f"surface must be an NBSplineSurface, got {type(surface).__name__}"
+        )
     key = _checks.choice(key, "key", RANKING_KEYS)
     net = surface.net
     i, j = _point(i, j, net.shape)
     if indeterminacy is not None:
         net = net.replace("indeterminacy", i, j, indeterminacy)
     edited = surface.with_net(net)
-    return DecisionState(surface=edited, point=(i, j), ranking=rank_regions(edited, n_regions, key=key), key=key)
+    return DecisionState(
+        surface=edited,
+        point=(i, j),
+        ranking=rank_regions(edited, n_regions, key=key),
+        key=key,
+    )
 
 
 # --------------------------------------------------------------------------- notebook 05: a curve
@@ -355,8 +405,10 @@ class CurveState(Frozen):
     @property
     def text(self):
         knots = ", ".join(f"{v:g}" for v in self.knots)
-        return (f"{len(self.polygon)} control points, order {self.order} (degree {self.degree}), "
-                f"{self.knot_kind} knots [{knots}]")
+        return (
+            f"{len(self.polygon)} control points, order {self.order} (degree {self.degree}), "
+            f"{self.knot_kind} knots [{knots}]"
+        )
 
 
 def curve_state(polygon, order=3, knots="clamped", n=201):
@@ -397,7 +449,9 @@ def curve_state(polygon, order=3, knots="clamped", n=201):
     if isinstance(polygon, NBSplineCurve):
         polygon = polygon.polygon
     if not isinstance(polygon, ControlPolygon):
-        raise TypeError(f"polygon must be a ControlPolygon or NBSplineCurve, got {type(polygon).__name__}")
+        raise TypeError(
+            f"polygon must be a ControlPolygon or NBSplineCurve, got {type(polygon).__name__}"
+        )
     n_ctrl = len(polygon)
     order, _ = validate_order(order, n_ctrl)
     knots = _checks.choice(knots, "knots", KNOT_KINDS)
@@ -406,5 +460,13 @@ def curve_state(polygon, order=3, knots="clamped", n=201):
     t = np.linspace(*parameter_range(vector, order), n)
     N = basis_matrix(t, vector, order)
     values = {f: N @ np.asarray(polygon.field(f), dtype=float) for f in FIELDS}
-    return CurveState(polygon=polygon, order=order, knot_kind=knots, knots=tuple(float(v) for v in vector), t=t,
-                      N=N, values=values, greville=greville(vector, order))
+    return CurveState(
+        polygon=polygon,
+        order=order,
+        knot_kind=knots,
+        knots=tuple(float(v) for v in vector),
+        t=t,
+        N=N,
+        values=values,
+        greville=greville(vector, order),
+    )

@@ -269,9 +269,9 @@ def _pair(value, name):
 def _resolve_knots(knots, n_u, n_w, order_u, order_w, bbox):
     if isinstance(knots, str):
         pair = "a pair of knot vectors"
-        return knots_of_kind(knots, n_u, order_u, bbox[0], alternative=pair), knots_of_kind(
-            knots, n_w, order_w, bbox[1], alternative=pair
-        )
+        return knots_of_kind(
+            knots, n_u, order_u, bbox[0], alternative=pair
+        ), knots_of_kind(knots, n_w, order_w, bbox[1], alternative=pair)
     try:
         knots_u, knots_w = knots
     except (TypeError, ValueError):
@@ -1001,7 +1001,8 @@ def fit_surface(
             gcv=gcv,
             residuals=residuals,
             rms={
-                name: float(np.sqrt(sq[m] / n)) for m, name in enumerate(MEMBERSHIP_NAMES)
+                name: float(np.sqrt(sq[m] / n))
+                for m, name in enumerate(MEMBERSHIP_NAMES)
             },
             max_abs={name: float(mx[m]) for m, name in enumerate(MEMBERSHIP_NAMES)},
             unconstrained=unconstrained,

@@ -74,6 +74,7 @@ from the sea points) lie outside their cells.
 >>> (m.truth + m.indeterminacy + m.falsity).round(12).tolist()   # 1 - (1 - e)(1 - I) = 1 - (1/2)(1/5)
 [[1.0, 0.9], [1.0, 1.0]]
 """
+
 from __future__ import annotations
 
 import math
@@ -101,8 +102,13 @@ __all__ = [
 EARTH_RADIUS_KM = 6371.0088
 """Mean Earth radius (IUGG arithmetic mean radius R1), kilometres."""
 
-SEA_RULE_DEFAULTS = {"depth_scale": 20.0, "height_scale": 20.0, "reach": 0.5, "flag_value": -1.0,
-                     "flag_indeterminacy": 0.5}
+SEA_RULE_DEFAULTS = {
+    "depth_scale": 20.0,
+    "height_scale": 20.0,
+    "reach": 0.5,
+    "flag_value": -1.0,
+    "flag_indeterminacy": 0.5,
+}
 """Default parameters of :func:`sea_memberships` (scales in metres, ``reach`` in grid steps)."""
 
 SIDES = ("below", "above")
@@ -136,8 +142,10 @@ def _first_outside(values, lo, hi):
 def _degrees(values, name, lo, hi, what):
     idx = _first_outside(values, lo, hi)
     if idx is not None:
-        raise ValueError(f"{_where(name, values, idx)} = {float(values[idx])!r} is not a {what}; "
-                         f"expected {lo:g} <= {name} <= {hi:g}")
+        raise ValueError(
+            f"{_where(name, values, idx)} = {float(values[idx])!r} is not a {what}; "
+            f"expected {lo:g} <= {name} <= {hi:g}"
+        )
     return values
 
 
@@ -146,28 +154,42 @@ def _latitudes(lat, name):
 
 
 def _longitudes(lon, name):
-    return _degrees(lon, name, -360.0, 360.0, "longitude in degrees (either -180..180 or 0..360)")
+    return _degrees(
+        lon, name, -360.0, 360.0, "longitude in degrees (either -180..180 or 0..360)"
+    )
 
 
 # --------------------------------------------------------------------------- projection
 def _projection(origin, true_scale_lat, radius_km):
     """The checked projection: ``lon0, lat0, kx, ky`` (kilometres per degree east on the map, and north)."""
-    if isinstance(origin, (str, bytes)) or not hasattr(origin, "__len__") or len(origin) != 2:
-        raise TypeError(f"origin = {_checks._describe(origin)}; expected a pair (lon0, lat0) in degrees")
+    if (
+        isinstance(origin, (str, bytes))
+        or not hasattr(origin, "__len__")
+        or len(origin) != 2
+    ):
+        raise TypeError(
+            f"origin = {_checks._describe(origin)}; expected a pair (lon0, lat0) in degrees"
+        )
     lon0 = _checks.real(origin[0], "origin[0] (lon0)", minimum=-360, maximum=360)
     lat0 = _checks.real(origin[1], "origin[1] (lat0)", minimum=-90, maximum=90)
     phi_s = _checks.real(true_scale_lat, "true_scale_lat")
     if not -90 < phi_s < 90:
-        raise ValueError(f"true_scale_lat = {phi_s!r}; expected -90 < true_scale_lat < 90 (cos > 0)")
+        raise ValueError(
+            f"true_scale_lat = {phi_s!r}; expected -90 < true_scale_lat < 90 (cos > 0)"
+        )
     radius = _checks.positive(radius_km, "radius_km")
     ky = radius * (math.pi / 180.0)
     if not (ky >= _TINY and math.isfinite(ky * 360.0)):
-        raise ValueError(f"radius_km = {radius!r} is outside the range a float can project with; expected "
-                         f"{_TINY * 180 / math.pi:.3g} <= radius_km <= {np.finfo(float).max / 2 / math.pi:.3g}")
+        raise ValueError(
+            f"radius_km = {radius!r} is outside the range a float can project with; expected "
+            f"{_TINY * 180 / math.pi:.3g} <= radius_km <= {np.finfo(float).max / 2 / math.pi:.3g}"
+        )
     kx = ky * math.cos(math.radians(phi_s))
     if not kx >= _TINY:
-        raise ValueError(f"true_scale_lat = {phi_s!r} with radius_km = {radius!r} makes a degree of longitude "
-                         f"{kx!r} km, below the smallest normal float; take a latitude further from the pole")
+        raise ValueError(
+            f"true_scale_lat = {phi_s!r} with radius_km = {radius!r} makes a degree of longitude "
+            f"{kx!r} km, below the smallest normal float; take a latitude further from the pole"
+        )
     return lon0, lat0, kx, ky
 
 
@@ -231,8 +253,10 @@ def project_lonlat(lon, lat, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
     try:
         lon, lat = np.broadcast_arrays(lon, lat)
     except ValueError:
-        raise ValueError(f"lon has shape {np.shape(lon)} and lat {np.shape(lat)}; they must broadcast") from None
-    dlon = (lon - lon0 + 180.0) % 360.0 - 180.0            # in [-180, 180): |x| <= 180 kx, finite
+        raise ValueError(
+            f"lon has shape {np.shape(lon)} and lat {np.shape(lat)}; they must broadcast"
+        ) from None
+    dlon = (lon - lon0 + 180.0) % 360.0 - 180.0  # in [-180, 180): |x| <= 180 kx, finite
     return kx * dlon, ky * (lat - lat0)
 
 
@@ -260,19 +284,25 @@ def unproject_xy(x, y, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
     try:
         x, y = np.broadcast_arrays(x, y)
     except ValueError:
-        raise ValueError(f"x has shape {np.shape(x)} and y {np.shape(y)}; they must broadcast") from None
+        raise ValueError(
+            f"x has shape {np.shape(x)} and y {np.shape(y)}; they must broadcast"
+        ) from None
     with np.errstate(over="ignore"):
         dlon = x / kx
         dlat = y / ky
     idx = _first_outside(dlon, -180.0, 180.0)
     if idx is not None:
-        raise ValueError(f"{_where('x', x, idx)} = {float(x[idx])!r} km is {float(dlon[idx]):.6g} degrees of "
-                         f"longitude from the origin; expected at most 180, i.e. |x| <= {180 * kx:.6g} km")
+        raise ValueError(
+            f"{_where('x', x, idx)} = {float(x[idx])!r} km is {float(dlon[idx]):.6g} degrees of "
+            f"longitude from the origin; expected at most 180, i.e. |x| <= {180 * kx:.6g} km"
+        )
     lat = lat0 + dlat
     idx = _first_outside(lat, -90.0, 90.0)
     if idx is not None:
-        raise ValueError(f"{_where('y', y, idx)} = {float(y[idx])!r} km is latitude {float(lat[idx]):.6g}; "
-                         f"expected -90 <= latitude <= 90 ({(-90 - lat0) * ky:.6g} <= y <= {(90 - lat0) * ky:.6g} km)")
+        raise ValueError(
+            f"{_where('y', y, idx)} = {float(y[idx])!r} km is latitude {float(lat[idx]):.6g}; "
+            f"expected -90 <= latitude <= 90 ({(-90 - lat0) * ky:.6g} <= y <= {(90 - lat0) * ky:.6g} km)"
+        )
     return lon0 + dlon, lat
 
 
@@ -283,8 +313,10 @@ def _increasing(v, name):
     drops = np.flatnonzero(~(np.diff(v) > 0))
     if drops.size:
         a = int(drops[0]) + 1
-        raise ValueError(f"{name} must increase, but {name}[{a}] = {float(v[a])!r} <= "
-                         f"{name}[{a - 1}] = {float(v[a - 1])!r}")
+        raise ValueError(
+            f"{name} must increase, but {name}[{a}] = {float(v[a])!r} <= "
+            f"{name}[{a - 1}] = {float(v[a - 1])!r}"
+        )
     return v
 
 
@@ -326,14 +358,27 @@ class ElevationGrid(Frozen):
     def __post_init__(self):
         lon = _increasing(_longitudes(_checks.reals(self.lon, "lon"), "lon"), "lon")
         lat = _increasing(_latitudes(_checks.reals(self.lat, "lat"), "lat"), "lat")
-        height = _checks.reals(self.height, "height", ndim=2, shape=(lat.size, lon.size))
+        height = _checks.reals(
+            self.height, "height", ndim=2, shape=(lat.size, lon.size)
+        )
         x = _checks.reals(self.x, "x", shape=(lon.size,))
         y = _checks.reals(self.y, "y", shape=(lat.size,))
-        lon0, lat0, _, _ = _projection(self.origin, self.true_scale_lat, EARTH_RADIUS_KM)
+        lon0, lat0, _, _ = _projection(
+            self.origin, self.true_scale_lat, EARTH_RADIUS_KM
+        )
         if not isinstance(self.source, str):
-            raise TypeError(f"source = {_checks._describe(self.source)}; expected a string")
-        for name, value in (("lon", lon), ("lat", lat), ("height", height), ("x", x), ("y", y),
-                            ("origin", (lon0, lat0)), ("true_scale_lat", float(self.true_scale_lat))):
+            raise TypeError(
+                f"source = {_checks._describe(self.source)}; expected a string"
+            )
+        for name, value in (
+            ("lon", lon),
+            ("lat", lat),
+            ("height", height),
+            ("x", x),
+            ("y", y),
+            ("origin", (lon0, lat0)),
+            ("true_scale_lat", float(self.true_scale_lat)),
+        ):
             object.__setattr__(self, name, value)
         super().__post_init__()
 
@@ -363,9 +408,17 @@ class ElevationGrid(Frozen):
         ([99.0, 2.0, 3.0, 4.0], [[1.0, 2.0], [3.0, 4.0]])
         """
         step = _checks.integer(step, "step", minimum=1)
-        values = self.height if values is None else _checks.reals(values, "values", ndim=2, shape=self.shape)
-        xx, yy = np.meshgrid(self.x[::step], self.y[::step])      # new arrays
-        return xx.ravel(), yy.ravel(), np.array(values[::step, ::step], dtype=np.float64).ravel()
+        values = (
+            self.height
+            if values is None
+            else _checks.reals(values, "values", ndim=2, shape=self.shape)
+        )
+        xx, yy = np.meshgrid(self.x[::step], self.y[::step])  # new arrays
+        return (
+            xx.ravel(),
+            yy.ravel(),
+            np.array(values[::step, ::step], dtype=np.float64).ravel(),
+        )
 
 
 def elevation_grid(lon, lat, height, origin=None, true_scale_lat=None, source=""):
@@ -395,8 +448,16 @@ def elevation_grid(lon, lat, height, origin=None, true_scale_lat=None, source=""
     _, y = project_lonlat(np.full(lat.size, float(lon[0])), lat, origin, true_scale_lat)
     if not isinstance(source, str):
         raise TypeError(f"source = {_checks._describe(source)}; expected a string")
-    return ElevationGrid(lon=lon, lat=lat, height=height, x=x, y=y, origin=(float(origin[0]), float(origin[1])),
-                         true_scale_lat=float(true_scale_lat), source=source)
+    return ElevationGrid(
+        lon=lon,
+        lat=lat,
+        height=height,
+        x=x,
+        y=y,
+        origin=(float(origin[0]), float(origin[1])),
+        true_scale_lat=float(true_scale_lat),
+        source=source,
+    )
 
 
 def load_topobathy(origin=(234.0, 48.0), true_scale_lat=49.0):
@@ -424,9 +485,14 @@ def load_topobathy(origin=(234.0, 48.0), true_scale_lat=49.0):
 
     with cbook.get_sample_data("topobathy.npz") as data:
         lon, lat, topo = data["longitude"], data["latitude"], data["topo"]
-    return elevation_grid(lon.astype(np.float64), lat.astype(np.float64), topo.astype(np.float64),
-                          origin=origin, true_scale_lat=true_scale_lat,
-                          source="matplotlib sample data topobathy.npz")
+    return elevation_grid(
+        lon.astype(np.float64),
+        lat.astype(np.float64),
+        topo.astype(np.float64),
+        origin=origin,
+        true_scale_lat=true_scale_lat,
+        source="matplotlib sample data topobathy.npz",
+    )
 
 
 # --------------------------------------------------------------------------- the rule
@@ -471,10 +537,10 @@ class GridMemberships(Frozen):
 
 # the four grid lines from a point to its neighbours: (the point's slice, the neighbour's slice)
 _NEIGHBOURS = (
-    ((slice(None), slice(None, -1)), (slice(None), slice(1, None))),   # east
-    ((slice(None), slice(1, None)), (slice(None), slice(None, -1))),   # west
-    ((slice(None, -1), slice(None)), (slice(1, None), slice(None))),   # north (next row)
-    ((slice(1, None), slice(None)), (slice(None, -1), slice(None))),   # south
+    ((slice(None), slice(None, -1)), (slice(None), slice(1, None))),  # east
+    ((slice(None), slice(1, None)), (slice(None), slice(None, -1))),  # west
+    ((slice(None, -1), slice(None)), (slice(1, None), slice(None))),  # north (next row)
+    ((slice(1, None), slice(None)), (slice(None, -1), slice(None))),  # south
 )
 
 
@@ -496,7 +562,7 @@ def _crossing(sign, size, reach):
             t[~opposite] = np.inf
             np.minimum(tmin[mine], t, out=tmin[mine])
             del opposite, t
-        np.divide(tmin, reach, out=tmin)      # a tiny reach may overflow: inf, then c = 0
+        np.divide(tmin, reach, out=tmin)  # a tiny reach may overflow: inf, then c = 0
     np.subtract(1.0, tmin, out=tmin)
     np.maximum(tmin, 0.0, out=tmin)
     return tmin
@@ -504,9 +570,13 @@ def _crossing(sign, size, reach):
 
 def _rule(heights, level, side, scales, reach, flag_value, flag_indeterminacy, names):
     """The checked rule; ``names`` are the caller's parameter names (for messages and the rule text)."""
-    h = _checks.reals(heights, names["heights"], ndim=2)       # a new float64 array: our work buffer
+    h = _checks.reals(
+        heights, names["heights"], ndim=2
+    )  # a new float64 array: our work buffer
     if h.size == 0:
-        raise ValueError(f"{names['heights']} has shape {h.shape}; expected at least one value")
+        raise ValueError(
+            f"{names['heights']} has shape {h.shape}; expected at least one value"
+        )
     level = _checks.real(level, names["level"])
     side = _checks.choice(side, "side", SIDES)
     s_true = _checks.positive(scales[0], names["true"])
@@ -517,7 +587,9 @@ def _rule(heights, level, side, scales, reach, flag_value, flag_indeterminacy, n
     if flag_value is not None:
         flag_value = _checks.real(flag_value, "flag_value")
     f = _checks.membership(flag_indeterminacy, "flag_indeterminacy")
-    flagged = (h == flag_value) if flag_value is not None else np.zeros(h.shape, dtype=bool)
+    flagged = (
+        (h == flag_value) if flag_value is not None else np.zeros(h.shape, dtype=bool)
+    )
     # a quarter of the margin (positive on the side that makes the proposition true): no overflow below
     q = h
     del h
@@ -540,7 +612,9 @@ def _rule(heights, level, side, scales, reach, flag_value, flag_indeterminacy, n
         del true_side
         np.multiply(evidence, 4.0, out=evidence)
     np.minimum(evidence, 1.0, out=evidence)
-    evidence[flagged & (sign != 0)] = 1.0               # a flag keeps its sign and loses its magnitude
+    evidence[flagged & (sign != 0)] = (
+        1.0  # a flag keeps its sign and loses its magnitude
+    )
     evidence = readonly(evidence)
     # indeterminacy: either reason (the level in the cell, a flagged value) leaves the answer open
     indeterminacy = np.array(crossing)
@@ -557,18 +631,39 @@ def _rule(heights, level, side, scales, reach, flag_value, flag_indeterminacy, n
     falsity[sign >= 0] = 0.0
     falsity = readonly(falsity)
     del sign
-    flag_text = (f"; points at exactly {flag_value:g} are flagged (evidence 1 on their side, "
-                 f"I at least {f:g})" if flag_value is not None else "")
-    rule = (f"'height {side} {level:g}': e = min(1, |margin| / ({s_true:g} on the true side, {s_false:g} on "
-            f"the false side)); c = 1 - t/{reach:g}, t the grid steps to the level line of the linear "
-            f"interpolant{flag_text}; I = 1 - (1 - c)(1 - flag term); T = e (1 - I) where the margin is "
-            f"positive, F = e (1 - I) where it is negative")
-    return GridMemberships(truth=truth, indeterminacy=indeterminacy, falsity=falsity, evidence=evidence,
-                           crossing=crossing, flagged=flagged, rule=rule)
+    flag_text = (
+        f"; points at exactly {flag_value:g} are flagged (evidence 1 on their side, "
+        f"I at least {f:g})"
+        if flag_value is not None
+        else ""
+    )
+    rule = (
+        f"'height {side} {level:g}': e = min(1, |margin| / ({s_true:g} on the true side, {s_false:g} on "
+        f"the false side)); c = 1 - t/{reach:g}, t the grid steps to the level line of the linear "
+        f"interpolant{flag_text}; I = 1 - (1 - c)(1 - flag term); T = e (1 - I) where the margin is "
+        f"positive, F = e (1 - I) where it is negative"
+    )
+    return GridMemberships(
+        truth=truth,
+        indeterminacy=indeterminacy,
+        falsity=falsity,
+        evidence=evidence,
+        crossing=crossing,
+        flagged=flagged,
+        rule=rule,
+    )
 
 
-def level_memberships(heights, level=0.0, side="below", truth_scale=20.0, falsity_scale=20.0, reach=0.5,
-                      flag_value=None, flag_indeterminacy=0.5):
+def level_memberships(
+    heights,
+    level=0.0,
+    side="below",
+    truth_scale=20.0,
+    falsity_scale=20.0,
+    reach=0.5,
+    flag_value=None,
+    flag_indeterminacy=0.5,
+):
     r"""Truth, indeterminacy and falsity of "the height is below (or above) ``level``" on a grid.
 
     The margin is ``d = level - h`` (``side="below"``) or ``d = h - level``
@@ -648,13 +743,36 @@ def level_memberships(heights, level=0.0, side="below", truth_scale=20.0, falsit
     ...
     ValueError: reach = 2.0; expected 0 < reach <= 1 (grid steps)
     """
-    names = {"heights": "heights", "level": "level", "true": "truth_scale", "false": "falsity_scale"}
-    return _rule(heights, level, side, (truth_scale, falsity_scale), reach, flag_value, flag_indeterminacy,
-                 names)
+    names = {
+        "heights": "heights",
+        "level": "level",
+        "true": "truth_scale",
+        "false": "falsity_scale",
+    }
+    return _rule(
+        heights,
+        level,
+        side,
+        (truth_scale, falsity_scale),
+        reach,
+        flag_value,
+        flag_indeterminacy,
+        names,
+    )
 
 
-def sea_memberships(heights, depth_scale=20.0, height_scale=20.0, reach=0.5, flag_value=-1.0,
-                    flag_indeterminacy=0.5, sea_level=0.0, *, border_scale=None, relief_scale=None):
+def sea_memberships(
+    heights,
+    depth_scale=20.0,
+    height_scale=20.0,
+    reach=0.5,
+    flag_value=-1.0,
+    flag_indeterminacy=0.5,
+    sea_level=0.0,
+    *,
+    border_scale=None,
+    relief_scale=None,
+):
     """The proposition *"this place is sea"*: :func:`level_memberships` below ``sea_level``.
 
     Depth is evidence for sea and height evidence against, each full at
@@ -692,16 +810,37 @@ def sea_memberships(heights, depth_scale=20.0, height_scale=20.0, reach=0.5, fla
     ...
     ValueError: depth_scale = -5.0; expected a finite number > 0
     """
-    legacy = [name for name, v in (("border_scale", border_scale), ("relief_scale", relief_scale))
-              if v is not None]
-    if border_scale is not None:  # checked as before, so a widget still refuses what it refused
+    legacy = [
+        name
+        for name, v in (("border_scale", border_scale), ("relief_scale", relief_scale))
+        if v is not None
+    ]
+    if (
+        border_scale is not None
+    ):  # checked as before, so a widget still refuses what it refused
         _checks.positive(border_scale, "border_scale")
     if relief_scale is not None:
         _checks.positive(relief_scale, "relief_scale", finite=False)
     if legacy:
-        warnings.warn(f"{' and '.join(legacy)} belonged to the earlier sea rule and are ignored; the rule's "
-                      f"parameters are depth_scale, height_scale, reach, flag_value, flag_indeterminacy",
-                      FutureWarning, stacklevel=2)
-    names = {"heights": "heights", "level": "sea_level", "true": "depth_scale", "false": "height_scale"}
-    return _rule(heights, sea_level, "below", (depth_scale, height_scale), reach, flag_value,
-                 flag_indeterminacy, names)
+        warnings.warn(
+            f"{' and '.join(legacy)} belonged to the earlier sea rule and are ignored; the rule's "
+            f"parameters are depth_scale, height_scale, reach, flag_value, flag_indeterminacy",
+            FutureWarning,
+            stacklevel=2,
+        )
+    names = {
+        "heights": "heights",
+        "level": "sea_level",
+        "true": "depth_scale",
+        "false": "height_scale",
+    }
+    return _rule(
+        heights,
+        sea_level,
+        "below",
+        (depth_scale, height_scale),
+        reach,
+        flag_value,
+        flag_indeterminacy,
+        names,
+    )

@@ -63,6 +63,7 @@ Examples
 >>> bool(np.allclose(g.truth, data.truth))
 True
 """
+
 from __future__ import annotations
 
 import warnings
@@ -245,27 +246,46 @@ class InterpolatedSurface(Frozen):
 
     def __post_init__(self):
         if not isinstance(self.control, ControlGrid):
-            raise TypeError(f"control must be a ControlGrid, got {type(self.control).__name__}")
+            raise TypeError(
+                f"control must be a ControlGrid, got {type(self.control).__name__}"
+            )
         n_u, n_w = self.control.shape
         order_u, _ = _checks.order(self.order_u, n_u, "order_u", along="u")
         order_w, _ = _checks.order(self.order_w, n_w, "order_w", along="w")
         knots_u = validate_knots(self.knots_u, n_u, order_u, "knots_u")
         knots_w = validate_knots(self.knots_w, n_w, order_w, "knots_w")
         tol = _checks.real(self.tol, "tol", minimum=0)
-        for name, value in (("order_u", order_u), ("order_w", order_w), ("knots_u", knots_u),
-                            ("knots_w", knots_w), ("tol", tol)):
+        for name, value in (
+            ("order_u", order_u),
+            ("order_w", order_w),
+            ("knots_u", knots_u),
+            ("knots_w", knots_w),
+            ("tol", tol),
+        ):
             object.__setattr__(self, name, value)
         net = _as_net_if_valid(self.control, tol)
-        surface = None if net is None else NBSplineSurface(net, order_u, order_w, knots_u, knots_w)
+        surface = (
+            None
+            if net is None
+            else NBSplineSurface(net, order_u, order_w, knots_u, knots_w)
+        )
         object.__setattr__(self, "net", self.control if net is None else net)
         object.__setattr__(self, "surface", surface)
         object.__setattr__(self, "valid", net is not None)
-        object.__setattr__(self, "check_params", (
-            _check_grid(knots_u, order_u, self.params_u, self.samples_per_span),
-            _check_grid(knots_w, order_w, self.params_w, self.samples_per_span),
-        ))
+        object.__setattr__(
+            self,
+            "check_params",
+            (
+                _check_grid(knots_u, order_u, self.params_u, self.samples_per_span),
+                _check_grid(knots_w, order_w, self.params_w, self.samples_per_span),
+            ),
+        )
         object.__setattr__(self, "violations", tuple(self._find_violations()))
-        object.__setattr__(self, "surface_valid", not any(v.where == "surface" for v in self.violations))
+        object.__setattr__(
+            self,
+            "surface_valid",
+            not any(v.where == "surface" for v in self.violations),
+        )
         super().__post_init__()
 
     # -- what holds for any control values ----------------------------------------
@@ -292,7 +312,11 @@ class InterpolatedSurface(Frozen):
     def params(self, n_u=41, n_w=None):
         """Equally spaced parameters over both ranges, ``(u, w)``."""
         n_u = _checks.integer(n_u, "n_u", minimum=1, maximum=_checks.MAX_CTRL)
-        n_w = n_u if n_w is None else _checks.integer(n_w, "n_w", minimum=1, maximum=_checks.MAX_CTRL)
+        n_w = (
+            n_u
+            if n_w is None
+            else _checks.integer(n_w, "n_w", minimum=1, maximum=_checks.MAX_CTRL)
+        )
         return np.linspace(*self.range_u, n_u), np.linspace(*self.range_w, n_w)
 
     def basis(self, u, w, du=0, dw=0):
@@ -302,8 +326,10 @@ class InterpolatedSurface(Frozen):
         u, w = as_params(u, "u"), as_params(w, "w")
         check_in_range(u, self.knots_u, self.order_u, "u")
         check_in_range(w, self.knots_w, self.order_w, "w")
-        return (basis_matrix_fast(u, self.knots_u, self.order_u, du),
-                basis_matrix_fast(w, self.knots_w, self.order_w, dw))
+        return (
+            basis_matrix_fast(u, self.knots_u, self.order_u, du),
+            basis_matrix_fast(w, self.knots_w, self.order_w, dw),
+        )
 
     def matrix_form(self, u, w, field="truth"):
         """``N``, ``P``, ``M`` of equation (16) for one field, on the grid ``u x w``."""
@@ -321,7 +347,9 @@ class InterpolatedSurface(Frozen):
         """All five fields at paired parameters ``(u[a], w[a])`` (a :class:`~nblib.SurfacePoints`)."""
         u, w = as_params(u, "u"), as_params(w, "w")
         if u.shape != w.shape:
-            raise ValueError(f"u and w must have the same length, got {u.size} and {w.size}")
+            raise ValueError(
+                f"u and w must have the same length, got {u.size} and {w.size}"
+            )
         N, M = self.basis(u, w)
         out = {f: np.einsum("ai,ij,aj->a", N, self.control.field(f), M) for f in FIELDS}
         return SurfacePoints(u=u, w=w, **out)
@@ -330,11 +358,15 @@ class InterpolatedSurface(Frozen):
         """Parameter rectangle ``((u0, u1), (w0, w1))`` where control value ``[i, j]`` acts."""
         i = _checks.index(i, "i", self.control.shape[0])
         j = _checks.index(j, "j", self.control.shape[1])
-        return support(self.knots_u, self.order_u, i), support(self.knots_w, self.order_w, j)
+        return support(self.knots_u, self.order_u, i), support(
+            self.knots_w, self.order_w, j
+        )
 
     def with_net(self, net):
         """A plain ``NBSplineSurface`` with the same orders and knots on another net."""
-        return NBSplineSurface(net, self.order_u, self.order_w, self.knots_u, self.knots_w)
+        return NBSplineSurface(
+            net, self.order_u, self.order_w, self.knots_u, self.knots_w
+        )
 
     def _find_violations(self):
         tol = self.tol
@@ -342,7 +374,9 @@ class InterpolatedSurface(Frozen):
             arr = self.control.field(name)
             for i, j in np.argwhere((arr < -tol) | (arr > 1 + tol)):
                 value = float(arr[i, j])
-                yield Violation("control", name, (int(i), int(j)), value, 0.0 if value < 0 else 1.0)
+                yield Violation(
+                    "control", name, (int(i), int(j)), value, 0.0 if value < 0 else 1.0
+                )
         if self.valid:
             return  # convex hull: the surface cannot leave [0, 1]
         u, w = self.check_params
@@ -351,13 +385,19 @@ class InterpolatedSurface(Frozen):
             vals = grid[name]
             a, b = np.unravel_index(np.argmin(vals), vals.shape)
             if vals[a, b] < -tol:
-                yield Violation("surface", name, (float(u[a]), float(w[b])), float(vals[a, b]), 0.0)
+                yield Violation(
+                    "surface", name, (float(u[a]), float(w[b])), float(vals[a, b]), 0.0
+                )
             a, b = np.unravel_index(np.argmax(vals), vals.shape)
             if vals[a, b] > 1 + tol:
-                yield Violation("surface", name, (float(u[a]), float(w[b])), float(vals[a, b]), 1.0)
+                yield Violation(
+                    "surface", name, (float(u[a]), float(w[b])), float(vals[a, b]), 1.0
+                )
 
     def __repr__(self):
-        state = "valid" if self.valid else f"NOT valid: {len(self.violations)} violation(s)"
+        state = (
+            "valid" if self.valid else f"NOT valid: {len(self.violations)} violation(s)"
+        )
         return (
             f"InterpolatedSurface(data {self.data.shape}, order_u={self.order_u}, order_w={self.order_w}, "
             f"parameterization={self.parameterization!r}, {state})"
@@ -370,7 +410,9 @@ def _as_net_if_valid(control, tol):
         arr = fields[name]
         if np.any((arr < -tol) | (arr > 1 + tol)):
             return None
-        fields[name] = np.clip(arr, 0.0, 1.0)  # only rounding-level (<= tol) excursions are clipped
+        fields[name] = np.clip(
+            arr, 0.0, 1.0
+        )  # only rounding-level (<= tol) excursions are clipped
     return ControlNet(**fields)
 
 
@@ -384,9 +426,13 @@ def _check_grid(knots, order, params, per_span):
 def _chord_params(x, y, power, direction):
     """Chord-length (power 1) or centripetal (power 1/2) parameters along axis 0, averaged over axis 1."""
     scale = max(float(np.abs(x).max()), float(np.abs(y).max()))
-    if scale > 1e300:  # chord lengths are scale-free; differences of huge coordinates would overflow
+    if (
+        scale > 1e300
+    ):  # chord lengths are scale-free; differences of huge coordinates would overflow
         x, y = x / scale, y / scale
-    steps = (np.hypot(np.diff(x, axis=0), np.diff(y, axis=0)) ** power).T  # (n_lines, n_points - 1)
+    steps = (
+        np.hypot(np.diff(x, axis=0), np.diff(y, axis=0)) ** power
+    ).T  # (n_lines, n_points - 1)
     totals = steps.sum(axis=1)
     keep = totals > 0
     if not keep.any():
@@ -394,7 +440,9 @@ def _chord_params(x, y, power, direction):
             f"every data point coincides with its neighbour along {direction}: chord-length "
             f"parameters are undefined; use parameterization='uniform'"
         )
-    cum = np.concatenate([np.zeros((int(keep.sum()), 1)), np.cumsum(steps[keep], axis=1)], axis=1)
+    cum = np.concatenate(
+        [np.zeros((int(keep.sum()), 1)), np.cumsum(steps[keep], axis=1)], axis=1
+    )
     params = (cum / totals[keep, None]).mean(axis=0)
     params[0], params[-1] = 0.0, 1.0
     repeats = np.flatnonzero(np.diff(params) <= 0)
@@ -431,9 +479,16 @@ def interpolation_params(data, parameterization="chord"):
     [0.0, 0.5, 1.0]
     """
     if not isinstance(data, ControlNet):
-        raise TypeError(f"data must be a ControlNet (a grid of neutrosophic data points), got {type(data).__name__}")
-    if not isinstance(parameterization, str) or parameterization not in PARAMETERIZATIONS:
-        raise ValueError(f"parameterization = {parameterization!r}; expected one of {PARAMETERIZATIONS}")
+        raise TypeError(
+            f"data must be a ControlNet (a grid of neutrosophic data points), got {type(data).__name__}"
+        )
+    if (
+        not isinstance(parameterization, str)
+        or parameterization not in PARAMETERIZATIONS
+    ):
+        raise ValueError(
+            f"parameterization = {parameterization!r}; expected one of {PARAMETERIZATIONS}"
+        )
     n_u, n_w = data.shape
     if parameterization == "uniform":
         return np.linspace(0.0, 1.0, n_u), np.linspace(0.0, 1.0, n_w)
@@ -462,7 +517,9 @@ def averaged_knots(params, order):
     order = _checks.integer(order, "order", minimum=1, maximum=max(u.size, 1))
     if np.any(np.diff(u) < 0):
         a = int(np.flatnonzero(np.diff(u) < 0)[0]) + 1
-        raise ValueError(f"params must be non-decreasing, but params[{a}] = {float(u[a])!r} < params[{a - 1}]")
+        raise ValueError(
+            f"params must be non-decreasing, but params[{a}] = {float(u[a])!r} < params[{a - 1}]"
+        )
     degree = order - 1
     inner = [u[j : j + degree].mean() for j in range(1, u.size - degree)]
     return np.concatenate([np.full(order, u[0]), inner, np.full(order, u[-1])])
@@ -471,22 +528,42 @@ def averaged_knots(params, order):
 def _warning_text(surface):
     parts = []
     for name in MEMBERSHIP_NAMES:
-        bad = [v for v in surface.violations if v.where == "control" and v.field == name]
+        bad = [
+            v for v in surface.violations if v.where == "control" and v.field == name
+        ]
         if bad:
             arr = surface.control.field(name)
-            parts.append(f"{len(bad)} control {name} value(s) outside [0, 1] (range "
-                         f"[{arr.min():.4g}, {arr.max():.4g}], first at [{bad[0].index[0]}, {bad[0].index[1]}])")
-    text = "the interpolating control net is not a valid neutrosophic net: " + "; ".join(parts)
+            parts.append(
+                f"{len(bad)} control {name} value(s) outside [0, 1] (range "
+                f"[{arr.min():.4g}, {arr.max():.4g}], first at [{bad[0].index[0]}, {bad[0].index[1]}])"
+            )
+    text = (
+        "the interpolating control net is not a valid neutrosophic net: "
+        + "; ".join(parts)
+    )
     on_surface = [str(v) for v in surface.violations if v.where == "surface"]
     if on_surface:
-        text += ". The surface itself leaves [0, 1] between the data: " + "; ".join(on_surface)
+        text += ". The surface itself leaves [0, 1] between the data: " + "; ".join(
+            on_surface
+        )
     else:
         text += ". The surface stays in [0, 1] on the sampling grid"
-    return text + " (see .violations; a least-squares fit, nblib.fit_surface, stays in [0, 1])"
+    return (
+        text
+        + " (see .violations; a least-squares fit, nblib.fit_surface, stays in [0, 1])"
+    )
 
 
-def interpolate_surface(data, order_u, order_w, parameterization="chord", *, tol=1e-12,
-                        samples_per_span=8, warn=True):
+def interpolate_surface(
+    data,
+    order_u,
+    order_w,
+    parameterization="chord",
+    *,
+    tol=1e-12,
+    samples_per_span=8,
+    warn=True,
+):
     r"""The neutrosophic B-spline surface through every point of a data grid.
 
     Solves ``N P_f M^T = D_f`` for the control values of all five fields
@@ -551,14 +628,22 @@ def interpolate_surface(data, order_u, order_w, parameterization="chord", *, tol
     True
     """
     if not isinstance(data, ControlNet):
-        raise TypeError(f"data must be a ControlNet (a grid of neutrosophic data points), got {type(data).__name__}")
+        raise TypeError(
+            f"data must be a ControlNet (a grid of neutrosophic data points), got {type(data).__name__}"
+        )
     n_u, n_w = data.shape
-    order_u, _ = _checks.order(order_u, n_u, "order_u", minimum=2, along="u", what="data points")  # degree >= 1
-    order_w, _ = _checks.order(order_w, n_w, "order_w", minimum=2, along="w", what="data points")
+    order_u, _ = _checks.order(
+        order_u, n_u, "order_u", minimum=2, along="u", what="data points"
+    )  # degree >= 1
+    order_w, _ = _checks.order(
+        order_w, n_w, "order_w", minimum=2, along="w", what="data points"
+    )
     tol = _checks.real(tol, "tol", minimum=0)
     if not tol < 0.5:
         raise ValueError(f"tol = {tol!r}; expected a small number 0 <= tol < 0.5")
-    samples_per_span = _checks.integer(samples_per_span, "samples_per_span", minimum=1, maximum=10_000)
+    samples_per_span = _checks.integer(
+        samples_per_span, "samples_per_span", minimum=1, maximum=10_000
+    )
     params_u, params_w = interpolation_params(data, parameterization)
     knots_u = averaged_knots(params_u, order_u)
     knots_w = averaged_knots(params_w, order_w)
@@ -568,15 +653,26 @@ def interpolate_surface(data, order_u, order_w, parameterization="chord", *, tol
     for name in FIELDS:
         D = np.asarray(data.field(name))
         with np.errstate(over="ignore", invalid="ignore"):
-            control[name] = np.linalg.solve(M, np.linalg.solve(N, D).T).T  # N^{-1} D M^{-T}
+            control[name] = np.linalg.solve(
+                M, np.linalg.solve(N, D).T
+            ).T  # N^{-1} D M^{-T}
         if not np.isfinite(control[name]).all():
             raise ValueError(
                 f"the control {name} values overflow the float range (data too close to 1.8e308 "
                 "for this parameterization); rescale the data"
             )
     surface = InterpolatedSurface(
-        ControlGrid(**control), order_u, order_w, knots_u, knots_w, data=data, params_u=params_u,
-        params_w=params_w, parameterization=parameterization, tol=tol, samples_per_span=samples_per_span,
+        ControlGrid(**control),
+        order_u,
+        order_w,
+        knots_u,
+        knots_w,
+        data=data,
+        params_u=params_u,
+        params_w=params_w,
+        parameterization=parameterization,
+        tol=tol,
+        samples_per_span=samples_per_span,
     )
     if warn and not surface.valid:
         warnings.warn(_warning_text(surface), NeutrosophicValidityWarning, stacklevel=2)

@@ -6,6 +6,7 @@ basis functions of a given **order** (``degree = order - 1``) has
 *parameter range* ``[t_{order-1}, t_{n_ctrl}]``; outside it fewer than
 ``order`` functions overlap and the sum drops below one.
 """
+
 from __future__ import annotations
 
 from collections.abc import Mapping
@@ -45,7 +46,11 @@ def validate_order(order, n_ctrl, name="order"):
 
 
 def _validate_domain(domain):
-    if isinstance(domain, (str, bytes, set, frozenset)) or not hasattr(domain, "__len__") or len(domain) != 2:
+    if (
+        isinstance(domain, (str, bytes, set, frozenset))
+        or not hasattr(domain, "__len__")
+        or len(domain) != 2
+    ):
         raise TypeError(f"domain must be a pair (start, end), got {domain!r}")
     a, b = (_checks.real(v, f"domain[{i}]") for i, v in enumerate(domain))
     if not a < b:
@@ -93,7 +98,9 @@ def clamped_knots(n_ctrl, order, domain=(0.0, 1.0)):
     a, b = _validate_domain(domain)
     inner = np.linspace(a, b, n_ctrl - order + 2)
     knots = np.concatenate([np.full(order - 1, a), inner, np.full(order - 1, b)])
-    return _knot_vector(knots, n_ctrl, order)  # spans a float can carry (no subnormal span)
+    return _knot_vector(
+        knots, n_ctrl, order
+    )  # spans a float can carry (no subnormal span)
 
 
 def uniform_knots(n_ctrl, order, domain=(0.0, 1.0)):
@@ -170,15 +177,28 @@ def _knot_array(knots, name):
         if knots.ndim != 1:
             raise ValueError(f"{name} must be one-dimensional, got shape {knots.shape}")
         return knots.astype(np.float64, copy=True)
-    if knots is None or isinstance(knots, (str, bytes)) or not hasattr(knots, "__len__"):
-        raise TypeError(f"{name} must be a sequence of numbers, got {type(knots).__name__}")
+    if (
+        knots is None
+        or isinstance(knots, (str, bytes))
+        or not hasattr(knots, "__len__")
+    ):
+        raise TypeError(
+            f"{name} must be a sequence of numbers, got {type(knots).__name__}"
+        )
     if isinstance(knots, (set, frozenset, Mapping)):
-        raise TypeError(f"{name} must be an ordered sequence of numbers, got {type(knots).__name__}")
+        raise TypeError(
+            f"{name} must be an ordered sequence of numbers, got {type(knots).__name__}"
+        )
     values = list(knots)
     for i, v in enumerate(values):
         if hasattr(v, "__len__") and not isinstance(v, (str, bytes)):
-            raise ValueError(f"{name} must be one-dimensional; {name}[{i}] = {_checks._describe(v)} is a sequence")
-    return np.array([_checks._real_scalar(v, f"{name}[{i}]") for i, v in enumerate(values)], dtype=np.float64)
+            raise ValueError(
+                f"{name} must be one-dimensional; {name}[{i}] = {_checks._describe(v)} is a sequence"
+            )
+    return np.array(
+        [_checks._real_scalar(v, f"{name}[{i}]") for i, v in enumerate(values)],
+        dtype=np.float64,
+    )
 
 
 def _knot_vector(knots, n_ctrl, order_, name="knots"):
@@ -188,7 +208,9 @@ def _knot_vector(knots, n_ctrl, order_, name="knots"):
     bad = np.flatnonzero(~np.isfinite(t))
     if bad.size:
         i = int(bad[0])
-        raise ValueError(f"{name}[{i}] = {float(t[i])!r} is not finite; expected finite real knots")
+        raise ValueError(
+            f"{name}[{i}] = {float(t[i])!r} is not finite; expected finite real knots"
+        )
     if t.size != n_ctrl + order_:
         raise ValueError(
             f"{name}: expected n_ctrl + order = {n_ctrl} + {order_} = {n_ctrl + order_} knots, got {t.size}"
@@ -249,10 +271,18 @@ def validate_knots_for_order(knots, order_, name="knots"):
     ValueError: 2 knots cannot carry a basis of order 2; expected at least order + 1 = 3 knots
     """
     order_ = _checks.integer(order_, "order")
-    if knots is None or isinstance(knots, (str, bytes)) or not hasattr(knots, "__len__"):
-        raise TypeError(f"{name} must be a sequence of numbers, got {type(knots).__name__}")
+    if (
+        knots is None
+        or isinstance(knots, (str, bytes))
+        or not hasattr(knots, "__len__")
+    ):
+        raise TypeError(
+            f"{name} must be a sequence of numbers, got {type(knots).__name__}"
+        )
     if order_ < 1:
-        raise ValueError(f"order = {order_}; expected an order >= 1 (order = degree + 1)")
+        raise ValueError(
+            f"order = {order_}; expected an order >= 1 (order = degree + 1)"
+        )
     knots = _knot_array(knots, name)  # entries checked before the length
     n_ctrl = len(knots) - order_
     if n_ctrl < 1:
@@ -300,7 +330,9 @@ KNOT_KINDS = ("clamped", "uniform")  # the one list of named knot-vector kinds
 _KIND_MAKERS = {"clamped": clamped_knots, "uniform": uniform_knots}
 
 
-def knots_of_kind(kind, n_ctrl, order, domain=(0.0, 1.0), name="knots", alternative=None):
+def knots_of_kind(
+    kind, n_ctrl, order, domain=(0.0, 1.0), name="knots", alternative=None
+):
     """The knot vector of a named kind, one of :data:`KNOT_KINDS`.
 
     ``alternative`` names what else the caller's argument may be, for the
@@ -315,7 +347,9 @@ def knots_of_kind(kind, n_ctrl, order, domain=(0.0, 1.0), name="knots", alternat
     ...
     ValueError: knots = 'periodic'; expected one of ('clamped', 'uniform')
     """
-    return _KIND_MAKERS[_checks.choice(kind, name, KNOT_KINDS, alternative)](n_ctrl, order, domain)
+    return _KIND_MAKERS[_checks.choice(kind, name, KNOT_KINDS, alternative)](
+        n_ctrl, order, domain
+    )
 
 
 def resolve_knots(knots, n_ctrl, order, name="knots"):
@@ -337,5 +371,7 @@ def resolve_knots(knots, n_ctrl, order, name="knots"):
     if knots is None:
         knots = "clamped"
     if isinstance(knots, str):
-        return knots_of_kind(knots, n_ctrl, order, name=name, alternative="a knot vector")
+        return knots_of_kind(
+            knots, n_ctrl, order, name=name, alternative="a knot vector"
+        )
     return validate_knots(knots, n_ctrl, order, name=name)

@@ -10,6 +10,7 @@ indeterminacy, see notebook 16, item 9), while Definition 1 writes
 ``<T, I, F>``.  Everything here is stored and accessed **by name**; the
 tuple readers require the order to be stated.
 """
+
 from __future__ import annotations
 
 import csv
@@ -63,8 +64,12 @@ def check_membership(value, name="membership"):
 def _membership_order(order, name="order"):
     """The three membership names in the stated order (letters or names)."""
     if order is None:
-        raise TypeError(f"{name} is required: say what the tuple slots are, e.g. 'TFI' (truth, falsity, indeterminacy)")
-    if isinstance(order, (set, frozenset, Mapping)) or type(order).__name__.startswith("dict_"):
+        raise TypeError(
+            f"{name} is required: say what the tuple slots are, e.g. 'TFI' (truth, falsity, indeterminacy)"
+        )
+    if isinstance(order, (set, frozenset, Mapping)) or type(order).__name__.startswith(
+        "dict_"
+    ):
         raise TypeError(
             f"{name} = {_checks._describe(order)} is unordered ({type(order).__name__}); "
             "give a string such as 'TFI' or an ordered sequence (list or tuple)"
@@ -85,7 +90,10 @@ def _membership_order(order, name="order"):
             f"{name} = {_checks._describe(order)} ({type(order).__name__}); "
             "expected a string such as 'TFI' or a list/tuple of letters or names"
         )
-    names = tuple(_LETTERS.get(it.upper(), it.lower()) if len(it) == 1 else it.lower() for it in items)
+    names = tuple(
+        _LETTERS.get(it.upper(), it.lower()) if len(it) == 1 else it.lower()
+        for it in items
+    )
     if sorted(names) != sorted(MEMBERSHIP_NAMES):
         raise ValueError(
             f"{name} = {order!r}; expected a permutation of T, I, F "
@@ -137,7 +145,9 @@ class NeutrosophicPoint(Frozen):
 
     def as_tuple(self, order="TIF"):
         """``((x, y), m1, m2, m3)`` with memberships in the stated order."""
-        return ((self.x, self.y),) + tuple(getattr(self, n) for n in parse_membership_order(order))
+        return ((self.x, self.y),) + tuple(
+            getattr(self, n) for n in parse_membership_order(order)
+        )
 
 
 _TUPLE_RE = re.compile(
@@ -151,7 +161,9 @@ def _parse_number(text, where):
     if not text.strip():
         raise ValueError(f"{where}: the value is empty")
     if len(text) > _MAX_FIELD:
-        raise ValueError(f"{where}: a field of {len(text)} characters is too long for a number")
+        raise ValueError(
+            f"{where}: a field of {len(text)} characters is too long for a number"
+        )
     try:
         return float(text)
     except ValueError:
@@ -213,21 +225,29 @@ class ControlNet(Frozen):
         data = {"x": _checks.reals(self.x, "x", ndim=2, finite=False)}
         shape = data["x"].shape
         if 0 in shape:
-            raise ValueError(f"x has shape {shape}; a control net needs at least one point")
+            raise ValueError(
+                f"x has shape {shape}; a control net needs at least one point"
+            )
         data["y"] = _checks.reals(self.y, "y", ndim=2, shape=shape, finite=False)
         for name in MEMBERSHIP_NAMES:
-            data[name] = _checks.reals(getattr(self, name), name, ndim=2, shape=shape, finite=False)
+            data[name] = _checks.reals(
+                getattr(self, name), name, ndim=2, shape=shape, finite=False
+            )
         for name in FIELDS:
             arr = data[name]
             bad = np.argwhere(~np.isfinite(arr))
             if bad.size:
                 i, j = (int(v) for v in bad[0])
-                raise ValueError(f"{name}[{i}, {j}] = {float(arr[i, j])!r} is not finite")
+                raise ValueError(
+                    f"{name}[{i}, {j}] = {float(arr[i, j])!r} is not finite"
+                )
         for name in MEMBERSHIP_NAMES:
             _checks.memberships(data[name], name)
         for name, arr in data.items():
             object.__setattr__(self, name, arr)
-        object.__setattr__(self, "provenance", self._check_provenance(self.provenance, shape))
+        object.__setattr__(
+            self, "provenance", self._check_provenance(self.provenance, shape)
+        )
         super().__post_init__()  # read-only arrays in immutable memory, provenance a read-only mapping
 
     @staticmethod
@@ -239,13 +259,19 @@ class ControlNet(Frozen):
             if name not in FIELDS:
                 raise ValueError(f"provenance field {name!r}; expected one of {FIELDS}")
             if isinstance(labels, str):
-                raise TypeError(f"provenance[{name!r}] is a string; expected an array of labels of shape {shape}")
+                raise TypeError(
+                    f"provenance[{name!r}] is a string; expected an array of labels of shape {shape}"
+                )
             try:
                 arr = np.array(labels, dtype=object)
             except ValueError:
-                raise ValueError(f"provenance[{name!r}] is ragged; expected shape {shape}") from None
+                raise ValueError(
+                    f"provenance[{name!r}] is ragged; expected shape {shape}"
+                ) from None
             if arr.shape != shape:
-                raise ValueError(f"provenance[{name!r}] has shape {arr.shape}, expected {shape}")
+                raise ValueError(
+                    f"provenance[{name!r}] has shape {arr.shape}, expected {shape}"
+                )
             for (i, j), lab in np.ndenumerate(arr):
                 if not isinstance(lab, str) or lab not in PROVENANCE_KINDS:
                     raise ValueError(
@@ -254,7 +280,9 @@ class ControlNet(Frozen):
             out[name] = arr
         missing = [f for f in FIELDS if f not in out]
         if missing:
-            raise ValueError(f"provenance is missing fields {missing}; give all of {FIELDS}")
+            raise ValueError(
+                f"provenance is missing fields {missing}; give all of {FIELDS}"
+            )
         return out
 
     @property
@@ -317,12 +345,16 @@ class ControlNet(Frozen):
             return NotImplemented
         same = all(
             getattr(self, f).shape == getattr(other, f).shape
-            and np.array_equal(getattr(self, f).view(np.uint64), getattr(other, f).view(np.uint64))
+            and np.array_equal(
+                getattr(self, f).view(np.uint64), getattr(other, f).view(np.uint64)
+            )
             for f in FIELDS
         )
         if self.provenance is None or other.provenance is None:
             return same and self.provenance is other.provenance
-        return same and all(np.array_equal(self.provenance[f], other.provenance[f]) for f in FIELDS)
+        return same and all(
+            np.array_equal(self.provenance[f], other.provenance[f]) for f in FIELDS
+        )
 
     __hash__ = None  # type: ignore[assignment]
 
@@ -343,20 +375,32 @@ class ControlNet(Frozen):
         >>> ControlNet.from_points([p, p, p, p], (2, 2)).shape
         (2, 2)
         """
-        if isinstance(shape, (str, bytes)) or not hasattr(shape, "__len__") or len(shape) != 2:
+        if (
+            isinstance(shape, (str, bytes))
+            or not hasattr(shape, "__len__")
+            or len(shape) != 2
+        ):
             raise TypeError(f"shape must be a pair (n+1, m+1), got {shape!r}")
-        n, m = (_checks.integer(v, f"shape[{a}]", minimum=1) for a, v in enumerate(shape))
+        n, m = (
+            _checks.integer(v, f"shape[{a}]", minimum=1) for a, v in enumerate(shape)
+        )
         if isinstance(points, (str, bytes)):
-            raise TypeError("points must be a sequence of NeutrosophicPoint or mappings, got a string")
+            raise TypeError(
+                "points must be a sequence of NeutrosophicPoint or mappings, got a string"
+            )
         points = list(points)
         if len(points) != n * m:
-            raise ValueError(f"got {len(points)} points for a net of shape {shape}; expected {n * m}")
+            raise ValueError(
+                f"got {len(points)} points for a net of shape {shape}; expected {n * m}"
+            )
         cols = {f: np.empty((n, m)) for f in FIELDS}
         for k, p in enumerate(points):
             i, j = divmod(k, m)
             if not isinstance(p, NeutrosophicPoint):
                 if not hasattr(p, "keys"):
-                    raise TypeError(f"points[{k}] = {p!r} is neither a NeutrosophicPoint nor a mapping")
+                    raise TypeError(
+                        f"points[{k}] = {p!r} is neither a NeutrosophicPoint nor a mapping"
+                    )
                 missing = [f for f in FIELDS if f not in p]
                 if missing:
                     raise ValueError(f"points[{k}] lacks {missing}")
@@ -389,7 +433,9 @@ class ControlNet(Frozen):
         """
         names = _membership_order(order)
         if isinstance(rows, (str, bytes)) or not hasattr(rows, "__iter__"):
-            raise TypeError(f"rows must be a nested sequence of tuples, got {type(rows).__name__}")
+            raise TypeError(
+                f"rows must be a nested sequence of tuples, got {type(rows).__name__}"
+            )
         rows = list(rows)
         if not rows:
             raise ValueError("rows is empty; expected (n+1) rows of (m+1) tuples")
@@ -400,24 +446,38 @@ class ControlNet(Frozen):
         cols = {f: np.empty((len(rows), m)) for f in FIELDS}
         for i, row in enumerate(rows):
             if len(row) != m:
-                raise ValueError(f"rows is ragged: row {i} has {len(row)} tuples, row 0 has {m}")
+                raise ValueError(
+                    f"rows is ragged: row {i} has {len(row)} tuples, row 0 has {m}"
+                )
             for j, item in enumerate(row):
                 where = f"P[{i}, {j}]"
                 if isinstance(item, str):
                     match = _TUPLE_RE.match(item)
                     if not match:
-                        raise ValueError(f"{where} = {item!r} is not of the form '<(x, y); a, b, c>'")
-                    xy = (_parse_number(match["x"], where), _parse_number(match["y"], where))
+                        raise ValueError(
+                            f"{where} = {item!r} is not of the form '<(x, y); a, b, c>'"
+                        )
+                    xy = (
+                        _parse_number(match["x"], where),
+                        _parse_number(match["y"], where),
+                    )
                     rest = match["rest"].split(",")
-                    mems = [_parse_number(r.strip(), f"{where} slot {a + 1}") for a, r in enumerate(rest)]
+                    mems = [
+                        _parse_number(r.strip(), f"{where} slot {a + 1}")
+                        for a, r in enumerate(rest)
+                    ]
                 else:
                     try:
                         xy, *mems = item
                         xy = tuple(xy)
                     except (TypeError, ValueError):
-                        raise ValueError(f"{where} = {item!r} is not a tuple ((x, y), a, b, c)") from None
+                        raise ValueError(
+                            f"{where} = {item!r} is not a tuple ((x, y), a, b, c)"
+                        ) from None
                 if len(xy) != 2:
-                    raise ValueError(f"{where} has position {xy!r}; expected a pair (x, y)")
+                    raise ValueError(
+                        f"{where} has position {xy!r}; expected a pair (x, y)"
+                    )
                 if len(mems) != 3:
                     raise ValueError(
                         f"{where} has {len(mems)} membership values {tuple(mems)!r}; "
@@ -465,25 +525,39 @@ class ControlNet(Frozen):
         except json.JSONDecodeError as exc:
             raise ValueError(f"not valid JSON: {exc}") from None
         except RecursionError:
-            raise ValueError("not a ControlNet document: JSON nested too deeply") from None
+            raise ValueError(
+                "not a ControlNet document: JSON nested too deeply"
+            ) from None
         if not isinstance(doc, dict) or doc.get("format") != "nblib.ControlNet":
-            raise ValueError("JSON is not an nblib.ControlNet document (missing 'format': 'nblib.ControlNet')")
+            raise ValueError(
+                "JSON is not an nblib.ControlNet document (missing 'format': 'nblib.ControlNet')"
+            )
         version = doc.get("version", FORMAT_VERSION)
         if isinstance(version, bool) or version != FORMAT_VERSION:
-            raise ValueError(f"JSON version = {version!r}; this nblib reads version {FORMAT_VERSION}")
+            raise ValueError(
+                f"JSON version = {version!r}; this nblib reads version {FORMAT_VERSION}"
+            )
         missing = [f for f in FIELDS if f not in doc]
         if missing:
             raise ValueError(f"JSON lacks the fields {missing}")
-        unknown = sorted(set(doc) - set(FIELDS) - {"format", "version", "shape", "index", "provenance"})
+        unknown = sorted(
+            set(doc)
+            - set(FIELDS)
+            - {"format", "version", "shape", "index", "provenance"}
+        )
         if unknown:
-            raise ValueError(f"JSON has unknown keys {unknown[:5]}; an nblib.ControlNet document has {list(FIELDS)}, "
-                             "format, version, shape, index and provenance")
+            raise ValueError(
+                f"JSON has unknown keys {unknown[:5]}; an nblib.ControlNet document has {list(FIELDS)}, "
+                "format, version, shape, index and provenance"
+            )
         provenance = doc.get("provenance")
         if provenance is not None:
             _checks.mapping(provenance, "provenance")
         net = cls(**{f: doc[f] for f in FIELDS}, provenance=provenance)
         if "shape" in doc and list(net.shape) != doc["shape"]:
-            raise ValueError(f"JSON says shape {doc['shape']!r:.60} but the arrays have shape {list(net.shape)}")
+            raise ValueError(
+                f"JSON says shape {doc['shape']!r:.60} but the arrays have shape {list(net.shape)}"
+            )
         return net
 
     def to_csv(self):
@@ -527,27 +601,43 @@ class ControlNet(Frozen):
         has_prov = all(c in header for c in sources)
         partial = [c for c in sources if c in header]
         if partial and not has_prov:
-            raise ValueError(f"CSV has the provenance columns {partial} but not all of {sources}")
+            raise ValueError(
+                f"CSV has the provenance columns {partial} but not all of {sources}"
+            )
         unknown = [c for c in header if c and c not in ("i", "j", *FIELDS, *sources)]
         if unknown:
-            raise ValueError(f"CSV has unknown columns {unknown[:5]}; expected i, j, {', '.join(FIELDS)}"
-                             " and optionally the *_source columns")
+            raise ValueError(
+                f"CSV has unknown columns {unknown[:5]}; expected i, j, {', '.join(FIELDS)}"
+                " and optionally the *_source columns"
+            )
         if not rows:
             raise ValueError("CSV has a header but no points")
         idx = []
         for k, row in enumerate(rows, start=2):
             if None in row:
-                raise ValueError(f"CSV line {k} has more cells than the header ({len(header)})")
+                raise ValueError(
+                    f"CSV line {k} has more cells than the header ({len(header)})"
+                )
             if any(v is None for v in row.values()):
-                raise ValueError(f"CSV line {k} has fewer cells than the header ({len(header)})")
+                raise ValueError(
+                    f"CSV line {k} has fewer cells than the header ({len(header)})"
+                )
             try:
                 idx.append((int(row["i"]), int(row["j"])))
             except (TypeError, ValueError):
-                raise ValueError(f"CSV line {k}: i = {row['i']!r}, j = {row['j']!r} are not integers") from None
+                raise ValueError(
+                    f"CSV line {k}: i = {row['i']!r}, j = {row['j']!r} are not integers"
+                ) from None
         n = max(i for i, _ in idx) + 1
         m = max(j for _, j in idx) + 1
-        if len(set(idx)) != len(idx) or len(idx) != n * m or min(min(p) for p in idx) < 0:
-            raise ValueError(f"CSV must list every (i, j) of a {n} x {m} grid exactly once")
+        if (
+            len(set(idx)) != len(idx)
+            or len(idx) != n * m
+            or min(min(p) for p in idx) < 0
+        ):
+            raise ValueError(
+                f"CSV must list every (i, j) of a {n} x {m} grid exactly once"
+            )
         cols = {f: np.empty((n, m)) for f in FIELDS}
         prov = {f: np.empty((n, m), dtype=object) for f in FIELDS} if has_prov else None
         for k, ((i, j), row) in enumerate(zip(idx, rows), start=2):

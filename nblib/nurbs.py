@@ -28,6 +28,7 @@ This module adds what the notebooks need on top of
 * :func:`rational_basis` -- the exact ``R_{ij}(u, w)`` in sympy (sympy is
   imported inside the function only, so ``import nblib`` stays light).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -51,7 +52,11 @@ __all__ = [
 QUARTER_CIRCLE_WEIGHTS = (1.0, float(np.sqrt(2.0) / 2.0), 1.0)
 """Weights of the rational quadratic quarter circle: ``1, sqrt(2)/2, 1``."""
 
-_ARC_DEFAULTS = {"truth": (0.9, 0.6, 0.3), "indeterminacy": (0.1, 0.5, 0.2), "falsity": (0.05, 0.3, 0.6)}
+_ARC_DEFAULTS = {
+    "truth": (0.9, 0.6, 0.3),
+    "indeterminacy": (0.1, 0.5, 0.2),
+    "falsity": (0.05, 0.3, 0.6),
+}
 
 
 def _arc_memberships(values, n_w):
@@ -59,12 +64,19 @@ def _arc_memberships(values, n_w):
     out = {}
     for name in MEMBERSHIP_NAMES:
         given = values.get(name)
-        v = _checks.reals(_ARC_DEFAULTS[name] if given is None else given, name, ndim=None, finite=False)
+        v = _checks.reals(
+            _ARC_DEFAULTS[name] if given is None else given,
+            name,
+            ndim=None,
+            finite=False,
+        )
         if v.ndim == 1:
             v = np.repeat(v[:, None], n_w, axis=1)
         out[name] = v
         if out[name].shape != (3, n_w):
-            raise ValueError(f"{name} has shape {out[name].shape}, expected (3,) or (3, {n_w})")
+            raise ValueError(
+                f"{name} has shape {out[name].shape}, expected (3,) or (3, {n_w})"
+            )
     return out
 
 
@@ -100,7 +112,9 @@ def quarter_circle_net(radius=1.0, truth=None, indeterminacy=None, falsity=None)
     [1.0, 0.707107, 1.0]
     """
     r = _checks.positive(radius, "radius")
-    m = _arc_memberships({"truth": truth, "indeterminacy": indeterminacy, "falsity": falsity}, 1)
+    m = _arc_memberships(
+        {"truth": truth, "indeterminacy": indeterminacy, "falsity": falsity}, 1
+    )
     net = ControlNet(x=[[r], [r], [0.0]], y=[[0.0], [r], [r]], **m)
     return net, np.array(QUARTER_CIRCLE_WEIGHTS).reshape(3, 1)
 
@@ -135,14 +149,20 @@ def rational_field(surface, values, u, w):
     [1.0, 1.0, 1.0]
     """
     if not isinstance(surface, NBSplineSurface):
-        raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
+        raise TypeError(
+            f"surface must be an NBSplineSurface, got {type(surface).__name__}"
+        )
     P = _checks.reals(values, "values", ndim=2)
     if P.shape != surface.net.shape:
-        raise ValueError(f"values has shape {P.shape}, expected {surface.net.shape} (one per control point)")
+        raise ValueError(
+            f"values has shape {P.shape}, expected {surface.net.shape} (one per control point)"
+        )
     N, M = surface.basis(u, w)
     if surface.weights is None:
         return tensor_product(N, P, M)
-    return tensor_product(N, surface.weights * P, M) / tensor_product(N, surface.weights, M)
+    return tensor_product(N, surface.weights * P, M) / tensor_product(
+        N, surface.weights, M
+    )
 
 
 @frozen(eq=False)
@@ -169,7 +189,9 @@ class CylinderPatch(Frozen):
         return self.surface.evaluate(u, w), rational_field(self.surface, self.z, u, w)
 
 
-def cylinder_patch(radius=1.0, height=1.0, n_w=3, truth=None, indeterminacy=None, falsity=None):
+def cylinder_patch(
+    radius=1.0, height=1.0, n_w=3, truth=None, indeterminacy=None, falsity=None
+):
     """A quarter of a cylinder as a neutrosophic NURBS patch (3 x ``n_w`` net).
 
     Around the arc (u) the net is the quarter circle of
@@ -209,8 +231,12 @@ def cylinder_patch(radius=1.0, height=1.0, n_w=3, truth=None, indeterminacy=None
     order_w = min(3, n_w)
     heights = h * greville(clamped_knots(n_w, order_w), order_w)
     if indeterminacy is None:
-        indeterminacy = np.outer([0.1, 0.2, 0.1], np.ones(n_w)) + np.outer([1, 1, 1], np.linspace(0, 0.6, n_w))
-    m = _arc_memberships({"truth": truth, "indeterminacy": indeterminacy, "falsity": falsity}, n_w)
+        indeterminacy = np.outer([0.1, 0.2, 0.1], np.ones(n_w)) + np.outer(
+            [1, 1, 1], np.linspace(0, 0.6, n_w)
+        )
+    m = _arc_memberships(
+        {"truth": truth, "indeterminacy": indeterminacy, "falsity": falsity}, n_w
+    )
     x = np.outer([r, r, 0.0], np.ones(n_w))
     y = np.outer([0.0, r, r], np.ones(n_w))
     net = ControlNet(x=x, y=y, **m)
@@ -283,17 +309,27 @@ def rational_basis(knots_u, order_u, knots_w, order_w, weights, u, w):
 
     rows = np.asarray(weights, dtype=object)
     if rows.ndim != 2:
-        raise ValueError(f"weights must be two-dimensional (n+1, m+1), got shape {rows.shape}")
+        raise ValueError(
+            f"weights must be two-dimensional (n+1, m+1), got shape {rows.shape}"
+        )
     n_u, n_w = len(knots_u) - order_u, len(knots_w) - order_w
     if rows.shape != (n_u, n_w):
-        raise ValueError(f"weights has shape {rows.shape}, expected {(n_u, n_w)} (from the knots and orders)")
-    W = sympy.Matrix(n_u, n_w, lambda i, j: _exact_weight(rows[i, j], f"weights[{i}, {j}]"))
+        raise ValueError(
+            f"weights has shape {rows.shape}, expected {(n_u, n_w)} (from the knots and orders)"
+        )
+    W = sympy.Matrix(
+        n_u, n_w, lambda i, j: _exact_weight(rows[i, j], f"weights[{i}, {j}]")
+    )
     out = {}
     for pu in basis_pieces(knots_u, order_u, u):
         Nu = [p.as_expr() for p in pu.polynomials]
         for pw in basis_pieces(knots_w, order_w, w):
             Mw = [p.as_expr() for p in pw.polynomials]
-            terms = sympy.Matrix(n_u, n_w, lambda i, j, Nu=Nu, Mw=Mw: W[i, j] * Nu[i] * Mw[j])
+            terms = sympy.Matrix(
+                n_u, n_w, lambda i, j, Nu=Nu, Mw=Mw: W[i, j] * Nu[i] * Mw[j]
+            )
             den = sympy.expand(sum(terms))
-            out[(pu.interval, pw.interval)] = terms.applyfunc(lambda t, den=den: sympy.cancel(t / den))
+            out[(pu.interval, pw.interval)] = terms.applyfunc(
+                lambda t, den=den: sympy.cancel(t / den)
+            )
     return out

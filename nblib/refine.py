@@ -44,6 +44,7 @@ combinations with coefficients ``c_j w_j / w'``.
 With ``int``/``Fraction`` input (knots, control, weights, parameter) the
 arithmetic is exact.
 """
+
 from __future__ import annotations
 
 from fractions import Fraction
@@ -71,7 +72,6 @@ __all__ = [
 
 MAX_ORDER = 128
 """The highest order :func:`elevate_degree` will produce (a guard against runaway sizes)."""
-
 
 
 class _Triple(Frozen):
@@ -149,7 +149,9 @@ def _prepare(knots, order, control, weights, extra=(), exact_extra=True):
     numeric = isinstance(control, np.ndarray) and control.dtype.kind in "iuf"
     ctrl = control if numeric else np.asarray(control, dtype=object)
     if ctrl.ndim not in (1, 2):
-        raise ValueError(f"control must have shape (n_ctrl,) or (n_ctrl, d), got shape {ctrl.shape}")
+        raise ValueError(
+            f"control must have shape (n_ctrl,) or (n_ctrl, d), got shape {ctrl.shape}"
+        )
     checked_ctrl = _checks.reals(control, "control", ndim=ctrl.ndim)
     if ctrl.shape[0] != n_ctrl:
         raise ValueError(
@@ -160,7 +162,9 @@ def _prepare(knots, order, control, weights, extra=(), exact_extra=True):
     w = None
     if weights is not None:
         checked_w = _checks.reals(weights, "weights", ndim=1, shape=(n_ctrl,))
-        _spline.weights(checked_w, (n_ctrl,))          # positive, and a ratio that can be evaluated
+        _spline.weights(
+            checked_w, (n_ctrl,)
+        )  # positive, and a ratio that can be evaluated
         w = weights
     if numeric:
         ctrl_exact = ctrl.dtype.kind in "iu"
@@ -184,10 +188,14 @@ def _prepare(knots, order, control, weights, extra=(), exact_extra=True):
         w = None if w is None else _exact_array(w)
     else:
         knots, ctrl = checked_knots.tolist(), checked_ctrl.reshape(n_ctrl, -1)
-        w = None if w is None else checked_w / np.max(checked_w)  # scale-free; keeps w * P finite
+        w = (
+            None if w is None else checked_w / np.max(checked_w)
+        )  # scale-free; keeps w * P finite
     e = 0
     if not exact:
-        e = _spline.scale_exponent(ctrl)   # near the largest float: work on ctrl / 2**e (exact), see _finish
+        e = _spline.scale_exponent(
+            ctrl
+        )  # near the largest float: work on ctrl / 2**e (exact), see _finish
         if e:
             ctrl = np.ldexp(ctrl, -e)
     if w is not None:
@@ -238,11 +246,11 @@ def _insert_once(knots, degree, ctrl, value):
     new[0] = ctrl[0]
     new[n_ctrl] = ctrl[n_ctrl - 1]
     for i in range(1, n_ctrl):
-        if knots[i + degree] <= value:        # i <= s - p: unchanged
+        if knots[i + degree] <= value:  # i <= s - p: unchanged
             new[i] = ctrl[i]
-        elif knots[i] >= value:               # i >= s + 1 (or t_i = value): shifted
+        elif knots[i] >= value:  # i >= s + 1 (or t_i = value): shifted
             new[i] = ctrl[i - 1]
-        else:                                 # s - p + 1 <= i <= s: cut the corner
+        else:  # s - p + 1 <= i <= s: cut the corner
             a = (value - knots[i]) / (knots[i + degree] - knots[i])
             new[i] = (1 - a) * ctrl[i - 1] + a * ctrl[i]
     position = sum(1 for v in knots if v <= value)
@@ -319,7 +327,9 @@ def _insert_knot(knots, order, control, t, times, weights, name):
     """:func:`insert_knot` with the caller's name for ``t`` in the messages."""
     times = _check_int(times, "times", 1)
     _check_real(t, name)
-    knots, order, ctrl, squeeze, exact, has_w = _prepare(knots, order, control, weights, extra=[t])
+    knots, order, ctrl, squeeze, exact, has_w = _prepare(
+        knots, order, control, weights, extra=[t]
+    )
     t = Fraction(t) if exact else float(t)
     _check_parameter(knots, order, t, times, name=name)
     for _ in range(times):
@@ -332,23 +342,37 @@ def _pad(knots, order, ctrl, exact):
     knots = list(knots)
     left = order - multiplicity(knots[:order], knots[0])
     right = order - multiplicity(knots[-order:], knots[-1])
-    zero = np.zeros((1, ctrl.shape[1]), dtype=ctrl.dtype) if not exact else np.full((1, ctrl.shape[1]), Fraction(0))
+    zero = (
+        np.zeros((1, ctrl.shape[1]), dtype=ctrl.dtype)
+        if not exact
+        else np.full((1, ctrl.shape[1]), Fraction(0))
+    )
     knots = [knots[0]] * left + knots + [knots[-1]] * right
-    ctrl = np.concatenate([np.repeat(zero, left, axis=0), ctrl, np.repeat(zero, right, axis=0)])
+    ctrl = np.concatenate(
+        [np.repeat(zero, left, axis=0), ctrl, np.repeat(zero, right, axis=0)]
+    )
     return knots, ctrl, left, right
 
 
 def _as_knot_array(knots, exact):
-    return np.array(knots, dtype=object) if exact else np.asarray(knots, dtype=np.float64)
+    return (
+        np.array(knots, dtype=object) if exact else np.asarray(knots, dtype=np.float64)
+    )
 
 
 def _checked_values(values):
     """The caller's ``values`` checked, as a float array (one clear error per bad entry)."""
     if isinstance(values, (str, bytes)) or not hasattr(values, "__len__"):
-        raise TypeError(f"values must be a sequence of numbers, got {type(values).__name__}")
-    checked = _checks.reals(values, "values", ndim=1)  # refuses mappings, sets, bools, NaN...
+        raise TypeError(
+            f"values must be a sequence of numbers, got {type(values).__name__}"
+        )
+    checked = _checks.reals(
+        values, "values", ndim=1
+    )  # refuses mappings, sets, bools, NaN...
     if checked.size + 1 > _checks.MAX_CTRL:
-        raise ValueError(f"values has {checked.size:,} entries; at most {_checks.MAX_CTRL:,} knots can be inserted")
+        raise ValueError(
+            f"values has {checked.size:,} entries; at most {_checks.MAX_CTRL:,} knots can be inserted"
+        )
     return checked
 
 
@@ -377,7 +401,12 @@ def refine(knots, order, control, values, weights=None):
     checked = _checked_values(values)
     exact_values = not isinstance(values, np.ndarray) and is_exact(list(values))
     knots, order, ctrl, squeeze, exact, has_w = _prepare(
-        knots, order, control, weights, extra=values if exact_values else (), exact_extra=exact_values
+        knots,
+        order,
+        control,
+        weights,
+        extra=values if exact_values else (),
+        exact_extra=exact_values,
     )
     new = np.array([Fraction(v) for v in values], dtype=object) if exact else checked
     if new.size == 0:
@@ -396,8 +425,13 @@ def refine(knots, order, control, values, weights=None):
     padded, pctrl, left, right = _pad(knots, order, ctrl, exact)
     pnew = [padded[0]] * left + list(merged) + [padded[-1]] * right
     degree = order - 1
-    out = _spline.blossom_control(_as_knot_array(padded, exact), degree, pctrl,
-                                  _as_knot_array(pnew, exact), degree)
+    out = _spline.blossom_control(
+        _as_knot_array(padded, exact),
+        degree,
+        pctrl,
+        _as_knot_array(pnew, exact),
+        degree,
+    )
     out = out[left : out.shape[0] - right]
     return _finish(merged, out, squeeze, exact, has_w)
 
@@ -410,7 +444,9 @@ def _check_multiplicities(merged, old, new, order):
             counts[v] = counts.get(v, 0) + 1
     else:
         distinct, count = np.unique(merged, return_counts=True)
-        counts = dict(zip(distinct[count > order].tolist(), count[count > order].tolist()))
+        counts = dict(
+            zip(distinct[count > order].tolist(), count[count > order].tolist())
+        )
     for a, v in enumerate(new.tolist() if merged.dtype != object else new):
         total = counts.get(v, 0)
         if total > order:
@@ -427,8 +463,8 @@ def _clamp_once(knots, order, ctrl):
     for end in (lo, hi):
         for _ in range(order - multiplicity(knots, end)):
             knots, ctrl = _insert_once(knots, order - 1, ctrl, end)
-    first = knots.index(lo)                                   # lo now fills first .. first + order - 1
-    last = len(knots) - 1 - knots[::-1].index(hi)             # hi fills last - order + 1 .. last
+    first = knots.index(lo)  # lo now fills first .. first + order - 1
+    last = len(knots) - 1 - knots[::-1].index(hi)  # hi fills last - order + 1 .. last
     knots = knots[first : last + 1]
     return knots, ctrl[first : first + len(knots) - order]
 
@@ -503,7 +539,9 @@ def elevate_degree(knots, order, control, times=1, weights=None, keep_range=Fals
     """
     times = _check_int(times, "times", 1)
     if not isinstance(keep_range, (bool, np.bool_)):
-        raise TypeError(f"keep_range = {keep_range!r} ({type(keep_range).__name__}); expected True or False")
+        raise TypeError(
+            f"keep_range = {keep_range!r} ({type(keep_range).__name__}); expected True or False"
+        )
     knots, order, ctrl, squeeze, exact, has_w = _prepare(knots, order, control, weights)
     if order + times > MAX_ORDER:
         raise ValueError(
@@ -521,7 +559,9 @@ def elevate_degree(knots, order, control, times=1, weights=None, keep_range=Fals
         new.append(v)
         if a + 1 == len(padded) or padded[a + 1] != v:
             new += [v] * times
-    out = _spline.blossom_control(_as_knot_array(padded, exact), degree, pctrl, _as_knot_array(new, exact), top)
+    out = _spline.blossom_control(
+        _as_knot_array(padded, exact), degree, pctrl, _as_knot_array(new, exact), top
+    )
     # unpad: the end knots lose the padded copies
     new = new[left : len(new) - right]
     out = out[left : out.shape[0] - right]
@@ -536,8 +576,8 @@ def hodograph(knots, order, control):
 
     on the knots ``knots[1:-1]`` (``k = order``).  Where a knot has
     multiplicity ``order`` the denominator vanishes: that term's basis
-    function is zero, so it is dropped together with one copy of the knot.  The ``Q_i`` are differences, not convex combinations: a
-    hodograph of memberships holds *rates*, which may be negative or larger
+    function is zero, so it is dropped together with one copy of the knot.
+    The ``Q_i`` are differences, not convex combinations: a hodograph of memberships holds *rates*, which may be negative or larger
     than one.
 
     Returns
@@ -555,12 +595,16 @@ def hodograph(knots, order, control):
     """
     knots, order, ctrl, squeeze, exact, form = _prepare(knots, order, control, None)
     if order < 2:
-        raise ValueError(f"order = {order}; the hodograph needs order >= 2 (a piecewise constant has none)")
+        raise ValueError(
+            f"order = {order}; the hodograph needs order >= 2 (a piecewise constant has none)"
+        )
     degree = order - 1
     n_ctrl = ctrl.shape[0]
     inner = knots[1:-1]
     rows, keep = [], []
-    with np.errstate(over="ignore", invalid="ignore"):   # an overflow is reported by _finish
+    with np.errstate(
+        over="ignore", invalid="ignore"
+    ):  # an overflow is reported by _finish
         for i in range(n_ctrl - 1):
             gap = knots[i + order] - knots[i + 1]
             if gap > 0:
@@ -575,6 +619,7 @@ def hodograph(knots, order, control):
 
 # ---------------------------------------------------------------------------
 # Control nets: refine every row (direction "u") or column ("w") at once.
+
 
 def clean_memberships(columns, tolerance=1e-12):
     """Clip rounding-level excursions of refined memberships back into [0, 1].
@@ -600,22 +645,28 @@ def _net_refinement(net, weights, direction, apply):
     if not isinstance(net, ControlNet):
         raise TypeError(f"net must be a ControlNet, got {type(net).__name__}")
     axis = ("u", "w").index(_checks.choice(direction, "direction", ("u", "w")))
-    stack = np.stack([np.asarray(net.field(f), dtype=np.float64) for f in FIELDS])  # (5, n_u, n_w)
+    stack = np.stack(
+        [np.asarray(net.field(f), dtype=np.float64) for f in FIELDS]
+    )  # (5, n_u, n_w)
     if weights is not None:
         W = np.asarray(weights, dtype=np.float64)
         W = W / np.max(W)
-        stack = np.concatenate([stack * W, W[None]])                                 # homogeneous
-    moved = np.moveaxis(stack, axis + 1, 0)                                          # (n_dir, fields, n_other)
+        stack = np.concatenate([stack * W, W[None]])  # homogeneous
+    moved = np.moveaxis(stack, axis + 1, 0)  # (n_dir, fields, n_other)
     result = apply(moved.reshape(moved.shape[0], -1))
     new = np.moveaxis(result.control.reshape((-1,) + moved.shape[1:]), 0, axis + 1)
     new_weights = None
     if weights is not None:
         new_weights, new = new[-1], new[:-1] / new[-1]
     columns = clean_memberships(dict(zip(FIELDS, new)))
-    return NetRefinement(net=ControlNet(**columns), knots=result.knots, weights=new_weights)
+    return NetRefinement(
+        net=ControlNet(**columns), knots=result.knots, weights=new_weights
+    )
 
 
-def insert_knot_net(net, knots, order, direction, value, times=1, weights=None, name="value"):
+def insert_knot_net(
+    net, knots, order, direction, value, times=1, weights=None, name="value"
+):
     """Insert ``value`` into the ``direction`` knots of a control net (every row at once).
 
     Parameters
@@ -643,8 +694,12 @@ def insert_knot_net(net, knots, order, direction, value, times=1, weights=None, 
     >>> new.net.shape, new.knots.tolist()
     ((5, 4), [0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0, 1.0])
     """
-    return _net_refinement(net, weights, direction,
-                           lambda c: _insert_knot(knots, order, c, value, times, None, name))
+    return _net_refinement(
+        net,
+        weights,
+        direction,
+        lambda c: _insert_knot(knots, order, c, value, times, None, name),
+    )
 
 
 def elevate_degree_net(net, knots, order, direction, times=1, weights=None):
@@ -660,5 +715,9 @@ def elevate_degree_net(net, knots, order, direction, times=1, weights=None):
     >>> new.net.shape, new.knots.tolist()
     ((4, 6), [0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0])
     """
-    return _net_refinement(net, weights, direction,
-                           lambda c: elevate_degree(knots, order, c, times, keep_range=True))
+    return _net_refinement(
+        net,
+        weights,
+        direction,
+        lambda c: elevate_degree(knots, order, c, times, keep_range=True),
+    )

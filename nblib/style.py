@@ -10,21 +10,41 @@ colour; control polygons and nets are grey.
 >>> COLORS["truth"], LINESTYLES["indeterminacy"], MARKERS["falsity"]
 ('#004488', '--', '^')
 """
+
 from .neutrosophic import MEMBERSHIP_NAMES
 
-__all__ = ["COLORS", "LINESTYLES", "MARKERS", "LABELS", "NET_COLOR", "HIGHLIGHT", "ERROR_COLOR", "SERIES"]
+__all__ = [
+    "COLORS",
+    "LINESTYLES",
+    "MARKERS",
+    "LABELS",
+    "NET_COLOR",
+    "HIGHLIGHT",
+    "ERROR_COLOR",
+    "SERIES",
+]
 
 COLORS = {"truth": "#004488", "indeterminacy": "#DDAA33", "falsity": "#BB5566"}
 LINESTYLES = {"truth": "-", "indeterminacy": "--", "falsity": "-."}
 MARKERS = {"truth": "o", "indeterminacy": "s", "falsity": "^"}
-LABELS = {"truth": "truth T", "indeterminacy": "indeterminacy I", "falsity": "falsity F"}
-NET_COLOR = "0.45"        # control polygons and nets: mid grey
-HIGHLIGHT = "#000000"     # the patch a selected control point influences: black outline
-ERROR_COLOR = "#b00020"   # refusal messages in widgets
+LABELS = {
+    "truth": "truth T",
+    "indeterminacy": "indeterminacy I",
+    "falsity": "falsity F",
+}
+NET_COLOR = "0.45"  # control polygons and nets: mid grey
+HIGHLIGHT = "#000000"  # the patch a selected control point influences: black outline
+ERROR_COLOR = "#b00020"  # refusal messages in widgets
 # many curves of one kind (the basis functions): Paul Tol's *bright* scheme, each with its own dash,
 # so neighbouring functions differ in line style as well as colour
-SERIES = tuple(zip(("#4477AA", "#EE6677", "#228833", "#CCBB44", "#66CCEE", "#AA3377", "#BBBBBB"),
-                   ("-", "--", "-.", ":", (0, (5, 1, 1, 1)), (0, (3, 1)), (0, (1, 1)))))
+SERIES = tuple(
+    zip(
+        ("#4477AA", "#EE6677", "#228833", "#CCBB44", "#66CCEE", "#AA3377", "#BBBBBB"),
+        ("-", "--", "-.", ":", (0, (5, 1, 1, 1)), (0, (3, 1)), (0, (1, 1))),
+    )
+)
 
-if set(COLORS) != set(MEMBERSHIP_NAMES):  # pragma: no cover - a definition error, caught at import
+if set(COLORS) != set(
+    MEMBERSHIP_NAMES
+):  # pragma: no cover - a definition error, caught at import
     raise RuntimeError("nblib.style: COLORS must name every membership")

@@ -14,6 +14,7 @@ With positive ``weights`` the surface becomes rational (NURBS):
 ``S_f = (N (W*P_f) M^T) / (N W M^T)``; all-ones weights give exactly the
 B-spline surface.
 """
+
 from __future__ import annotations
 
 from typing import Any
@@ -86,8 +87,12 @@ class MatrixForm(Frozen):
         """The surface values on the grid."""
         if self.weights is None:
             return tensor_product(self.N, self.P, self.M)
-        w = self.weights / np.max(self.weights)  # the quotient is scale-free; this keeps W*P finite
-        return tensor_product(self.N, w * self.P, self.M) / tensor_product(self.N, w, self.M)
+        w = self.weights / np.max(
+            self.weights
+        )  # the quotient is scale-free; this keeps W*P finite
+        return tensor_product(self.N, w * self.P, self.M) / tensor_product(
+            self.N, w, self.M
+        )
 
 
 @frozen(eq=False, repr=False)
@@ -174,12 +179,18 @@ class NBSplineSurface(Frozen):
 
     def with_net(self, net):
         """The same surface definition (orders, knots, weights) on another net."""
-        return NBSplineSurface(net, self.order_u, self.order_w, self.knots_u, self.knots_w, self.weights)
+        return NBSplineSurface(
+            net, self.order_u, self.order_w, self.knots_u, self.knots_w, self.weights
+        )
 
     def params(self, n_u=41, n_w=None):
         """Equally spaced parameters over both ranges, ``(u, w)``."""
         n_u = _checks.integer(n_u, "n_u", minimum=1, maximum=_checks.MAX_CTRL)
-        n_w = n_u if n_w is None else _checks.integer(n_w, "n_w", minimum=1, maximum=_checks.MAX_CTRL)
+        n_w = (
+            n_u
+            if n_w is None
+            else _checks.integer(n_w, "n_w", minimum=1, maximum=_checks.MAX_CTRL)
+        )
         return np.linspace(*self.range_u, n_u), np.linspace(*self.range_w, n_w)
 
     def _check_derivatives(self, du, dw):
@@ -187,7 +198,9 @@ class NBSplineSurface(Frozen):
         for name, d, order in (("du", du, self.order_u), ("dw", dw, self.order_w)):
             d = _checks.integer(d, name)
             if not 0 <= d <= order - 1:
-                raise ValueError(f"{name} = {d}; expected 0 <= {name} <= degree_{name[1]} = {order - 1}")
+                raise ValueError(
+                    f"{name} = {d}; expected 0 <= {name} <= degree_{name[1]} = {order - 1}"
+                )
 
     def basis(self, u, w, du=0, dw=0):
         """The basis matrices ``(N, M)`` at ``u`` and ``w`` (derivative orders ``du``, ``dw``)."""
@@ -199,7 +212,9 @@ class NBSplineSurface(Frozen):
 
     def _checked_params(self, u, w):
         """``u``, ``w`` as float arrays inside the ranges (the knots were checked at construction)."""
-        return _spline.params(u, "u", *self.range_u), _spline.params(w, "w", *self.range_w)
+        return _spline.params(u, "u", *self.range_u), _spline.params(
+            w, "w", *self.range_w
+        )
 
     def matrix_form(self, u, w, field="truth"):
         """``N``, ``P``, ``M`` of equation (16) for one field, on the grid ``u x w``.
@@ -213,7 +228,13 @@ class NBSplineSurface(Frozen):
         """
         _checks.choice(field, "field", MEMBERSHIPS)
         N, M = self.basis(u, w)
-        return MatrixForm(N=N, P=np.asarray(self.net.field(field)), M=M, field=field, weights=self.weights)
+        return MatrixForm(
+            N=N,
+            P=np.asarray(self.net.field(field)),
+            M=M,
+            field=field,
+            weights=self.weights,
+        )
 
     def evaluate(self, u, w, du=0, dw=0):
         """All five fields on the tensor grid ``u x w``.
@@ -234,13 +255,17 @@ class NBSplineSurface(Frozen):
         u, w = self._checked_params(u, w)
         du, dw = int(du), int(dw)
         if self.weights is not None and (du or dw):
-            raise ValueError("derivatives of a rational (weighted) surface are not provided; use weights=None")
+            raise ValueError(
+                "derivatives of a rational (weighted) surface are not provided; use weights=None"
+            )
         # Span-local evaluation of all fields together, equal to the dense N @ P @ M.T up to
         # rounding: B = P @ M.T for every field, then each block of u-parameters in one knot
         # span multiplies only the `order_u` rows of B its basis functions touch.
         Nv, first_u, Mv, first_w = self._bands(u, w, du, dw)
         stack = self._stacked_fields()
-        with np.errstate(over="ignore", invalid="ignore"):  # overflow is reported just below
+        with np.errstate(
+            over="ignore", invalid="ignore"
+        ):  # overflow is reported just below
             B = _basis_times_fields(Mv, first_w, stack)  # (fields, n_u, len(w))
             out = _rows_times_band(Nv, first_u, B, rational=self.weights is not None)
         if du or dw or _near_overflow(stack):
@@ -254,11 +279,17 @@ class NBSplineSurface(Frozen):
         """
         u, w = self._checked_params(u, w)
         if u.shape != w.shape:
-            raise ValueError(f"u and w must have the same length, got {u.size} and {w.size}")
+            raise ValueError(
+                f"u and w must have the same length, got {u.size} and {w.size}"
+            )
         Nv, first_u, Mv, first_w = self._bands(u, w)
         stack = self._stacked_fields()
-        with np.errstate(over="ignore", invalid="ignore"):  # overflow is reported just below
-            out = _paired_sum(Nv, first_u, Mv, first_w, stack, rational=self.weights is not None)
+        with np.errstate(
+            over="ignore", invalid="ignore"
+        ):  # overflow is reported just below
+            out = _paired_sum(
+                Nv, first_u, Mv, first_w, stack, rational=self.weights is not None
+            )
         if _near_overflow(stack):
             _check_finite(out, "evaluate_at")
         return SurfacePoints._adopt(u=u, w=w, **dict(zip(FIELDS, out)))
@@ -270,7 +301,10 @@ class NBSplineSurface(Frozen):
         (:meth:`_checked_params`), the knots were checked at construction.
         """
         out = []
-        for t, knots, order, d in ((u, self.knots_u, self.order_u, du), (w, self.knots_w, self.order_w, dw)):
+        for t, knots, order, d in (
+            (u, self.knots_u, self.order_u, du),
+            (w, self.knots_w, self.order_w, dw),
+        ):
             spans = find_spans_fast(t, knots, order)
             if d:  # derivatives are rare: the band of the dense matrix
                 values = span_band(t, knots, spans, order, d)
@@ -284,7 +318,9 @@ class NBSplineSurface(Frozen):
         fields = [np.asarray(self.net.field(f)) for f in FIELDS]
         if self.weights is None:
             return np.stack(fields)
-        w = self.weights / np.max(self.weights)  # scale-free quotient; keeps W*P finite for huge weights
+        w = self.weights / np.max(
+            self.weights
+        )  # scale-free quotient; keeps W*P finite for huge weights
         return np.stack([w * p for p in fields] + [w])
 
     def influence(self, i, j):
@@ -300,7 +336,9 @@ class NBSplineSurface(Frozen):
         """
         i = _checks.index(i, "i", self.net.shape[0])
         j = _checks.index(j, "j", self.net.shape[1])
-        return support(self.knots_u, self.order_u, i), support(self.knots_w, self.order_w, j)
+        return support(self.knots_u, self.order_u, i), support(
+            self.knots_w, self.order_w, j
+        )
 
     def __repr__(self):
         kind = "rational " if self.weights is not None else ""
@@ -313,10 +351,22 @@ class NBSplineSurface(Frozen):
     def _refined(self, direction, new, order_raise=0):
         """The surface rebuilt from a :class:`nblib.refine.NetRefinement` of ``direction``."""
         if direction == "u":
-            return NBSplineSurface(new.net, self.order_u + order_raise, self.order_w, new.knots, self.knots_w,
-                                   new.weights)
-        return NBSplineSurface(new.net, self.order_u, self.order_w + order_raise, self.knots_u, new.knots,
-                               new.weights)
+            return NBSplineSurface(
+                new.net,
+                self.order_u + order_raise,
+                self.order_w,
+                new.knots,
+                self.knots_w,
+                new.weights,
+            )
+        return NBSplineSurface(
+            new.net,
+            self.order_u,
+            self.order_w + order_raise,
+            self.knots_u,
+            new.knots,
+            new.weights,
+        )
 
     def insert_knot(self, value, direction="u", times=1):
         """The same surface with the knot ``value`` inserted ``times`` times in ``direction`` ("u" or "w").
@@ -337,9 +387,24 @@ class NBSplineSurface(Frozen):
         True
         """
         direction = _checks.choice(direction, "direction", ("u", "w"))
-        knots, order = (self.knots_u, self.order_u) if direction == "u" else (self.knots_w, self.order_w)
-        return self._refined(direction, insert_knot_net(self.net, knots, order, direction, value, times,
-                                                        self.weights, name="value"))
+        knots, order = (
+            (self.knots_u, self.order_u)
+            if direction == "u"
+            else (self.knots_w, self.order_w)
+        )
+        return self._refined(
+            direction,
+            insert_knot_net(
+                self.net,
+                knots,
+                order,
+                direction,
+                value,
+                times,
+                self.weights,
+                name="value",
+            ),
+        )
 
     def elevate_degree(self, direction="u", times=1):
         """The same surface with ``order_u`` (or ``order_w``) raised by ``times``.
@@ -359,9 +424,16 @@ class NBSplineSurface(Frozen):
         """
         direction = _checks.choice(direction, "direction", ("u", "w"))
         times = _checks.integer(times, "times", minimum=1)
-        knots, order = (self.knots_u, self.order_u) if direction == "u" else (self.knots_w, self.order_w)
-        return self._refined(direction, elevate_degree_net(self.net, knots, order, direction, times,
-                                                           self.weights), order_raise=times)
+        knots, order = (
+            (self.knots_u, self.order_u)
+            if direction == "u"
+            else (self.knots_w, self.order_w)
+        )
+        return self._refined(
+            direction,
+            elevate_degree_net(self.net, knots, order, direction, times, self.weights),
+            order_raise=times,
+        )
 
     def isocurve(self, u=None, w=None):
         """The curve on the surface at a fixed ``u`` (a curve in w) or a fixed ``w`` (a curve in u).
@@ -403,7 +475,9 @@ def isocurve(surface, u=None, w=None):
     True
     """
     if not isinstance(surface, NBSplineSurface):
-        raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
+        raise TypeError(
+            f"surface must be an NBSplineSurface, got {type(surface).__name__}"
+        )
     if (u is None) == (w is None):
         raise ValueError(f"give exactly one of u, w (got u = {u!r:.40}, w = {w!r:.40})")
     fixed_u = u is not None
@@ -411,11 +485,17 @@ def isocurve(surface, u=None, w=None):
     value = _checks.real(u if fixed_u else w, name)
     lo, hi = surface.range_u if fixed_u else surface.range_w
     if not lo <= value <= hi:
-        raise ValueError(f"{name} = {value!r} is outside the parameter range [{lo!r}, {hi!r}]")
-    N, M = surface.basis([value], [surface.range_w[0]]) if fixed_u else surface.basis([surface.range_u[0]], [value])
-    row = N[0] if fixed_u else M[0]                      # the basis values at the fixed parameter
+        raise ValueError(
+            f"{name} = {value!r} is outside the parameter range [{lo!r}, {hi!r}]"
+        )
+    N, M = (
+        surface.basis([value], [surface.range_w[0]])
+        if fixed_u
+        else surface.basis([surface.range_u[0]], [value])
+    )
+    row = N[0] if fixed_u else M[0]  # the basis values at the fixed parameter
 
-    def combine(P):                                      # sum over the fixed direction's index
+    def combine(P):  # sum over the fixed direction's index
         P = np.asarray(P, dtype=np.float64)
         return row @ P if fixed_u else P @ row
 
@@ -426,7 +506,10 @@ def isocurve(surface, u=None, w=None):
     else:
         W = np.asarray(weights, dtype=np.float64) / np.max(weights)
         new_weights = combine(W)
-        columns = {f: combine(W * np.asarray(surface.net.field(f))) / new_weights for f in FIELDS}
+        columns = {
+            f: combine(W * np.asarray(surface.net.field(f))) / new_weights
+            for f in FIELDS
+        }
     polygon = ControlPolygon(**clean_memberships(columns))
     if fixed_u:
         return NBSplineCurve(polygon, surface.order_w, surface.knots_w, new_weights)
@@ -446,7 +529,8 @@ def _near_overflow(stack):
 
 def _check_finite(arrays, where):
     _spline.check_finite(
-        arrays, where,
+        arrays,
+        where,
         "largest control value too close to 1.8e308 for this derivative/weighting); rescale the control net",
     )
 
@@ -459,9 +543,15 @@ def _check_finite(arrays, where):
 # with ``P`` costs ``O(rows * order)`` instead of ``O(rows * n_ctrl)`` for
 # sorted parameters, and no more than the dense product for unsorted ones.
 
-_MAX_BLOCK_ROWS = 32  # measured best for wide outputs (one field's block stays in L2) ...
-_MAX_BLOCK_BYTES = 1 << 18  # ... narrow outputs may take more rows, up to this many bytes per block
-_MERGE_BELOW = 8192  # a span's block with fewer outputs than this is merged with its neighbours
+_MAX_BLOCK_ROWS = (
+    32  # measured best for wide outputs (one field's block stays in L2) ...
+)
+_MAX_BLOCK_BYTES = (
+    1 << 18
+)  # ... narrow outputs may take more rows, up to this many bytes per block
+_MERGE_BELOW = (
+    8192  # a span's block with fewer outputs than this is merged with its neighbours
+)
 _COLUMN_BLOCK = 128  # parameters per block for the small product P @ M.T
 
 
@@ -505,7 +595,11 @@ def _span_blocks(first, order, size, n_cols):
             i += 1
             continue
         j = i
-        while j + 1 < len(starts) and ends[j + 1] - a0 <= small and ends[j + 1] - starts[j + 1] < small:
+        while (
+            j + 1 < len(starts)
+            and ends[j + 1] - a0 <= small
+            and ends[j + 1] - starts[j + 1] < small
+        ):
             j += 1
         yield a0, ends[j], lo, int(first[ends[j] - 1]) + order, j > i
         i = j + 1
@@ -553,7 +647,11 @@ def _rows_times_band(Nv, first, B, rational=False):
     scratch = np.empty((min(size, n_rows), n_cols)) if rows is not None else None
     den = np.empty((min(size, n_rows), n_cols)) if rational else None
     for a0, a1, lo, hi, scatter in _span_blocks(first, order, size, n_cols):
-        Nb = _scatter_band(Nv[a0:a1], first[a0:a1], hi - lo, lo) if scatter else Nv[a0:a1]
+        Nb = (
+            _scatter_band(Nv[a0:a1], first[a0:a1], hi - lo, lo)
+            if scatter
+            else Nv[a0:a1]
+        )
         Bb = B[:, lo:hi, :]
         d = np.matmul(Nb, Bb[-1], out=den[: a1 - a0]) if rational else None
         for f in range(n_out):

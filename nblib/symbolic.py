@@ -14,6 +14,7 @@ Knots may be ints, :class:`fractions.Fraction`, sympy Rationals or floats;
 a float is read by its shortest decimal repr, so ``0.5 -> 1/2`` and
 ``0.1 -> 1/10``.
 """
+
 from __future__ import annotations
 
 import numbers
@@ -72,8 +73,12 @@ def to_rational(value, name="value"):
     if isinstance(value, Fraction):
         return sympy.Rational(value.numerator, value.denominator)
     if isinstance(value, sympy.Basic) and not isinstance(value, sympy.Float):
-        if getattr(value, "is_number", False) and getattr(value, "is_extended_real", False):
-            raise TypeError(f"{name} = {value} is not a rational number; give a Rational, a Fraction or a float")
+        if getattr(value, "is_number", False) and getattr(
+            value, "is_extended_real", False
+        ):
+            raise TypeError(
+                f"{name} = {value} is not a rational number; give a Rational, a Fraction or a float"
+            )
     return sympy.Rational(repr(_checks.real(value, name)))
 
 
@@ -96,8 +101,14 @@ def exact_knots(knots, order):
     (0, 0, 0, 1/2, 1, 1, 1)
     """
     order = _checks.integer(order, "order", minimum=1)
-    if knots is None or isinstance(knots, (str, bytes, set, frozenset, dict)) or not hasattr(knots, "__len__"):
-        raise TypeError(f"knots must be a sequence of numbers, got {type(knots).__name__}")
+    if (
+        knots is None
+        or isinstance(knots, (str, bytes, set, frozenset, dict))
+        or not hasattr(knots, "__len__")
+    ):
+        raise TypeError(
+            f"knots must be a sequence of numbers, got {type(knots).__name__}"
+        )
     exact = tuple(to_rational(v, f"knots[{i}]") for i, v in enumerate(knots))
     validate_knots_for_order([float(v) for v in exact], order)
     return exact
@@ -189,8 +200,14 @@ def _support_pieces(knots, order):
     for s in range(len(t) - 1):
         if t[s] == t[s + 1]:
             continue
-        local = _span_coefficients(padded, s + pad, order)  # functions s - order + 1 .. s
-        funcs = {s - order + 1 + r: c for r, c in enumerate(local) if 0 <= s - order + 1 + r < n_ctrl}
+        local = _span_coefficients(
+            padded, s + pad, order
+        )  # functions s - order + 1 .. s
+        funcs = {
+            s - order + 1 + r: c
+            for r, c in enumerate(local)
+            if 0 <= s - order + 1 + r < n_ctrl
+        }
         out.append((s, (t[s], t[s + 1]), funcs))
     return out
 
@@ -198,7 +215,9 @@ def _support_pieces(knots, order):
 def _poly(coeffs, x):
     """Ascending Fraction coefficients as a ``sympy.Poly`` over QQ."""
     QQ = sympy.QQ
-    return sympy.Poly.from_list([QQ(c.numerator, c.denominator) for c in reversed(coeffs)], x, domain=QQ)
+    return sympy.Poly.from_list(
+        [QQ(c.numerator, c.denominator) for c in reversed(coeffs)], x, domain=QQ
+    )
 
 
 def basis_pieces(knots, order, symbol):
@@ -280,7 +299,9 @@ def symbolic_basis(knots, order, symbol):
     symbol = _check_symbol(symbol)
     pieces = _support_pieces(knots, order)
     n_ctrl = len(knots) - order
-    range_end = max(s for s, _, _ in pieces if s <= n_ctrl - 1)  # last non-empty span of the range
+    range_end = max(
+        s for s, _, _ in pieces if s <= n_ctrl - 1
+    )  # last non-empty span of the range
     last = pieces[-1][0]
     conditions = {}
     for s, (a, b), _ in pieces:
@@ -331,7 +352,11 @@ def coefficient_matrices(knots, order, symbol, local=False):
         cols = []
         for poly in piece.polynomials:
             if local:
-                poly = sympy.Poly(poly.as_expr().subs(symbol, a + (b - a) * s_local), s_local, domain="QQ")
+                poly = sympy.Poly(
+                    poly.as_expr().subs(symbol, a + (b - a) * s_local),
+                    s_local,
+                    domain="QQ",
+                )
             coeffs = list(reversed(poly.all_coeffs())) if not poly.is_zero else []
             coeffs = coeffs + [0] * (order - len(coeffs))
             cols.append([sympy.Rational(c) for c in coeffs])
@@ -364,7 +389,9 @@ def basis_latex(knots, order, symbol, name="N"):
             rows.append(rf"{expr} & {a} \le {sym} {rel} {b}")
         rows.append(r"0 & \text{otherwise}")
         body = r" \\ ".join(rows)
-        lines.append(rf"{name}_{{{i},{order}}}({sym}) &= \begin{{cases}} {body} \end{{cases}} \\")
+        lines.append(
+            rf"{name}_{{{i},{order}}}({sym}) &= \begin{{cases}} {body} \end{{cases}} \\"
+        )
     return "\n".join(lines)
 
 
@@ -413,7 +440,10 @@ def control_matrix(values):
     """
     arr = np.asarray(values, dtype=float)
     return sympy.Matrix(
-        [[to_rational(arr[i, j], f"P[{i}, {j}]") for j in range(arr.shape[1])] for i in range(arr.shape[0])]
+        [
+            [to_rational(arr[i, j], f"P[{i}, {j}]") for j in range(arr.shape[1])]
+            for i in range(arr.shape[0])
+        ]
     )
 
 
@@ -451,7 +481,9 @@ def surface_polynomials(surface, membership, u, w):
     from .surface import NBSplineSurface
 
     if not isinstance(surface, NBSplineSurface):
-        raise TypeError(f"surface must be an NBSplineSurface, got {type(surface).__name__}")
+        raise TypeError(
+            f"surface must be an NBSplineSurface, got {type(surface).__name__}"
+        )
     _checks.choice(membership, "membership", FIELDS)
     u, w = _check_symbol(u, "u"), _check_symbol(w, "w")
     # On a patch the surface is sum_{p,q} C[p, q] u^p w^q with C = A_u P_patch A_w^T, where
@@ -463,7 +495,8 @@ def surface_polynomials(surface, membership, u, w):
         P = W * P
     order_u, order_w = surface.order_u, surface.order_w
     pieces_w = [
-        (t, iv, np.array(c, dtype=object).T) for t, iv, c in _pieces_coefficients(surface.knots_w, order_w)
+        (t, iv, np.array(c, dtype=object).T)
+        for t, iv, c in _pieces_coefficients(surface.knots_w, order_w)
     ]
     out = {}
     for s, interval_u, coeffs_u in _pieces_coefficients(surface.knots_u, order_u):
@@ -490,5 +523,7 @@ def _fraction_array(values, name):
 def _poly2(C, u, w):
     """``sum C[p, q] u**p w**q`` (exact) as an expanded sympy expression."""
     QQ = sympy.QQ
-    terms = {(p, q): QQ(c.numerator, c.denominator) for (p, q), c in np.ndenumerate(C) if c}
+    terms = {
+        (p, q): QQ(c.numerator, c.denominator) for (p, q), c in np.ndenumerate(C) if c
+    }
     return sympy.Poly.from_dict(terms or {(0, 0): QQ(0)}, u, w, domain=QQ).as_expr()

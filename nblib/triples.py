@@ -4,6 +4,7 @@ The verdict notebook 01 explains and its triple checker shows; it lives here,
 beside the neutrosophic values it is about, and needs nothing but the
 membership check of :mod:`nblib.neutrosophic`.
 """
+
 from __future__ import annotations
 
 from ._frozen import Frozen, frozen
@@ -61,7 +62,9 @@ class TripleReport(Frozen):
     def text(self):
         """The verdict in one or two sentences."""
         t, i, f = self.truth, self.indeterminacy, self.falsity
-        lines = [f"(T, I, F) = ({t:g}, {i:g}, {f:g}); T + I + F = {self.total:.4g} (in [0, 3])."]
+        lines = [
+            f"(T, I, F) = ({t:g}, {i:g}, {f:g}); T + I + F = {self.total:.4g} (in [0, 3])."
+        ]
         lines.append("Belongs to: " + ", ".join(self.kinds) + ".")
         if not self.fuzzy:
             why = []
@@ -117,8 +120,13 @@ def triple_report(truth, indeterminacy, falsity):
     hesitation = 1.0 - t - f
     ifs_pair = t + f <= 1 + TOL
     return TripleReport(
-        truth=t, indeterminacy=i, falsity=f, total=t + i + f, hesitation=hesitation,
-        ifs_pair=ifs_pair, neutrosophic=True,
+        truth=t,
+        indeterminacy=i,
+        falsity=f,
+        total=t + i + f,
+        hesitation=hesitation,
+        ifs_pair=ifs_pair,
+        neutrosophic=True,
         intuitionistic=ifs_pair and abs(i - hesitation) <= TOL,
         fuzzy=abs(t + f - 1) <= TOL and abs(i) <= TOL,
     )

@@ -7,6 +7,7 @@ under test.  The strategies below only *generate inputs*.
 Test modules import the helpers with ``from conftest import ...`` (pytest puts
 this directory on ``sys.path``; there is no ``tests/__init__.py``).
 """
+
 from __future__ import annotations
 
 import os
@@ -24,7 +25,8 @@ from nblib import ControlNet
 # (it reads this variable when it first needs the directory, so here is in time):
 # keep that, and any example database, out of the checkout.
 os.environ.setdefault(
-    "HYPOTHESIS_STORAGE_DIRECTORY", os.path.join(tempfile.gettempdir(), "nblib-hypothesis")
+    "HYPOTHESIS_STORAGE_DIRECTORY",
+    os.path.join(tempfile.gettempdir(), "nblib-hypothesis"),
 )
 
 # Property tests stay fast: few examples, no deadline (the machine is shared),
@@ -86,7 +88,9 @@ def knot_vectors(draw, min_order=1, max_order=5, max_extra=4, clamped=None):
     n_ctrl = order + draw(st.integers(0, max_extra))
     seed = draw(st.integers(0, 2**32 - 1))
     is_clamped = draw(st.booleans()) if clamped is None else clamped
-    return random_knots(np.random.default_rng(seed), n_ctrl, order, clamped=is_clamped), order
+    return random_knots(
+        np.random.default_rng(seed), n_ctrl, order, clamped=is_clamped
+    ), order
 
 
 def params_in_range(knots, order, n=25, rng=None, include_knots=True):
@@ -106,17 +110,28 @@ coord = st.floats(-1e3, 1e3, allow_nan=False, allow_infinity=False)
 
 
 @st.composite
-def control_nets(draw, n_u=None, n_w=None, max_points=6, coords=coord, memberships=unit):
+def control_nets(
+    draw, n_u=None, n_w=None, max_points=6, coords=coord, memberships=unit
+):
     """Hypothesis strategy: a ControlNet of shape ``(n_u, n_w)`` (drawn when None)."""
     n_u = draw(st.integers(1, max_points)) if n_u is None else n_u
     n_w = draw(st.integers(1, max_points)) if n_w is None else n_w
 
     def grid(elements):
-        return draw(st.lists(st.lists(elements, min_size=n_w, max_size=n_w), min_size=n_u, max_size=n_u))
+        return draw(
+            st.lists(
+                st.lists(elements, min_size=n_w, max_size=n_w),
+                min_size=n_u,
+                max_size=n_u,
+            )
+        )
 
     return ControlNet(
-        x=grid(coords), y=grid(coords), truth=grid(memberships),
-        indeterminacy=grid(memberships), falsity=grid(memberships),
+        x=grid(coords),
+        y=grid(coords),
+        truth=grid(memberships),
+        indeterminacy=grid(memberships),
+        falsity=grid(memberships),
     )
 
 
@@ -124,8 +139,10 @@ def simple_net(n_u=4, n_w=4, seed=0):
     """A deterministic valid net for the error tests."""
     rng = np.random.default_rng(seed)
     return ControlNet(
-        x=rng.normal(size=(n_u, n_w)), y=rng.normal(size=(n_u, n_w)),
-        truth=rng.uniform(size=(n_u, n_w)), indeterminacy=rng.uniform(size=(n_u, n_w)),
+        x=rng.normal(size=(n_u, n_w)),
+        y=rng.normal(size=(n_u, n_w)),
+        truth=rng.uniform(size=(n_u, n_w)),
+        indeterminacy=rng.uniform(size=(n_u, n_w)),
         falsity=rng.uniform(size=(n_u, n_w)),
     )
 

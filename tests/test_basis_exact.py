@@ -3,13 +3,22 @@
 Every expected value here is worked out in the comments (or is the NURBS
 Book's), never printed by nblib.
 """
+
 from math import comb
 
 import numpy as np
 import pytest
-
 from conftest import F
-from nblib import basis_matrix, clamped_knots, find_spans, greville, parameter_range, support, uniform_knots
+
+from nblib import (
+    basis_matrix,
+    clamped_knots,
+    find_spans,
+    greville,
+    parameter_range,
+    support,
+    uniform_knots,
+)
 
 # Dyadic parameters are exact in binary, so float results can be compared to
 # the exact rational values to within a couple of rounding errors.
@@ -38,13 +47,19 @@ def bernstein_derivative(i, degree, u):
 def test_u_basis_is_cubic_bernstein():
     knots = clamped_knots(4, 4)
     assert knots.tolist() == [0, 0, 0, 0, 1, 1, 1, 1]
-    _assert_matches(DYADIC, knots, 4, [[bernstein(i, 3, u) for i in range(4)] for u in DYADIC])
+    _assert_matches(
+        DYADIC, knots, 4, [[bernstein(i, 3, u) for i in range(4)] for u in DYADIC]
+    )
 
 
 def test_u_basis_first_derivative_is_bernstein_derivative():
     _assert_matches(
-        DYADIC, clamped_knots(4, 4), 4, [[bernstein_derivative(i, 3, u) for i in range(4)] for u in DYADIC],
-        derivative=1, eps=1e-14,
+        DYADIC,
+        clamped_knots(4, 4),
+        4,
+        [[bernstein_derivative(i, 3, u) for i in range(4)] for u in DYADIC],
+        derivative=1,
+        eps=1e-14,
     )
 
 
@@ -52,12 +67,16 @@ def test_u_basis_third_derivative_is_constant():
     # B_{i,3}(u) = C(3,i) u^i (1-u)^(3-i) has leading coefficient (-1)^(3-i) C(3,i), so the third
     # derivative is 3! (-1)^(3-i) C(3,i) = (-6, 18, -18, 6) everywhere.
     row = [-6, 18, -18, 6]
-    _assert_matches(DYADIC, clamped_knots(4, 4), 4, [row] * len(DYADIC), derivative=3, eps=1e-12)
+    _assert_matches(
+        DYADIC, clamped_knots(4, 4), 4, [row] * len(DYADIC), derivative=3, eps=1e-12
+    )
 
 
 def test_u_basis_at_half():
     # (1/2)^3 * (1, 3, 3, 1)
-    _assert_matches([F(1, 2)], clamped_knots(4, 4), 4, [[F(1, 8), F(3, 8), F(3, 8), F(1, 8)]], eps=0)
+    _assert_matches(
+        [F(1, 2)], clamped_knots(4, 4), 4, [[F(1, 8), F(3, 8), F(3, 8), F(1, 8)]], eps=0
+    )
 
 
 # -- the example's w direction: order 3, knots [0, 0, 0, 1/2, 1, 1, 1] -------
@@ -108,13 +127,22 @@ def test_w_basis_matches_hand_derivation():
 
 def test_w_basis_derivative_matches_hand_derivation():
     # right-continuous at the interior knot w = 1/2, left limit at w = 1
-    _assert_matches(DYADIC, [0, 0, 0, 0.5, 1, 1, 1], 3, [w_basis_hand_derivative(w) for w in DYADIC], 1, 1e-14)
+    _assert_matches(
+        DYADIC,
+        [0, 0, 0, 0.5, 1, 1, 1],
+        3,
+        [w_basis_hand_derivative(w) for w in DYADIC],
+        1,
+        1e-14,
+    )
 
 
 def test_w_basis_pieces_agree_with_coefficients():
     for (a, b), coeffs in W_PIECES_HAND.items():
         for w in (a, (a + b) / 2, a + (b - a) / 4):
-            assert [sum(c * w**p for p, c in enumerate(row)) for row in coeffs] == w_basis_hand(w)
+            assert [
+                sum(c * w**p for p, c in enumerate(row)) for row in coeffs
+            ] == w_basis_hand(w)
 
 
 def test_w_basis_is_continuous_with_a_kink_at_the_interior_knot():
@@ -125,7 +153,19 @@ def test_w_basis_is_continuous_with_a_kink_at_the_interior_knot():
 
 
 # -- The NURBS Book (Piegl & Tiller, 2nd ed.), Examples 2.3 and 2.4 ----------
-NURBS_BOOK_KNOTS = [0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5]  # degree 2 = order 3, 8 basis functions
+NURBS_BOOK_KNOTS = [
+    0,
+    0,
+    0,
+    1,
+    2,
+    3,
+    4,
+    4,
+    5,
+    5,
+    5,
+]  # degree 2 = order 3, 8 basis functions
 
 
 def test_nurbs_book_example_values():
@@ -138,9 +178,23 @@ def test_nurbs_book_example_values():
 def test_nurbs_book_example_derivatives():
     # on [2, 3): N_{2,2} = (3 - u)^2 / 2, N_{3,2} = -11/2 + 5u - u^2, N_{4,2} = (u - 2)^2 / 2,
     # derivatives at 5/2: -(3 - u) = -1/2, 5 - 2u = 0, (u - 2) = 1/2 (the book's values)
-    _assert_matches([F(5, 2)], NURBS_BOOK_KNOTS, 3, [[0, 0, F(-1, 2), 0, F(1, 2), 0, 0, 0]], derivative=1, eps=1e-15)
+    _assert_matches(
+        [F(5, 2)],
+        NURBS_BOOK_KNOTS,
+        3,
+        [[0, 0, F(-1, 2), 0, F(1, 2), 0, 0, 0]],
+        derivative=1,
+        eps=1e-15,
+    )
     # second derivatives: 1, -2, 1
-    _assert_matches([F(5, 2)], NURBS_BOOK_KNOTS, 3, [[0, 0, 1, -2, 1, 0, 0, 0]], derivative=2, eps=1e-14)
+    _assert_matches(
+        [F(5, 2)],
+        NURBS_BOOK_KNOTS,
+        3,
+        [[0, 0, 1, -2, 1, 0, 0, 0]],
+        derivative=2,
+        eps=1e-14,
+    )
 
 
 def test_nurbs_book_double_knot_is_c0():
@@ -151,7 +205,9 @@ def test_nurbs_book_double_knot_is_c0():
 
 
 # -- knot vectors ---------------------------------------------------------------
-@pytest.mark.parametrize("n_ctrl, order", [(1, 1), (4, 1), (4, 2), (4, 3), (4, 4), (7, 3), (9, 5)])
+@pytest.mark.parametrize(
+    "n_ctrl, order", [(1, 1), (4, 1), (4, 2), (4, 3), (4, 4), (7, 3), (9, 5)]
+)
 def test_clamped_knots_definition(n_ctrl, order):
     knots = clamped_knots(n_ctrl, order, domain=(-2, 6))
     interior = [-2 + 8 * F(r, n_ctrl - order + 1) for r in range(1, n_ctrl - order + 1)]
@@ -161,7 +217,9 @@ def test_clamped_knots_definition(n_ctrl, order):
     assert parameter_range(knots, order) == (-2.0, 6.0)
 
 
-@pytest.mark.parametrize("n_ctrl, order", [(1, 1), (4, 2), (4, 3), (4, 4), (7, 3), (9, 5)])
+@pytest.mark.parametrize(
+    "n_ctrl, order", [(1, 1), (4, 2), (4, 3), (4, 4), (7, 3), (9, 5)]
+)
 def test_uniform_knots_definition(n_ctrl, order):
     # Rogers' [0, 1, ..., n_ctrl + order - 1], mapped so that t_{order-1} -> 0 and t_{n_ctrl} -> 1
     knots = uniform_knots(n_ctrl, order)
@@ -175,7 +233,10 @@ def test_rogers_w_knots_give_the_same_basis_on_a_scaled_parameter():
     # Rogers writes W = [0, 0, 0, 1, 2, 2, 2]: the same basis with w' = 2w
     w = np.linspace(0, 1, 17)
     np.testing.assert_allclose(
-        basis_matrix(2 * w, [0, 0, 0, 1, 2, 2, 2], 3), basis_matrix(w, clamped_knots(4, 3), 3), rtol=0, atol=1e-15
+        basis_matrix(2 * w, [0, 0, 0, 1, 2, 2, 2], 3),
+        basis_matrix(w, clamped_knots(4, 3), 3),
+        rtol=0,
+        atol=1e-15,
     )
 
 
@@ -190,7 +251,12 @@ def test_support_of_the_example_bases():
     # u: every cubic Bernstein function is supported on all of [0, 1]
     assert [support(clamped_knots(4, 4), 4, i) for i in range(4)] == [(0, 1)] * 4
     # w: M_0 on [0, 1/2], M_1 and M_2 on [0, 1], M_3 on [1/2, 1]  (from the hand pieces above)
-    assert [support(clamped_knots(4, 3), 3, j) for j in range(4)] == [(0, 0.5), (0, 1), (0, 1), (0.5, 1)]
+    assert [support(clamped_knots(4, 3), 3, j) for j in range(4)] == [
+        (0, 0.5),
+        (0, 1),
+        (0, 1),
+        (0.5, 1),
+    ]
     # NURBS Book: N_{i,2} lives on [u_i, u_{i+3}]
     assert support(NURBS_BOOK_KNOTS, 3, 4) == (2, 4)
 

@@ -2,11 +2,12 @@
 
 scipy's ``k`` is a *degree*; nblib's ``order`` is ``degree + 1``.
 """
+
 import numpy as np
 import pytest
+from conftest import params_in_range, random_knots
 from scipy.interpolate import BSpline
 
-from conftest import params_in_range, random_knots
 from nblib import basis_matrix, clamped_knots, uniform_knots
 
 TOL = 1e-12
@@ -50,13 +51,23 @@ def _cases(seed, count=12):
 def test_design_matrix_matches_scipy(seed):
     for knots, order, rng in _cases(seed):
         x = params_in_range(knots, order, n=30, rng=rng)  # ends and every knot included
-        inside = x < knots[knots.size - order]  # scipy's design_matrix is wrong at a repeated right end
+        inside = (
+            x < knots[knots.size - order]
+        )  # scipy's design_matrix is wrong at a repeated right end
         expected = BSpline.design_matrix(x[inside], knots, order - 1).toarray()
         got = basis_matrix(x, knots, order)
         assert got.shape == (x.size, knots.size - order)
-        np.testing.assert_allclose(got[inside], expected, rtol=0, atol=TOL, err_msg=f"knots={knots.tolist()}")
+        np.testing.assert_allclose(
+            got[inside], expected, rtol=0, atol=TOL, err_msg=f"knots={knots.tolist()}"
+        )
         expected = scipy_basis(x, knots, order)
-        np.testing.assert_allclose(got, expected, rtol=0, atol=TOL, err_msg=f"knots={knots.tolist()}, order={order}")
+        np.testing.assert_allclose(
+            got,
+            expected,
+            rtol=0,
+            atol=TOL,
+            err_msg=f"knots={knots.tolist()}, order={order}",
+        )
 
 
 @pytest.mark.parametrize("seed", range(100, 110))
@@ -69,7 +80,11 @@ def test_derivatives_match_scipy(seed):
             got = basis_matrix(x, knots, order, derivative=d)
             scale = max(1.0, float(np.abs(expected).max()))
             np.testing.assert_allclose(
-                got, expected, rtol=0, atol=TOL * scale, err_msg=f"knots={knots.tolist()}, order={order}, d={d}"
+                got,
+                expected,
+                rtol=0,
+                atol=TOL * scale,
+                err_msg=f"knots={knots.tolist()}, order={order}, d={d}",
             )
 
 
@@ -82,21 +97,34 @@ def test_library_knot_vectors_match_scipy(order, n_extra, kind):
     knots = maker(n_ctrl, order, domain=(-1.0, 3.0))
     x = np.linspace(-1.0, 3.0, 41)
     expected = BSpline.design_matrix(x, knots, order - 1).toarray()
-    np.testing.assert_allclose(basis_matrix(x, knots, order), expected, rtol=0, atol=TOL)
+    np.testing.assert_allclose(
+        basis_matrix(x, knots, order), expected, rtol=0, atol=TOL
+    )
     spline = BSpline(knots, np.eye(n_ctrl), order - 1)
     for d in range(1, order):
         expected = spline.derivative(d)(x)
         scale = max(1.0, float(np.abs(expected).max()))
-        np.testing.assert_allclose(basis_matrix(x, knots, order, derivative=d), expected, rtol=0, atol=TOL * scale)
+        np.testing.assert_allclose(
+            basis_matrix(x, knots, order, derivative=d),
+            expected,
+            rtol=0,
+            atol=TOL * scale,
+        )
 
 
 def test_scipy_reference_handles_a_repeated_right_end():
     # knots [0,1,1,1,2,...] style: t[n_ctrl-1] == t[n_ctrl] == 1 (multiplicity 2 < order 3).
-    knots = np.array([-1.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0])  # order 3, n_ctrl 4, range [0, 1]
+    knots = np.array(
+        [-1.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0]
+    )  # order 3, n_ctrl 4, range [0, 1]
     ref = scipy_basis([1.0], knots, 3)
-    assert ref.sum() == pytest.approx(1.0)  # the mirrored reference is a genuine left limit
+    assert ref.sum() == pytest.approx(
+        1.0
+    )  # the mirrored reference is a genuine left limit
     np.testing.assert_allclose(basis_matrix([1.0], knots, 3), ref, rtol=0, atol=TOL)
-    np.testing.assert_allclose(basis_matrix([1.0 - 1e-13], knots, 3), ref, rtol=0, atol=1e-11)
+    np.testing.assert_allclose(
+        basis_matrix([1.0 - 1e-13], knots, 3), ref, rtol=0, atol=1e-11
+    )
 
 
 def test_example_directions_match_scipy():
@@ -104,4 +132,6 @@ def test_example_directions_match_scipy():
     for n_ctrl, order in ((4, 4), (4, 3)):
         knots = clamped_knots(n_ctrl, order)
         expected = BSpline.design_matrix(x, knots, order - 1).toarray()
-        np.testing.assert_allclose(basis_matrix(x, knots, order), expected, rtol=0, atol=TOL)
+        np.testing.assert_allclose(
+            basis_matrix(x, knots, order), expected, rtol=0, atol=TOL
+        )

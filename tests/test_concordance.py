@@ -2,6 +2,7 @@
 
 The index shows the tables; the checks live here, out of the students' way.
 """
+
 from __future__ import annotations
 
 import re
@@ -53,8 +54,14 @@ def _executed_sections(path):
             match = None if fenced else re.match(r"(#{1,6}) (.+)", line)
             if match:
                 level = len(match[1])
-                (anchor,) = _heading_ids(nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell(line)]))
-                open_sections = [(n, lv) for n, lv in open_sections if lv < level] + [(anchor, level)]
+                (anchor,) = _heading_ids(
+                    nbformat.v4.new_notebook(
+                        cells=[nbformat.v4.new_markdown_cell(line)]
+                    )
+                )
+                open_sections = [(n, lv) for n, lv in open_sections if lv < level] + [
+                    (anchor, level)
+                ]
     return done
 
 
@@ -63,7 +70,9 @@ def test_every_paper_item_is_mapped_exactly_once():
     assert sorted(items) == sorted(EXPECTED), set(items) ^ set(EXPECTED)
 
 
-@pytest.mark.parametrize("tag, header", [("concordance", "Paper item"), ("beyond", "Topic")])
+@pytest.mark.parametrize(
+    "tag, header", [("concordance", "Paper item"), ("beyond", "Topic")]
+)
 def test_executed_in_targets_hold_executed_code(tag, header):
     missing = []
     for row in _rows(tag, header):
@@ -77,7 +86,9 @@ def test_executed_in_targets_hold_executed_code(tag, header):
 def test_the_executed_check_can_fail(tmp_path):
     # a heading whose section has no code cell with output is not 'executed'
     heading = "## 1. Nothing runs here"
-    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell(heading), nbformat.v4.new_code_cell("1")])
+    nb = nbformat.v4.new_notebook(
+        cells=[nbformat.v4.new_markdown_cell(heading), nbformat.v4.new_code_cell("1")]
+    )
     nbformat.write(nb, tmp_path / "probe.ipynb")
     assert "1.-Nothing-runs-here" not in _executed_sections(tmp_path / "probe.ipynb")
 

@@ -4,6 +4,7 @@ Expected values: sympy's ``bspline_basis_set`` (exact), scipy's ``BSpline``,
 the hand-derived scheme of a small quadratic, and ``basis_matrix`` (itself
 tested against scipy and sympy in test_basis_*.py).
 """
+
 from __future__ import annotations
 
 from fractions import Fraction
@@ -11,11 +12,11 @@ from fractions import Fraction
 import numpy as np
 import pytest
 import sympy
+from conftest import FAST, F, knot_vectors, params_in_range
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
-from conftest import FAST, F, knot_vectors, params_in_range
 from nblib import basis_matrix, de_boor
 
 
@@ -50,8 +51,11 @@ def test_exact_against_sympy(seed):
     x = sympy.Symbol("x")
     basis = sympy.bspline_basis_set(order - 1, [sympy.Integer(v) for v in knots], x)
     for t in [F(1, 3), F(7, 2), F(15, 2), F(int(rng.integers(1, 63)), 8)]:
-        expected = sum(sympy.Rational(c.numerator, c.denominator) * b.subs(x, sympy.Rational(t.numerator, t.denominator))
-                       for c, b in zip(control, basis))
+        expected = sum(
+            sympy.Rational(c.numerator, c.denominator)
+            * b.subs(x, sympy.Rational(t.numerator, t.denominator))
+            for c, b in zip(control, basis)
+        )
         got = de_boor(knots, order, control, t).point
         assert isinstance(got, Fraction)
         assert sympy.Rational(got.numerator, got.denominator) == expected
@@ -70,7 +74,9 @@ def test_float_against_basis_matrix_and_scipy(kv, seed, dim):
         scheme = de_boor(knots, order, control, float(t))
         scale = 1.0 + np.abs(control).max()
         assert np.allclose(scheme.point, row @ control, rtol=0, atol=1e-13 * scale)
-        if order > 1 and t < knots[n_ctrl]:   # scipy's extrapolate=False is half-open at the end
+        if (
+            order > 1 and t < knots[n_ctrl]
+        ):  # scipy's extrapolate=False is half-open at the end
             spline = BSpline(np.asarray(knots), control, order - 1, extrapolate=False)
             assert np.allclose(scheme.point, spline(t), rtol=0, atol=1e-13 * scale)
 
@@ -89,7 +95,9 @@ def test_levels_shapes_and_corner_cutting(kv, seed):
     s = scheme.span
     assert knots[s] <= t <= knots[s + 1] and knots[s] < knots[s + 1]
     assert np.array_equal(scheme[0], control[s - order + 1 : s + 1])
-    for r in range(1, order):  # each new point lies between its two parents (alpha in [0, 1])
+    for r in range(
+        1, order
+    ):  # each new point lies between its two parents (alpha in [0, 1])
         assert np.all((scheme.alphas[r] >= 0) & (scheme.alphas[r] <= 1))
         lo = np.minimum(scheme[r - 1][:-1], scheme[r - 1][1:])
         hi = np.maximum(scheme[r - 1][:-1], scheme[r - 1][1:])
@@ -110,7 +118,11 @@ def test_levels_are_read_only():
 @pytest.mark.parametrize(
     "args, error, text",
     [
-        (([0, 0, 1, 1], 2, [0.0, 1.0], 1.5), ValueError, "t = 1.5 is outside the parameter range"),
+        (
+            ([0, 0, 1, 1], 2, [0.0, 1.0], 1.5),
+            ValueError,
+            "t = 1.5 is outside the parameter range",
+        ),
         (([0, 0, 1, 1], 2, [0.0, 1.0, 2.0], 0.5), ValueError, "control has 3 rows"),
         (([0, 0, 1, 1], 2, [0.0, "a"], 0.5), TypeError, "control[1]"),
         (([0, 0, 1, 1], 2, [0.0, 1.0], True), TypeError, "t = True"),

@@ -7,6 +7,7 @@ sum_ij N_i(u) M_j(w) P_ij = sum_ij mean(N_i) mean(M_j) P_ij), the score
 (2 + T - I - F)/3 and accuracy T - F written out here, and exact Fractions
 for the control-point values.
 """
+
 from fractions import Fraction
 
 import numpy as np
@@ -16,8 +17,8 @@ from scipy.interpolate import BSpline
 import nblib
 from nblib import ControlNet, paper_example, varied_example
 
-KNOTS_U = [0, 0, 0, 0, 1, 1, 1, 1]            # order 4, 4 control points: one cubic span
-KNOTS_W = [0, 0, 0, 0.5, 1, 1, 1]             # order 3, 4 control points: two quadratic spans
+KNOTS_U = [0, 0, 0, 0, 1, 1, 1, 1]  # order 4, 4 control points: one cubic span
+KNOTS_W = [0, 0, 0, 0.5, 1, 1, 1]  # order 3, 4 control points: two quadratic spans
 
 
 def basis_means(knots, degree, edges):
@@ -36,7 +37,10 @@ def basis_means(knots, degree, edges):
 def region_means(net, n=2):
     edges = np.linspace(0, 1, n + 1)
     mu, mw = basis_means(KNOTS_U, 3, edges), basis_means(KNOTS_W, 2, edges)
-    return {f: mu @ np.asarray(net.field(f)) @ mw.T for f in ("truth", "indeterminacy", "falsity")}
+    return {
+        f: mu @ np.asarray(net.field(f)) @ mw.T
+        for f in ("truth", "indeterminacy", "falsity")
+    }
 
 
 def test_is_a_valid_net_on_the_paper_grid():
@@ -45,9 +49,13 @@ def test_is_a_valid_net_on_the_paper_grid():
     for f in ("truth", "indeterminacy", "falsity"):
         values = np.asarray(net.field(f))
         assert np.all((0 <= values) & (values <= 1))
-    assert np.array_equal(net.x, np.array([[-16.0] * 4, [-6.0] * 4, [6.0] * 4, [16.0] * 4]))
+    assert np.array_equal(
+        net.x, np.array([[-16.0] * 4, [-6.0] * 4, [6.0] * 4, [16.0] * 4])
+    )
     assert np.array_equal(net.y, np.array([[16.0, 6.0, -6.0, -16.0]] * 4))
-    assert np.array_equal(net.x, paper_example().x) and np.array_equal(net.y, paper_example().y)
+    assert np.array_equal(net.x, paper_example().x) and np.array_equal(
+        net.y, paper_example().y
+    )
     assert set(net.provenance["truth"].ravel()) == {"user"}
     # the function returns a fresh, equal net each time
     assert varied_example() == net
@@ -55,21 +63,39 @@ def test_is_a_valid_net_on_the_paper_grid():
 
 def test_sum_is_not_constant():
     net = varied_example()
-    sums = {sum(Fraction(str(float(net.field(f)[i, j]))) for f in ("truth", "indeterminacy", "falsity"))
-            for i in range(4) for j in range(4)}
+    sums = {
+        sum(
+            Fraction(str(float(net.field(f)[i, j])))
+            for f in ("truth", "indeterminacy", "falsity")
+        )
+        for i in range(4)
+        for j in range(4)
+    }
     assert len(sums) > 1
     assert min(sums) == Fraction(1) and max(sums) == Fraction(17, 10)
     # whereas the paper's net has 13/10 everywhere (the reason this net exists)
     paper = paper_example()
-    paper_sums = {sum(Fraction(str(float(paper.field(f)[i, j]))).limit_denominator(1000)
-                      for f in ("truth", "indeterminacy", "falsity")) for i in range(4) for j in range(4)}
+    paper_sums = {
+        sum(
+            Fraction(str(float(paper.field(f)[i, j]))).limit_denominator(1000)
+            for f in ("truth", "indeterminacy", "falsity")
+        )
+        for i in range(4)
+        for j in range(4)
+    }
     assert paper_sums == {Fraction(13, 10)}
 
 
 def test_two_points_differ_in_indeterminacy_only():
     net = varied_example()
-    p = [Fraction(str(float(net.field(f)[1, 1]))) for f in ("truth", "indeterminacy", "falsity")]
-    q = [Fraction(str(float(net.field(f)[2, 0]))) for f in ("truth", "indeterminacy", "falsity")]
+    p = [
+        Fraction(str(float(net.field(f)[1, 1])))
+        for f in ("truth", "indeterminacy", "falsity")
+    ]
+    q = [
+        Fraction(str(float(net.field(f)[2, 0])))
+        for f in ("truth", "indeterminacy", "falsity")
+    ]
     assert p[0] == q[0] and p[2] == q[2] and p[1] != q[1]
     assert (2 + p[0] - p[1] - p[2]) / 3 == Fraction(13, 15)
     assert (2 + q[0] - q[1] - q[2]) / 3 == Fraction(11, 15)
@@ -83,8 +109,8 @@ def test_score_and_accuracy_rank_the_regions_differently():
     by_score = sorted(cells, key=lambda ab: -sc[ab])
     by_accuracy = sorted(cells, key=lambda ab: -ac[ab])
     by_truth = sorted(cells, key=lambda ab: -t[ab])
-    assert by_score == [(0, 0), (0, 1), (1, 0), (1, 1)]      # west first
-    assert by_accuracy == [(1, 0), (1, 1), (0, 0), (0, 1)]   # east first
+    assert by_score == [(0, 0), (0, 1), (1, 0), (1, 1)]  # west first
+    assert by_accuracy == [(1, 0), (1, 1), (0, 0), (0, 1)]  # east first
     assert by_truth[0] == (1, 0)
     # the library's ranking agrees with this independent one
     s = nblib.NBSplineSurface(varied_example(), **nblib.EXAMPLE_ORDERS)

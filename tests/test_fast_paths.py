@@ -45,7 +45,9 @@ def _dense_grid(s, u, w, du=0, dw=0):
         if s.weights is None:
             out[f] = tensor_product(N, P, M)
         else:
-            out[f] = tensor_product(N, s.weights * P, M) / tensor_product(N, s.weights, M)
+            out[f] = tensor_product(N, s.weights * P, M) / tensor_product(
+                N, s.weights, M
+            )
     return out, N, M
 
 
@@ -53,19 +55,25 @@ def _assert_grid_matches(s, u, w, du=0, dw=0):
     got = s.evaluate(u, w, du, dw)
     ref, N, M = _dense_grid(s, u, w, du, dw)
     # |sum N P M| <= max|P| * max row-sum|N| * max row-sum|M|: the scale of rounding errors
-    scale_nm = max(1.0, np.abs(N).sum(axis=1).max(initial=0)) * max(1.0, np.abs(M).sum(axis=1).max(initial=0))
+    scale_nm = max(1.0, np.abs(N).sum(axis=1).max(initial=0)) * max(
+        1.0, np.abs(M).sum(axis=1).max(initial=0)
+    )
     for f in FIELDS:
         assert got[f].shape == ref[f].shape == (np.size(u), np.size(w))
         assert got[f].dtype == np.float64
         if ref[f].size:
             scale = np.abs(np.asarray(s.net.field(f))).max() * scale_nm
-            np.testing.assert_allclose(got[f], ref[f], rtol=0, atol=RTOL * scale, err_msg=f)
+            np.testing.assert_allclose(
+                got[f], ref[f], rtol=0, atol=RTOL * scale, err_msg=f
+            )
 
 
 # --- span-local basis helpers ------------------------------------------------------------
 
 
-@pytest.mark.parametrize("order,n_ctrl", [(1, 5), (2, 6), (3, 4), (4, 16), (4, 64), (6, 9)])
+@pytest.mark.parametrize(
+    "order,n_ctrl", [(1, 5), (2, 6), (3, 4), (4, 16), (4, 64), (6, 9)]
+)
 def test_span_band_is_the_dense_band_bitwise(order, n_ctrl):
     knots = clamped_knots(n_ctrl, order)
     t = np.linspace(0, 1, 257)
@@ -76,7 +84,9 @@ def test_span_band_is_the_dense_band_bitwise(order, n_ctrl):
         rebuilt = np.zeros_like(dense)
         for a, s in enumerate(spans):
             rebuilt[a, s - order + 1 : s + 1] = band[a]
-        assert np.array_equal(rebuilt, dense)  # nothing outside the band, values bitwise
+        assert np.array_equal(
+            rebuilt, dense
+        )  # nothing outside the band, values bitwise
 
 
 def test_span_values_match_dense_basis_with_repeated_knots():
@@ -86,7 +96,9 @@ def test_span_values_match_dense_basis_with_repeated_knots():
     spans = find_spans(t, knots, order)
     values = span_values(t, knots, spans, order)
     dense = basis_matrix(t, knots, order)
-    band = np.take_along_axis(dense, (spans - order + 1)[:, None] + np.arange(order), axis=1)
+    band = np.take_along_axis(
+        dense, (spans - order + 1)[:, None] + np.arange(order), axis=1
+    )
     np.testing.assert_allclose(values, band, rtol=0, atol=1e-15)
     np.testing.assert_allclose(values.sum(axis=1), 1.0, rtol=0, atol=1e-15)
 
@@ -117,7 +129,9 @@ def test_random_surfaces_and_parameter_orders(seed):
     order_w = int(rng.integers(1, min(m, 6) + 1))
     kind = ("clamped", "uniform")[seed % 2]
     weights = rng.uniform(0.2, 3.0, (n, m)) if seed % 3 == 0 else None
-    s = NBSplineSurface(_net(rng, n, m), order_u, order_w, knots_u=kind, knots_w=kind, weights=weights)
+    s = NBSplineSurface(
+        _net(rng, n, m), order_u, order_w, knots_u=kind, knots_w=kind, weights=weights
+    )
     g_u, g_w = (int(v) for v in rng.integers(0, 120, 2))
     u, w = np.linspace(*s.range_u, g_u), np.linspace(*s.range_w, g_w)
     mode = seed % 4
@@ -132,7 +146,20 @@ def test_random_surfaces_and_parameter_orders(seed):
 
 def test_repeated_interior_knots_and_span_ends():
     rng = np.random.default_rng(7)
-    knots = [0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.5, 0.75, 1, 1, 1]  # order 3, 9 control points
+    knots = [
+        0,
+        0,
+        0,
+        0.25,
+        0.25,
+        0.5,
+        0.5,
+        0.5,
+        0.75,
+        1,
+        1,
+        1,
+    ]  # order 3, 9 control points
     s = NBSplineSurface(_net(rng, 9, 9), 3, 3, knots_u=knots, knots_w=knots)
     params = np.r_[np.linspace(0, 1, 50), [0.25, 0.5, 0.75, 1.0, 0.0]]
     _assert_grid_matches(s, params, np.sort(params))
@@ -179,12 +206,16 @@ def test_fields_are_separate_frozen_arrays():
         assert a.flags.c_contiguous and not a.flags.writeable
         with pytest.raises(ValueError):
             a.flags.writeable = True  # frozen for good, not only flagged
-    assert not any(np.shares_memory(a, b) for i, a in enumerate(arrays) for b in arrays[i + 1 :])
+    assert not any(
+        np.shares_memory(a, b) for i, a in enumerate(arrays) for b in arrays[i + 1 :]
+    )
 
 
 def test_out_of_range_parameter_is_named():
     s = NBSplineSurface(paper_example(), 4, 3)
-    with pytest.raises(ValueError, match=r"^u\[1\] = 1\.5 is outside the parameter range"):
+    with pytest.raises(
+        ValueError, match=r"^u\[1\] = 1\.5 is outside the parameter range"
+    ):
         s.evaluate([0.2, 1.5], [0.5])
     with pytest.raises(ValueError, match=r"^w\[0\] = nan is outside"):
         s.evaluate([0.2], [float("nan")])
@@ -199,20 +230,32 @@ def test_out_of_range_parameter_is_named():
 def test_evaluate_at_equals_dense_einsum_and_grid_diagonal(weighted):
     rng = np.random.default_rng(11)
     n = 20
-    s = NBSplineSurface(_net(rng, n, n - 3), 4, 3, weights=rng.uniform(0.5, 2, (n, n - 3)) if weighted else None)
+    s = NBSplineSurface(
+        _net(rng, n, n - 3),
+        4,
+        3,
+        weights=rng.uniform(0.5, 2, (n, n - 3)) if weighted else None,
+    )
     u, w = rng.uniform(0, 1, 5000), rng.uniform(0, 1, 5000)
     got = s.evaluate_at(u, w)
     N, M = basis_matrix(u, s.knots_u, 4), basis_matrix(w, s.knots_w, 3)
     for f in FIELDS:
         P = np.asarray(s.net.field(f))
         if weighted:
-            ref = np.einsum("ai,ij,aj->a", N, s.weights * P, M) / np.einsum("ai,ij,aj->a", N, s.weights, M)
+            ref = np.einsum("ai,ij,aj->a", N, s.weights * P, M) / np.einsum(
+                "ai,ij,aj->a", N, s.weights, M
+            )
         else:
             ref = np.einsum("ai,ij,aj->a", N, P, M)
         np.testing.assert_allclose(got[f], ref, rtol=0, atol=RTOL * np.abs(P).max())
     diag = s.evaluate(u[:50], w[:50])
     for f in FIELDS:
-        np.testing.assert_allclose(np.diag(diag[f]), got[f][:50], rtol=0, atol=RTOL * np.abs(s.net.field(f)).max())
+        np.testing.assert_allclose(
+            np.diag(diag[f]),
+            got[f][:50],
+            rtol=0,
+            atol=RTOL * np.abs(s.net.field(f)).max(),
+        )
 
 
 # --- scipy as an independent reference ---------------------------------------------------------
@@ -232,9 +275,15 @@ def test_grid_matches_scipy(n, order_u, order_w):
     xi = np.stack([uu.ravel(), ww.ravel()], axis=-1)
     for f in FIELDS:
         P = np.asarray(s.net.field(f))
-        np.testing.assert_allclose(g[f], Nd @ P @ Md.T, rtol=0, atol=1e-13 * np.abs(P).max())
-        nd = interpolate.NdBSpline((s.knots_u, s.knots_w), P, (order_u - 1, order_w - 1))
-        np.testing.assert_allclose(g[f], nd(xi).reshape(g[f].shape), rtol=0, atol=1e-13 * np.abs(P).max())
+        np.testing.assert_allclose(
+            g[f], Nd @ P @ Md.T, rtol=0, atol=1e-13 * np.abs(P).max()
+        )
+        nd = interpolate.NdBSpline(
+            (s.knots_u, s.knots_w), P, (order_u - 1, order_w - 1)
+        )
+        np.testing.assert_allclose(
+            g[f], nd(xi).reshape(g[f].shape), rtol=0, atol=1e-13 * np.abs(P).max()
+        )
 
 
 # --- the fast exact symbolic paths equal sympy's own constructions ----------------------------
@@ -286,7 +335,10 @@ def test_surface_polynomials_equal_expanded_matrix_product():
     rng = np.random.default_rng(5)
     net = ControlNet(*(np.round(rng.uniform(0, 1, (5, 4)), 2) for _ in FIELDS))
     weights = np.round(rng.uniform(0.5, 2.0, (5, 4)), 1)
-    for s in (NBSplineSurface(paper_example(), 4, 3), NBSplineSurface(net, 3, 2, weights=weights)):
+    for s in (
+        NBSplineSurface(paper_example(), 4, 3),
+        NBSplineSurface(net, 3, 2, weights=weights),
+    ):
         W = None if s.weights is None else control_matrix(s.weights)
         for f in ("truth", "indeterminacy", "falsity", "x"):
             P = control_matrix(s.net.field(f))
@@ -298,9 +350,9 @@ def test_surface_polynomials_equal_expanded_matrix_product():
                     if W is None:
                         ref = sympy.expand((Nu * P * Mw.T)[0, 0])
                     else:
-                        ref = sympy.expand((Nu * W.multiply_elementwise(P) * Mw.T)[0, 0]) / sympy.expand(
-                            (Nu * W * Mw.T)[0, 0]
-                        )
+                        ref = sympy.expand(
+                            (Nu * W.multiply_elementwise(P) * Mw.T)[0, 0]
+                        ) / sympy.expand((Nu * W * Mw.T)[0, 0])
                     assert got[(pu.interval, pw.interval)] == ref
 
 

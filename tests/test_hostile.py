@@ -11,6 +11,7 @@ of the cases that must *compute* come from mathematics (scale invariance of
 the rational quotient, linearity of the surface in its control values,
 exact powers of two), not from the code under test.
 """
+
 import copy
 import json
 import operator
@@ -97,31 +98,67 @@ NOT_REAL = [
         ("u", lambda s, v: s.evaluate([0.1, v], [0.5]), "u[1] = "),
         ("w", lambda s, v: s.evaluate_at([0.5, 0.5], [0.2, v]), "w[1] = "),
         ("params", lambda s, v: basis_matrix([0.0, 0.2, v], W, 3), "params[2] = "),
-        ("knots", lambda s, v: validate_knots([0, 0, 0, v, 1, 1, 1], 4, 3), "knots[3] = "),
-        ("knots_w", lambda s, v: NBSplineSurface(paper_example(), 4, 3, knots_w=[0, 0, 0, v, 1, 1, 1]),
-         "knots_w[3] = "),
+        (
+            "knots",
+            lambda s, v: validate_knots([0, 0, 0, v, 1, 1, 1], 4, 3),
+            "knots[3] = ",
+        ),
+        (
+            "knots_w",
+            lambda s, v: NBSplineSurface(
+                paper_example(), 4, 3, knots_w=[0, 0, 0, v, 1, 1, 1]
+            ),
+            "knots_w[3] = ",
+        ),
         ("domain", lambda s, v: clamped_knots(4, 3, (0.0, v)), "domain[1] = "),
-        ("membership", lambda s, v: paper_example().replace("truth", 1, 2, v), "truth[1, 2] = "),
-        ("coordinate", lambda s, v: paper_example().replace("y", 0, 3, v), "y[0, 3] = "),
+        (
+            "membership",
+            lambda s, v: paper_example().replace("truth", 1, 2, v),
+            "truth[1, 2] = ",
+        ),
+        (
+            "coordinate",
+            lambda s, v: paper_example().replace("y", 0, 3, v),
+            "y[0, 3] = ",
+        ),
         ("point", lambda s, v: NeutrosophicPoint(0.0, v, 0.5, 0.5, 0.5), "y = "),
-        ("net entry", lambda s, v: ControlNet(*(grid_lists(0.5, (2, 1), v) if f == "falsity" else grid_lists()
-                                                 for f in FIELDS)), "falsity[2, 1] = "),
-        ("weights", lambda s, v: NBSplineSurface(paper_example(), 4, 3, weights=grid_lists(1.0, (3, 0), v)),
-         "weights[3, 0] = "),
+        (
+            "net entry",
+            lambda s, v: ControlNet(
+                *(
+                    grid_lists(0.5, (2, 1), v) if f == "falsity" else grid_lists()
+                    for f in FIELDS
+                )
+            ),
+            "falsity[2, 1] = ",
+        ),
+        (
+            "weights",
+            lambda s, v: NBSplineSurface(
+                paper_example(), 4, 3, weights=grid_lists(1.0, (3, 0), v)
+            ),
+            "weights[3, 0] = ",
+        ),
         ("score", lambda s, v: score([0.5, v], 0.1, 0.2), "truth[1] = "),
     ],
 )
 def test_real_arguments_refuse_non_reals(surface, where, call, fragment, value, shown):
-    message = check(lambda: call(surface, value), TypeError, fragment, "is not a real number")
+    message = check(
+        lambda: call(surface, value), TypeError, fragment, "is not a real number"
+    )
     assert shown in message
 
 
-@pytest.mark.parametrize("value", [Fraction(1, 2), np.float32(0.5), np.int8(0), 0, 1, np.float64(0.25)])
+@pytest.mark.parametrize(
+    "value", [Fraction(1, 2), np.float32(0.5), np.int8(0), 0, 1, np.float64(0.25)]
+)
 def test_real_arguments_accept_every_real_type(surface, value):
     float_value = float(value)
     g = surface.evaluate([value], [value])
     assert g.truth.shape == (1, 1)
-    assert float(paper_example().replace("truth", 1, 2, value).truth[1, 2]) == float_value
+    assert (
+        float(paper_example().replace("truth", 1, 2, value).truth[1, 2]) == float_value
+    )
 
 
 # -- 2. indices: bools and floats are not indices; out of range is NetIndexError -------------------
@@ -137,7 +174,10 @@ INDEX_CALLS = [
 
 
 @pytest.mark.parametrize("name, call", INDEX_CALLS)
-@pytest.mark.parametrize("value", [True, False, np.True_, 1.0, 1.5, np.float64(2.0), "1", None, Fraction(1, 1)])
+@pytest.mark.parametrize(
+    "value",
+    [True, False, np.True_, 1.0, 1.5, np.float64(2.0), "1", None, Fraction(1, 1)],
+)
 def test_indices_refuse_bools_and_non_integers(surface, name, call, value):
     net_before = copy.deepcopy(surface.net)
     check(lambda: call(surface, value), TypeError, f"{name} = ")
@@ -152,7 +192,9 @@ def test_indices_outside_the_range(surface, name, call, value):
 
 @pytest.mark.parametrize("value", [np.int64(1), np.uint8(2), 3])
 def test_numpy_integers_are_indices(surface, value):
-    assert surface.net.point(value, value).x == float(surface.net.x[int(value), int(value)])
+    assert surface.net.point(value, value).x == float(
+        surface.net.x[int(value), int(value)]
+    )
 
 
 # -- 3. integer arguments: orders, derivatives, counts ---------------------------------------------
@@ -165,9 +207,17 @@ INTEGER_CALLS = [
     ("n_ctrl", lambda v: uniform_knots(v, 2)),
     ("derivative", lambda v: basis_matrix([0.5], W, 3, v)),
     ("order_u", lambda v: NBSplineSurface(paper_example(), v, 3)),
-    ("dw", lambda v: NBSplineSurface(paper_example(), 4, 3).evaluate([0.5], [0.5], dw=v)),
+    (
+        "dw",
+        lambda v: NBSplineSurface(paper_example(), 4, 3).evaluate([0.5], [0.5], dw=v),
+    ),
     ("n_u", lambda v: NBSplineSurface(paper_example(), 4, 3).params(v)),
-    ("samples", lambda v: nblib.rank_regions(NBSplineSurface(paper_example(), 4, 3), 2, samples=v)),
+    (
+        "samples",
+        lambda v: nblib.rank_regions(
+            NBSplineSurface(paper_example(), 4, 3), 2, samples=v
+        ),
+    ),
 ]
 
 
@@ -181,12 +231,21 @@ def test_integer_arguments_refuse_non_integers(name, call, value):
     "call, fragments",
     [
         (lambda: clamped_knots(4, 0), ["order = 0", "order >= 1"]),
-        (lambda: clamped_knots(4, 10**30), ["order = 1000000000000000000000000000000", "n_ctrl = 4"]),
+        (
+            lambda: clamped_knots(4, 10**30),
+            ["order = 1000000000000000000000000000000", "n_ctrl = 4"],
+        ),
         (lambda: basis_matrix([0.5], W, 3, -1), ["derivative = -1"]),
-        (lambda: basis_matrix([0.5], W, 3, 3), ["derivative = 3", "degree = order - 1 = 2"]),
+        (
+            lambda: basis_matrix([0.5], W, 3, 3),
+            ["derivative = 3", "degree = order - 1 = 2"],
+        ),
         (lambda: parameter_range(W, 7), ["7 knots cannot carry a basis of order 7"]),
         (lambda: greville(W, 0), ["order = 0"]),
-        (lambda: find_spans([0.5], [0, 1], 5), ["2 knots cannot carry a basis of order 5"]),
+        (
+            lambda: find_spans([0.5], [0, 1], 5),
+            ["2 knots cannot carry a basis of order 5"],
+        ),
     ],
 )
 def test_integer_arguments_out_of_range(call, fragments):
@@ -211,21 +270,52 @@ TUPLE_ROW = [["<(-16, 16); 0.4, 0.7, 0.2>"]]
         np.array(["T", "F", "I"]),
         ["T", "F", 1],
     ],
-    ids=["set", "frozenset", "dict", "dict_keys", "dict_values", "None", "int", "generator", "ndarray", "non-str"],
+    ids=[
+        "set",
+        "frozenset",
+        "dict",
+        "dict_keys",
+        "dict_values",
+        "None",
+        "int",
+        "generator",
+        "ndarray",
+        "non-str",
+    ],
 )
 def test_unordered_or_wrongly_typed_orders(order):
     check(lambda: ControlNet.from_tuples(TUPLE_ROW, order=order), TypeError, "order")
 
 
-@pytest.mark.parametrize("order", ["TF", "TFII", "TFX", "", "T F I F", ("truth", "falsity"), ["t", "f", "f"]])
+@pytest.mark.parametrize(
+    "order", ["TF", "TFII", "TFX", "", "T F I F", ("truth", "falsity"), ["t", "f", "f"]]
+)
 def test_incomplete_orders(order):
-    check(lambda: ControlNet.from_tuples(TUPLE_ROW, order=order), ValueError, "order = ", "permutation of T, I, F")
+    check(
+        lambda: ControlNet.from_tuples(TUPLE_ROW, order=order),
+        ValueError,
+        "order = ",
+        "permutation of T, I, F",
+    )
 
 
-@pytest.mark.parametrize("order", ["TFI", "T, F, I", "<T,F,I>", ["T", "F", "I"], ("truth", "falsity", "indeterminacy")])
+@pytest.mark.parametrize(
+    "order",
+    [
+        "TFI",
+        "T, F, I",
+        "<T,F,I>",
+        ["T", "F", "I"],
+        ("truth", "falsity", "indeterminacy"),
+    ],
+)
 def test_every_stated_order_gives_the_same_net(order):
     net = ControlNet.from_tuples(TUPLE_ROW, order=order)
-    assert (float(net.truth[0, 0]), float(net.falsity[0, 0]), float(net.indeterminacy[0, 0])) == (0.4, 0.7, 0.2)
+    assert (
+        float(net.truth[0, 0]),
+        float(net.falsity[0, 0]),
+        float(net.indeterminacy[0, 0]),
+    ) == (0.4, 0.7, 0.2)
 
 
 # -- 5. knot vectors and the functions that read them ----------------------------------------------
@@ -256,7 +346,14 @@ def test_every_stated_order_gives_the_same_net(order):
         lambda kn: greville(kn, 3),
         lambda kn: support(kn, 3, 0),
     ],
-    ids=["basis_matrix", "find_spans", "nonzero_basis", "parameter_range", "greville", "support"],
+    ids=[
+        "basis_matrix",
+        "find_spans",
+        "nonzero_basis",
+        "parameter_range",
+        "greville",
+        "support",
+    ],
 )
 def test_invalid_knot_vectors_everywhere(call, knots, exc, fragments):
     check(lambda: call(knots), exc, *fragments)
@@ -265,15 +362,25 @@ def test_invalid_knot_vectors_everywhere(call, knots, exc, fragments):
 @pytest.mark.parametrize(
     "knots, order, fragment",
     [
-        ([0, 0, 0, 1e-310, 1, 1, 1], 3, "knots[3] - knots[2] = 1e-310 is a subnormal knot span"),
+        (
+            [0, 0, 0, 1e-310, 1, 1, 1],
+            3,
+            "knots[3] - knots[2] = 1e-310 is a subnormal knot span",
+        ),
         ([0, 0, 0, 5e-324, 1, 1, 1], 3, "subnormal knot span"),
-        ([0, 0, 1e-320, 1, 1], 2, "knots[2] - knots[1] = 1e-320 is a subnormal knot span"),
+        (
+            [0, 0, 1e-320, 1, 1],
+            2,
+            "knots[2] - knots[1] = 1e-320 is a subnormal knot span",
+        ),
         ([-1e308, -1e308, 1e308, 1e308], 2, "wider than the largest float"),
         ([-1.5e308, -1, 1, 1.5e308], 2, "wider than the largest float"),
     ],
 )
 def test_knot_vectors_a_float_cannot_carry(knots, order, fragment):
-    check(lambda: validate_knots(knots, len(knots) - order, order), ValueError, fragment)
+    check(
+        lambda: validate_knots(knots, len(knots) - order, order), ValueError, fragment
+    )
 
 
 # -- 6. tuple text: every slot present, nothing shifted ---------------------------------------------
@@ -305,7 +412,11 @@ def test_bad_tuple_text(text, fragments):
         (None, TypeError, "rows must be a nested sequence"),
         ([], ValueError, "rows is empty"),
         ([None], TypeError, "rows[0] = None"),
-        ([[((0, 0), 0.1, 0.2, 0.3)], [((0, 0), 0.1, 0.2, True)]], TypeError, "P[1, 0].indeterminacy = True"),
+        (
+            [[((0, 0), 0.1, 0.2, 0.3)], [((0, 0), 0.1, 0.2, True)]],
+            TypeError,
+            "P[1, 0].indeterminacy = True",
+        ),
         ([[((0, 0), 0.1, 0.2, 10**400)]], ValueError, "too large for a float"),
         ([[((0, 0, 0), 0.1, 0.2, 0.3)]], ValueError, "expected a pair (x, y)"),
     ],
@@ -328,20 +439,52 @@ def json_with(**changes):
     "text, exc, fragments",
     [
         ("[" * 100_000 + "]" * 100_000, ValueError, ["nested too deeply"]),
-        (json_with(x=json.loads("[" * 50 + "0" + "]" * 50)), ValueError, ["x is nested", "levels deep"]),
-        (GOOD_JSON.replace('"version": 1', '"version": 1, "version": 1'), ValueError, ["repeats the keys ['version']"]),
-        (GOOD_JSON.replace('"truth": [', '"truth": [], "truth": [', 1), ValueError, ["repeats the keys ['truth']"]),
+        (
+            json_with(x=json.loads("[" * 50 + "0" + "]" * 50)),
+            ValueError,
+            ["x is nested", "levels deep"],
+        ),
+        (
+            GOOD_JSON.replace('"version": 1', '"version": 1, "version": 1'),
+            ValueError,
+            ["repeats the keys ['version']"],
+        ),
+        (
+            GOOD_JSON.replace('"truth": [', '"truth": [], "truth": [', 1),
+            ValueError,
+            ["repeats the keys ['truth']"],
+        ),
         (json_with(version=2), ValueError, ["version = 2", "reads version 1"]),
         (json_with(version=True), ValueError, ["version = True"]),
         (json_with(version="1"), ValueError, ["version = '1'"]),
         (json_with(weights=[[1]]), ValueError, ["unknown keys ['weights']"]),
-        (json_with(provenance=[1, 2]), TypeError, ["provenance must be a mapping", "list"]),
-        (json_with(provenance="printed"), TypeError, ["provenance must be a mapping", "str"]),
+        (
+            json_with(provenance=[1, 2]),
+            TypeError,
+            ["provenance must be a mapping", "list"],
+        ),
+        (
+            json_with(provenance="printed"),
+            TypeError,
+            ["provenance must be a mapping", "str"],
+        ),
         (json_with(format="other"), ValueError, ["not an nblib.ControlNet document"]),
         (json_with(shape=[3, 3]), ValueError, ["shape [3, 3]"]),
-        (json_with(truth=[[10**400] * 4] * 4), ValueError, ["truth[0, 0]", "too large for a float"]),
-        (json_with(truth=[["0.5"] * 4] * 4), TypeError, ["truth[0, 0] = '0.5' is not a real number"]),
-        (json_with(falsity=[[True] * 4] * 4), TypeError, ["falsity[0, 0] = True is not a real number"]),
+        (
+            json_with(truth=[[10**400] * 4] * 4),
+            ValueError,
+            ["truth[0, 0]", "too large for a float"],
+        ),
+        (
+            json_with(truth=[["0.5"] * 4] * 4),
+            TypeError,
+            ["truth[0, 0] = '0.5' is not a real number"],
+        ),
+        (
+            json_with(falsity=[[True] * 4] * 4),
+            TypeError,
+            ["falsity[0, 0] = True is not a real number"],
+        ),
         (GOOD_JSON.replace("0.4", "NaN", 1), ValueError, ["is not finite"]),
         ("[1, 2]", ValueError, ["not an nblib.ControlNet document"]),
         ("{", ValueError, ["not valid JSON"]),
@@ -358,7 +501,12 @@ def test_json_text_must_be_text(text):
 
 
 @pytest.mark.parametrize(
-    "text", ["\ufeff" + GOOD_JSON, GOOD_JSON.encode("utf-8"), b"\xef\xbb\xbf" + GOOD_JSON.encode("utf-8")]
+    "text",
+    [
+        "\ufeff" + GOOD_JSON,
+        GOOD_JSON.encode("utf-8"),
+        b"\xef\xbb\xbf" + GOOD_JSON.encode("utf-8"),
+    ],
 )
 def test_json_with_a_byte_order_mark_or_as_bytes_is_read(text):
     assert ControlNet.from_json(text) == paper_example()
@@ -372,19 +520,34 @@ HEADER = GOOD_CSV.splitlines()[0]
 @pytest.mark.parametrize(
     "text, fragments",
     [
-        (GOOD_CSV.replace("0.4", "9" * 200_000, 1), ["CSV line", "field larger than field limit"]),
+        (
+            GOOD_CSV.replace("0.4", "9" * 200_000, 1),
+            ["CSV line", "field larger than field limit"],
+        ),
         (GOOD_CSV.replace("0.4", "0.4" + "9" * 5000, 1), ["too long for a number"]),
         (GOOD_CSV.replace("0.4", '"0.4', 1), ["CSV line"]),
         (GOOD_CSV.replace("0.4", "0.\x004", 1), ["CSV line"]),
         (HEADER + ",x\n", ["repeats the columns ['x']"]),
-        (GOOD_CSV.replace("printed\n", "printed,extra\n", 1), ["more cells than the header"]),
-        (GOOD_CSV.replace(",printed\n", "\n", 1), ["CSV line 2 has fewer cells than the header"]),
+        (
+            GOOD_CSV.replace("printed\n", "printed,extra\n", 1),
+            ["more cells than the header"],
+        ),
+        (
+            GOOD_CSV.replace(",printed\n", "\n", 1),
+            ["CSV line 2 has fewer cells than the header"],
+        ),
         (GOOD_CSV.replace("\n0,0,", "\nzero,0,", 1), ["i = 'zero'"]),
         (GOOD_CSV.replace("\n0,0,", "\n-1,0,", 1), ["exactly once"]),
         (GOOD_CSV.replace("\n0,1,", "\n0,0,", 1), ["exactly once"]),
-        (GOOD_CSV.replace("\n0,0,", "\n" + "9" * 5000 + ",0,", 1), ["are not integers"]),
+        (
+            GOOD_CSV.replace("\n0,0,", "\n" + "9" * 5000 + ",0,", 1),
+            ["are not integers"],
+        ),
         (HEADER.replace("i,j", "i,j,colour") + "\n", ["unknown columns ['colour']"]),
-        (HEADER.split(",y_source")[0] + "\n0,0,0,0,0.5,0.5,0.5,printed\n", ["provenance columns ['x_source']"]),
+        (
+            HEADER.split(",y_source")[0] + "\n0,0,0,0,0.5,0.5,0.5,printed\n",
+            ["provenance columns ['x_source']"],
+        ),
         ("", ["CSV lacks the columns"]),
         (HEADER + "\n", ["header but no points"]),
         (GOOD_CSV.replace("0.4", "1e400", 1), ["is not finite"]),
@@ -412,10 +575,22 @@ def test_csv_as_spreadsheets_write_it_is_read(text):
 @pytest.mark.parametrize(
     "call, exc, fragment",
     [
-        (lambda: paper_example().replace("x", 0, 0, 10**400), ValueError, "x[0, 0] = 1000"),
-        (lambda: paper_example().replace("truth", 0, 0, 10**400), ValueError, "truth[0, 0] = 1000"),
+        (
+            lambda: paper_example().replace("x", 0, 0, 10**400),
+            ValueError,
+            "x[0, 0] = 1000",
+        ),
+        (
+            lambda: paper_example().replace("truth", 0, 0, 10**400),
+            ValueError,
+            "truth[0, 0] = 1000",
+        ),
         (lambda: basis_matrix([10**400], W, 3), ValueError, "params[0] = 1000"),
-        (lambda: validate_knots([0, 0, 0, 1, 10**400, 10**400, 10**400], 4, 3), ValueError, "knots[4] = 1000"),
+        (
+            lambda: validate_knots([0, 0, 0, 1, 10**400, 10**400, 10**400], 4, 3),
+            ValueError,
+            "knots[4] = 1000",
+        ),
         (lambda: clamped_knots(4, 3, (0, 10**400)), ValueError, "domain[1] = 1000"),
         (lambda: NeutrosophicPoint(-(10**400), 0, 0, 0, 0), ValueError, "x = -1000"),
         (lambda: score(10**400, 0, 0), ValueError, "truth = 1000"),
@@ -439,10 +614,18 @@ def test_large_integers_that_fit_are_read_as_floats(value):
         (lambda: uniform_knots(4, 3, (-1e308, 1e308)), "wider than the largest float"),
         (lambda: uniform_knots(4, 3, (0.0, 1e308)), "overflow the float range"),
         (lambda: clamped_knots(4, 3, (0.0, 1e-310)), "subnormal knot span"),
-        (lambda: NBSplineSurface(paper_example(), 4, 3, weights=grid_lists(1.0, (1, 1), 1e-310)),
-         "cannot be evaluated"),
-        (lambda: NBSplineSurface(paper_example(), 4, 3, weights=grid_lists(1e300, (1, 1), 1e-10)),
-         "cannot be evaluated"),
+        (
+            lambda: NBSplineSurface(
+                paper_example(), 4, 3, weights=grid_lists(1.0, (1, 1), 1e-310)
+            ),
+            "cannot be evaluated",
+        ),
+        (
+            lambda: NBSplineSurface(
+                paper_example(), 4, 3, weights=grid_lists(1e300, (1, 1), 1e-10)
+            ),
+            "cannot be evaluated",
+        ),
     ],
 )
 def test_overflow_refused_clearly(call, fragment):
@@ -453,7 +636,9 @@ def test_overflow_refused_clearly(call, fragment):
 def test_huge_and_tiny_weights_give_the_quotient_of_the_moderate_ones(scale):
     rng = np.random.default_rng(0)
     w = rng.uniform(0.5, 2.0, (4, 4))
-    base = NBSplineSurface(paper_example(), 4, 3, weights=w / w.max())  # the quotient is scale-free
+    base = NBSplineSurface(
+        paper_example(), 4, 3, weights=w / w.max()
+    )  # the quotient is scale-free
     big = NBSplineSurface(paper_example(), 4, 3, weights=w / w.max() * scale)
     u, v = base.params(9)
     for f in FIELDS:
@@ -461,26 +646,44 @@ def test_huge_and_tiny_weights_give_the_quotient_of_the_moderate_ones(scale):
         got = big.evaluate(u, v)[f]
         assert np.all(np.isfinite(got))
         np.testing.assert_allclose(got, expected, rtol=1e-13, atol=1e-13)
-        np.testing.assert_allclose(big.evaluate_at(u, v)[f], base.evaluate_at(u, v)[f], rtol=1e-13, atol=1e-13)
-        np.testing.assert_allclose(big.matrix_form(u, v, f).value, expected, rtol=1e-13, atol=1e-13)
+        np.testing.assert_allclose(
+            big.evaluate_at(u, v)[f], base.evaluate_at(u, v)[f], rtol=1e-13, atol=1e-13
+        )
+        np.testing.assert_allclose(
+            big.matrix_form(u, v, f).value, expected, rtol=1e-13, atol=1e-13
+        )
 
 
-@pytest.mark.parametrize("power", [1000, 1015, -1000])  # |x|, |y| <= 16 = 2^4: 2^1019 * 16 is finite
+@pytest.mark.parametrize(
+    "power", [1000, 1015, -1000]
+)  # |x|, |y| <= 16 = 2^4: 2^1019 * 16 is finite
 def test_huge_coordinates_scale_exactly(power):
     # S(2^p P) = 2^p S(P): multiplying by a power of two is exact while nothing overflows
     net = paper_example()
-    big = ControlNet(net.x * 2.0**power, net.y * 2.0**power, net.truth, net.indeterminacy, net.falsity)
+    big = ControlNet(
+        net.x * 2.0**power,
+        net.y * 2.0**power,
+        net.truth,
+        net.indeterminacy,
+        net.falsity,
+    )
     s, b = NBSplineSurface(net, 4, 3), NBSplineSurface(big, 4, 3)
     u, w = s.params(11)
     np.testing.assert_array_equal(b.evaluate(u, w).x, s.evaluate(u, w).x * 2.0**power)
-    np.testing.assert_array_equal(b.evaluate_at(u, w).y, s.evaluate_at(u, w).y * 2.0**power)
+    np.testing.assert_array_equal(
+        b.evaluate_at(u, w).y, s.evaluate_at(u, w).y * 2.0**power
+    )
 
 
 def test_derivative_that_overflows_is_refused():
     net = paper_example()
     big = ControlNet(net.x * 1e307, net.y, net.truth, net.indeterminacy, net.falsity)
     s = NBSplineSurface(big, 4, 3)
-    check(lambda: s.evaluate([0.5], [0.5], du=2), ValueError, "x values overflow the float range")
+    check(
+        lambda: s.evaluate([0.5], [0.5], du=2),
+        ValueError,
+        "x values overflow the float range",
+    )
 
 
 @pytest.mark.parametrize("width", [1e-310, 5e-320])
@@ -489,7 +692,12 @@ def test_fit_over_a_subnormal_box_is_refused(width):
     x = rng.uniform(0, 1, 50) * width
     y = rng.uniform(0, 1, 50)
     t = np.full(50, 0.5)
-    check(lambda: nblib.fit_surface(x, y, t, t, t, n_ctrl=3, order=2), ValueError, "x spans", "too small")
+    check(
+        lambda: nblib.fit_surface(x, y, t, t, t, n_ctrl=3, order=2),
+        ValueError,
+        "x spans",
+        "too small",
+    )
 
 
 @pytest.mark.parametrize("lo, hi", [(-1e308, 1e308), (-1.7e308, 0.5e308)])
@@ -499,7 +707,12 @@ def test_fit_over_a_box_wider_than_a_float_is_refused(lo, hi):
     x = rng.uniform(0, 1, 50)
     x[0], x[1] = lo, hi
     t = np.full(50, 0.5)
-    check(lambda: nblib.fit_surface(y, x, t, t, t, n_ctrl=3, order=2), ValueError, "y spans", "too large")
+    check(
+        lambda: nblib.fit_surface(y, x, t, t, t, n_ctrl=3, order=2),
+        ValueError,
+        "y spans",
+        "too large",
+    )
 
 
 # -- 11. immutability ----------------------------------------------------------------------------
@@ -518,7 +731,9 @@ def interpolated():
     return nblib.interpolate_surface(ControlNet(xs, ys, t, t, t), 2, 2)
 
 
-@pytest.mark.parametrize("name", ["order_u", "knots_u", "weights", "net", "new_attribute", "_frozen"])
+@pytest.mark.parametrize(
+    "name", ["order_u", "knots_u", "weights", "net", "new_attribute", "_frozen"]
+)
 @pytest.mark.parametrize("which", ["surface", "fitted", "interpolated"])
 def test_surfaces_refuse_attribute_changes(request, which, name):
     obj = request.getfixturevalue(which)
@@ -528,9 +743,13 @@ def test_surfaces_refuse_attribute_changes(request, which, name):
     assert repr(obj) == before
 
 
-@pytest.mark.parametrize("name", ["bbox", "smoothing", "rms", "residuals", "active", "n_points"])
+@pytest.mark.parametrize(
+    "name", ["bbox", "smoothing", "rms", "residuals", "active", "n_points"]
+)
 def test_fitted_diagnostics_are_frozen(fitted, name):
-    refused_change(lambda: setattr(fitted, name, None))  # FrozenInstanceError, an AttributeError
+    refused_change(
+        lambda: setattr(fitted, name, None)
+    )  # FrozenInstanceError, an AttributeError
 
 
 @pytest.mark.parametrize(
@@ -572,11 +791,13 @@ def test_copies_and_pickles_stay_frozen(request, which):
     obj = request.getfixturevalue(which)
     for twin in (copy.deepcopy(obj), pickle.loads(pickle.dumps(obj)), copy.copy(obj)):
         assert repr(twin) == repr(obj)
-        refused_change(lambda: setattr(twin, "order_u", 1))
+        refused_change(lambda twin=twin: setattr(twin, "order_u", 1))
         with pytest.raises(ValueError):
             twin.knots_u[0] = 5.0
         u, w = obj.params(5)
-        np.testing.assert_array_equal(twin.evaluate(u, w).truth, obj.evaluate(u, w).truth)
+        np.testing.assert_array_equal(
+            twin.evaluate(u, w).truth, obj.evaluate(u, w).truth
+        )
     net = pickle.loads(pickle.dumps(paper_example()))
     assert net == paper_example() and not net.truth.flags.writeable
 
@@ -595,7 +816,11 @@ def test_evaluation_results_are_frozen(surface):
     [
         ("printed", TypeError, "provenance must be a mapping"),
         ([["printed"]], TypeError, "provenance must be a mapping"),
-        ({f: np.full((4, 4), 1, dtype=object) for f in FIELDS}, ValueError, "provenance['x'][0, 0] = 1"),
+        (
+            {f: np.full((4, 4), 1, dtype=object) for f in FIELDS},
+            ValueError,
+            "provenance['x'][0, 0] = 1",
+        ),
         ({f: "printed" for f in FIELDS}, TypeError, "provenance['x'] is a string"),
     ],
 )
@@ -610,10 +835,20 @@ def test_bad_provenance(provenance, exc, fragment):
     [
         (lambda: clamped_knots(10**12, 3), "at most 10,000,000 control points"),
         (lambda: uniform_knots(10**9, 2), "at most 10,000,000 control points"),
-        (lambda: NBSplineSurface(paper_example(), 4, 3).params(10**12), "n_u = 1000000000000"),
-        (lambda: nblib.rank_regions(NBSplineSurface(paper_example(), 4, 3), 10**5), "surface points"),
-        (lambda: nblib.interpolate_surface(paper_example(), 2, 2, samples_per_span=10**9),
-         "samples_per_span = 1000000000"),
+        (
+            lambda: NBSplineSurface(paper_example(), 4, 3).params(10**12),
+            "n_u = 1000000000000",
+        ),
+        (
+            lambda: nblib.rank_regions(NBSplineSurface(paper_example(), 4, 3), 10**5),
+            "surface points",
+        ),
+        (
+            lambda: nblib.interpolate_surface(
+                paper_example(), 2, 2, samples_per_span=10**9
+            ),
+            "samples_per_span = 1000000000",
+        ),
     ],
 )
 def test_sizes_that_would_exhaust_memory(call, fragment):
@@ -643,11 +878,21 @@ def test_refused_input_is_left_as_it_was(bad):
     [
         lambda s: nblib.score_surface(s, [0.5], [0.5]),
         lambda s: nblib.rank_regions(s, 2),
-        lambda s: nblib.surface_polynomials(s, "truth", *__import__("sympy").symbols("u w")),
+        lambda s: nblib.surface_polynomials(
+            s, "truth", *__import__("sympy").symbols("u w")
+        ),
         lambda s: nblib.rational_field(s, [[1.0]], [0.5], [0.5]),
-        lambda s: NBSplineSurface(getattr(s, "x", s), 2, 2),  # a net's x array is not a net
+        lambda s: NBSplineSurface(
+            getattr(s, "x", s), 2, 2
+        ),  # a net's x array is not a net
     ],
-    ids=["score_surface", "rank_regions", "surface_polynomials", "rational_field", "NBSplineSurface"],
+    ids=[
+        "score_surface",
+        "rank_regions",
+        "surface_polynomials",
+        "rational_field",
+        "NBSplineSurface",
+    ],
 )
 def test_a_surface_argument_must_be_a_surface(call, thing):
     check(lambda: call(thing), TypeError, "must be a")
@@ -657,12 +902,20 @@ def test_a_surface_argument_must_be_a_surface(call, thing):
 @pytest.mark.parametrize(
     "params, exc, fragment",
     [
-        (np.ma.masked_array([0.5, 0.7], mask=[False, True]), ValueError, "params[1] is masked"),
+        (
+            np.ma.masked_array([0.5, 0.7], mask=[False, True]),
+            ValueError,
+            "params[1] is masked",
+        ),
         (np.array(["2020-01-01"], dtype="datetime64[D]"), TypeError, "params[0] = "),
         (np.array([1], dtype="timedelta64[s]"), TypeError, "params[0] = "),
         (np.array([0.5 + 0j]), TypeError, "params[0] = (0.5+0j) is not a real number"),
         (np.array([b"0.5"]), TypeError, "params[0] = b'0.5' is not a real number"),
-        (np.array([0.5, None], dtype=object), TypeError, "params[1] = None is not a real number"),
+        (
+            np.array([0.5, None], dtype=object),
+            TypeError,
+            "params[1] = None is not a real number",
+        ),
         ((v for v in [0.5]), TypeError, "is not a real number (generator)"),
         ({0.5}, TypeError, "ordered sequence"),
         ({"u": 0.5}, TypeError, "ordered sequence"),
@@ -684,26 +937,51 @@ class _ArrayLike:
 
 def test_array_likes_are_judged_by_their_dtype():
     expected = basis_matrix([0.0, 0.25, 1.0], W, 3)
-    np.testing.assert_array_equal(basis_matrix(_ArrayLike([0.0, 0.25, 1.0]), W, 3), expected)
-    check(lambda: basis_matrix(_ArrayLike([True, False]), W, 3), TypeError, "params[0] = ", "(bool)")
-    check(lambda: basis_matrix(_ArrayLike(["0.5"]), W, 3), TypeError, "params[0] = '0.5'")
-    assert basis_matrix(np.ma.masked_array([0.5, 0.7]), W, 3).shape == (2, 4)  # nothing masked
+    np.testing.assert_array_equal(
+        basis_matrix(_ArrayLike([0.0, 0.25, 1.0]), W, 3), expected
+    )
+    check(
+        lambda: basis_matrix(_ArrayLike([True, False]), W, 3),
+        TypeError,
+        "params[0] = ",
+        "(bool)",
+    )
+    check(
+        lambda: basis_matrix(_ArrayLike(["0.5"]), W, 3), TypeError, "params[0] = '0.5'"
+    )
+    assert basis_matrix(np.ma.masked_array([0.5, 0.7]), W, 3).shape == (
+        2,
+        4,
+    )  # nothing masked
 
 
 # -- 16. errors name the caller's argument, not an inner function's --------------------------------
 @pytest.mark.parametrize(
     "call, fragment",
     [
-        (lambda f: f.predict([0.5, 2.0], [0.5, 0.5]), "x[1] = 2.0 is outside the parameter range"),
-        (lambda f: f.predict([0.5, 0.5], [0.5, -1.0]), "y[1] = -1.0 is outside the parameter range"),
-        (lambda f: f.predict([0.5, True], [0.5, 0.5]), "x[1] = True is not a real number"),
+        (
+            lambda f: f.predict([0.5, 2.0], [0.5, 0.5]),
+            "x[1] = 2.0 is outside the parameter range",
+        ),
+        (
+            lambda f: f.predict([0.5, 0.5], [0.5, -1.0]),
+            "y[1] = -1.0 is outside the parameter range",
+        ),
+        (
+            lambda f: f.predict([0.5, True], [0.5, 0.5]),
+            "x[1] = True is not a real number",
+        ),
         (lambda f: f.evaluate([0.5, 2.0], [0.5]), "u[1] = 2.0 is outside"),
         (lambda f: f.basis([0.5], [np.nan]), "w[0] = nan is outside"),
         (lambda f: f.matrix_form([0.5], [0.5], "colour"), "field = 'colour'"),
     ],
 )
 def test_errors_name_the_argument_the_caller_gave(fitted, call, fragment):
-    message = check(lambda: call(fitted), ValueError if "real number" not in fragment else TypeError, fragment)
+    message = check(
+        lambda: call(fitted),
+        ValueError if "real number" not in fragment else TypeError,
+        fragment,
+    )
     assert "params" not in message and "x or y" not in message
 
 

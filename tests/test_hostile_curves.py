@@ -7,6 +7,7 @@ caller's inputs compare equal, bit for bit, before and after).  Expected
 values come from mathematics (exact Fractions, a power-of-two rescaling of
 the same curve, hand-derived numbers) or from scipy.
 """
+
 from __future__ import annotations
 
 import copy
@@ -27,22 +28,42 @@ FIELDS = ("x", "y", "truth", "indeterminacy", "falsity")
 
 
 def _polygon(n=4):
-    return ControlPolygon(x=list(range(n)), y=[0, 1, 1, 0, 2, 1][:n],
-                          truth=[0.9, 0.5, 0.4, 0.2, 0.3, 0.1][:n],
-                          indeterminacy=[0.1, 0.2, 0.3, 0.1, 0.2, 0.1][:n],
-                          falsity=[0.0, 0.3, 0.5, 0.8, 0.1, 0.2][:n])
+    return ControlPolygon(
+        x=list(range(n)),
+        y=[0, 1, 1, 0, 2, 1][:n],
+        truth=[0.9, 0.5, 0.4, 0.2, 0.3, 0.1][:n],
+        indeterminacy=[0.1, 0.2, 0.3, 0.1, 0.2, 0.1][:n],
+        falsity=[0.0, 0.3, 0.5, 0.8, 0.1, 0.2][:n],
+    )
 
 
 def _state(obj):
     """A deep, comparable picture of an object or an input (arrays by bytes, curves by their parts)."""
     if isinstance(obj, NBSplineCurve):
-        return ("curve", _state(obj.polygon), obj.order, _state(obj.knots), _state(obj.weights))
+        return (
+            "curve",
+            _state(obj.polygon),
+            obj.order,
+            _state(obj.knots),
+            _state(obj.weights),
+        )
     if isinstance(obj, ControlPolygon):
         return ("polygon", obj.to_json())
     if isinstance(obj, NBSplineSurface):
-        return ("surface", obj.net.to_json(), _state(obj.knots_u), _state(obj.knots_w), _state(obj.weights))
+        return (
+            "surface",
+            obj.net.to_json(),
+            _state(obj.knots_u),
+            _state(obj.knots_w),
+            _state(obj.weights),
+        )
     if isinstance(obj, np.ndarray):
-        return ("array", obj.dtype.str, obj.shape, obj.tobytes() if obj.dtype != object else repr(obj.tolist()))
+        return (
+            "array",
+            obj.dtype.str,
+            obj.shape,
+            obj.tobytes() if obj.dtype != object else repr(obj.tolist()),
+        )
     if isinstance(obj, dict):
         return ("dict", tuple((k, _state(v)) for k, v in obj.items()))
     if isinstance(obj, (list, tuple)):
@@ -75,14 +96,31 @@ TINY_RATIOS = [
 def test_a_weight_ratio_that_cannot_be_evaluated_is_refused(weights, named):
     poly = _polygon()
     w = list(weights)
-    _refused(lambda: NBSplineCurve(poly, 3, weights=w), [poly, w], ValueError, named, "times the largest weight")
-    _refused(lambda: insert_knot([0, 0, 0, 0.5, 1, 1, 1], 3, poly.as_array(), 0.25, weights=w), [w], ValueError,
-             named)
+    _refused(
+        lambda: NBSplineCurve(poly, 3, weights=w),
+        [poly, w],
+        ValueError,
+        named,
+        "times the largest weight",
+    )
+    _refused(
+        lambda: insert_knot(
+            [0, 0, 0, 0.5, 1, 1, 1], 3, poly.as_array(), 0.25, weights=w
+        ),
+        [w],
+        ValueError,
+        named,
+    )
     # the surface refuses the same ratio with the same words (the weights as the first row of its net)
     net_w = np.ones((4, 4))
     net_w[0] = weights
-    _refused(lambda: NBSplineSurface(paper_example(), 4, 3, weights=net_w), [net_w], ValueError,
-             named.replace("[", "[0, ").replace("weights[0, 0]", "weights[0, 0]"), "times the largest weight")
+    _refused(
+        lambda: NBSplineSurface(paper_example(), 4, 3, weights=net_w),
+        [net_w],
+        ValueError,
+        named.replace("[", "[0, ").replace("weights[0, 0]", "weights[0, 0]"),
+        "times the largest weight",
+    )
 
 
 def test_a_small_but_representable_weight_ratio_evaluates_exactly():
@@ -97,7 +135,10 @@ def test_a_small_but_representable_weight_ratio_evaluates_exactly():
         assert np.allclose(got[f], num / den, rtol=1e-14, atol=1e-14), f
 
 
-A, B = Fraction(1, 3) + Fraction(1, 10**30), Fraction(1, 3)      # a > b, and float(a) == float(b)
+A, B = (
+    Fraction(1, 3) + Fraction(1, 10**30),
+    Fraction(1, 3),
+)  # a > b, and float(a) == float(b)
 EXACT_DISORDER = [
     ("de_boor", lambda k, P: de_boor(k, 3, P, Fraction(1, 2))),
     ("insert_knot", lambda k, P: insert_knot(k, 3, P, Fraction(1, 2))),
@@ -108,19 +149,30 @@ EXACT_DISORDER = [
 ]
 
 
-@pytest.mark.parametrize("name, call", EXACT_DISORDER, ids=[c[0] for c in EXACT_DISORDER])
+@pytest.mark.parametrize(
+    "name, call", EXACT_DISORDER, ids=[c[0] for c in EXACT_DISORDER]
+)
 def test_exact_knots_out_of_order_are_refused(name, call):
     assert float(A) == float(B) and A > B
     knots, P = [0, 0, 0, A, B, 1, 1, 1], [0, 1, 2, 3, 4]
-    _refused(lambda: call(knots, P), [knots, P], ValueError, "knots must be non-decreasing", "knots[4] = 1/3",
-             "knots[3] = ")
+    _refused(
+        lambda: call(knots, P),
+        [knots, P],
+        ValueError,
+        "knots must be non-decreasing",
+        "knots[4] = 1/3",
+        "knots[3] = ",
+    )
 
 
 def test_exact_knots_in_order_still_work_exactly():
     knots, P = [0, 0, 0, B, A, 1, 1, 1], [0, 1, 2, 3, 4]
     new = insert_knot(knots, 3, P, Fraction(1, 2))
     t = Fraction(2, 3)
-    assert de_boor(list(new.knots), 3, list(new.control), t).point == de_boor(knots, 3, P, t).point
+    assert (
+        de_boor(list(new.knots), 3, list(new.control), t).point
+        == de_boor(knots, 3, P, t).point
+    )
 
 
 def _json_with(poly, old, new):
@@ -151,25 +203,43 @@ def test_polygon_json_refuses_what_the_net_refuses(old, new, named):
 PROVENANCE = [
     {f: ["printed", "corrected", "user", "reconstructed"] for f in FIELDS},
     {f: ["user"] * 4 for f in FIELDS},
-    {**{f: ["printed"] * 4 for f in FIELDS}, "truth": ["corrected", "printed", "printed", "user"]},
+    {
+        **{f: ["printed"] * 4 for f in FIELDS},
+        "truth": ["corrected", "printed", "printed", "user"],
+    },
 ]
 
 
 @pytest.mark.parametrize("provenance", PROVENANCE)
 def test_polygon_round_trips_are_exact_with_provenance(provenance):
     base = _polygon()
-    poly = ControlPolygon(*(base.field(f) + (np.float64(0.1) if f in ("x", "y") else 0.0) for f in FIELDS),
-                          provenance=provenance)
-    for back in (ControlPolygon.from_json(poly.to_json()), ControlPolygon.from_csv(poly.to_csv())):
+    poly = ControlPolygon(
+        *(
+            base.field(f) + (np.float64(0.1) if f in ("x", "y") else 0.0)
+            for f in FIELDS
+        ),
+        provenance=provenance,
+    )
+    for back in (
+        ControlPolygon.from_json(poly.to_json()),
+        ControlPolygon.from_csv(poly.to_csv()),
+    ):
         assert back == poly
         assert all(back.provenance[f].tolist() == list(provenance[f]) for f in FIELDS)
-        assert all(np.array_equal(back.field(f).view(np.uint64), poly.field(f).view(np.uint64)) for f in FIELDS)
+        assert all(
+            np.array_equal(back.field(f).view(np.uint64), poly.field(f).view(np.uint64))
+            for f in FIELDS
+        )
     edited = poly.replace("falsity", 2, 0.125)
     assert ControlPolygon.from_csv(edited.to_csv()).provenance["falsity"][2] == "user"
 
 
 BAD_VALUES = [
-    ({0.5: "x"}, TypeError, "values must be an ordered sequence of real numbers, got dict"),
+    (
+        {0.5: "x"},
+        TypeError,
+        "values must be an ordered sequence of real numbers, got dict",
+    ),
     ({0.25, 0.5}, TypeError, "got set"),
     ("0.5", TypeError, "values must be a sequence of numbers, got str"),
     ([0.25, True], TypeError, "values[1] = True"),
@@ -179,7 +249,9 @@ BAD_VALUES = [
 ]
 
 
-@pytest.mark.parametrize("values, exc, named", BAD_VALUES, ids=[repr(v[0]) for v in BAD_VALUES])
+@pytest.mark.parametrize(
+    "values, exc, named", BAD_VALUES, ids=[repr(v[0]) for v in BAD_VALUES]
+)
 def test_refine_refuses_values_that_are_not_a_sequence_of_numbers(values, exc, named):
     curve = NBSplineCurve(_polygon(), 3)
     _refused(lambda: curve.refine(values), [curve, values], exc, named)
@@ -189,14 +261,28 @@ def test_refine_refuses_values_that_are_not_a_sequence_of_numbers(values, exc, n
 @pytest.mark.parametrize("keep_range", ["no", "", 1, 0.0, None, np.array([True])])
 def test_elevate_degree_keep_range_must_be_a_bool(keep_range):
     knots, P = [0, 0, 1, 1], [0.0, 1.0]
-    _refused(lambda: elevate_degree(knots, 2, P, keep_range=keep_range), [knots, P], TypeError,
-             f"keep_range = {keep_range!r}", "expected True or False")
+    _refused(
+        lambda: elevate_degree(knots, 2, P, keep_range=keep_range),
+        [knots, P],
+        TypeError,
+        f"keep_range = {keep_range!r}",
+        "expected True or False",
+    )
 
 
 BOOLS = [
-    (lambda c: NBSplineCurve(c.polygon, 3, weights=[True, 1, 1, 1]), TypeError, "weights[0] = True"),
-    (lambda c: NBSplineCurve(c.polygon, 3, weights=np.array([1, 1, 1, 1], dtype=bool)), TypeError,
-     "weights[0] = True"),
+    (
+        lambda c: NBSplineCurve(c.polygon, 3, weights=[True, 1, 1, 1]),
+        TypeError,
+        "weights[0] = True",
+    ),
+    (
+        lambda c: NBSplineCurve(
+            c.polygon, 3, weights=np.array([1, 1, 1, 1], dtype=bool)
+        ),
+        TypeError,
+        "weights[0] = True",
+    ),
     (lambda c: NBSplineCurve(c.polygon, True), TypeError, "order = True"),
     (lambda c: c.evaluate([0.5], derivative=True), TypeError, "derivative = True"),
     (lambda c: c.evaluate(False), TypeError, "t = False"),
@@ -220,12 +306,20 @@ def _huge_polygon(values):
     return ControlPolygon(values, [0.0] * n, [0.5] * n, [0.5] * n, [0.5] * n)
 
 
-@pytest.mark.parametrize("x", [
-    [1.7e308, 1.7e308, -1.7e308, 1.7e308],
-    [np.finfo(float).max] * 4,
-    [-np.finfo(float).max, np.finfo(float).max, -np.finfo(float).max, np.finfo(float).max],
-    [1e308, 1.5e308, 1.7e308, 1.79e308],
-])
+@pytest.mark.parametrize(
+    "x",
+    [
+        [1.7e308, 1.7e308, -1.7e308, 1.7e308],
+        [np.finfo(float).max] * 4,
+        [
+            -np.finfo(float).max,
+            np.finfo(float).max,
+            -np.finfo(float).max,
+            np.finfo(float).max,
+        ],
+        [1e308, 1.5e308, 1.7e308, 1.79e308],
+    ],
+)
 @pytest.mark.parametrize("weights", [None, [1.0, 2.0, 0.5, 1.0]])
 def test_values_near_the_largest_float_are_finite_and_right(x, weights):
     curve = NBSplineCurve(_huge_polygon(x), 3, weights=weights)
@@ -236,20 +330,33 @@ def test_values_near_the_largest_float_are_finite_and_right(x, weights):
     small = np.ldexp(np.asarray(x), -1024)
     knots = [0, 0, 0, 0.5, 1, 1, 1]
     w = np.ones(4) if weights is None else np.asarray(weights)
-    with np.errstate(over="ignore"):                  # the largest float itself: rounds past it by a hair
-        expected = np.ldexp(BSpline(knots, w * small, 2)(t) / BSpline(knots, w, 2)(t), 1024)
+    with np.errstate(
+        over="ignore"
+    ):  # the largest float itself: rounds past it by a hair
+        expected = np.ldexp(
+            BSpline(knots, w * small, 2)(t) / BSpline(knots, w, 2)(t), 1024
+        )
     top = np.finfo(float).max
     assert np.allclose(got, np.clip(expected, -top, top), rtol=1e-13, atol=0)
     # refinement and elevation keep them finite too
-    for new in (curve.insert_knot(0.3), curve.refine([0.2, 0.6, 0.6]), curve.elevate_degree()):
+    for new in (
+        curve.insert_knot(0.3),
+        curve.refine([0.2, 0.6, 0.6]),
+        curve.elevate_degree(),
+    ):
         assert np.isfinite(new.polygon.x).all()
         assert np.allclose(new.evaluate(t).x, got, rtol=1e-12, atol=1e-13 * top)
 
 
 def test_a_representable_derivative_of_huge_values_is_computed():
     # x = (1.5e308, -1.5e308, 1.5e308) on spans of length 1e10: the differences overflow, the derivative is -3e298
-    curve = NBSplineCurve(_huge_polygon([1.5e308, -1.5e308, 1.5e308]), 2, [0, 0, 1e10, 2e10, 2e10])
-    for got in (curve.evaluate([0.5e10, 1.5e10], derivative=1).x, curve.hodograph().evaluate([0.5e10, 1.5e10]).x):
+    curve = NBSplineCurve(
+        _huge_polygon([1.5e308, -1.5e308, 1.5e308]), 2, [0, 0, 1e10, 2e10, 2e10]
+    )
+    for got in (
+        curve.evaluate([0.5e10, 1.5e10], derivative=1).x,
+        curve.hodograph().evaluate([0.5e10, 1.5e10]).x,
+    ):
         assert got.tolist() == [-3e298, 3e298]
 
 
@@ -266,11 +373,23 @@ def test_a_derivative_beyond_the_float_range_is_refused(x, order, knots, derivat
     curve = NBSplineCurve(_huge_polygon(x), order, knots)
     lo, hi = curve.range
     t = [lo, (lo + hi) / 2]
-    _refused(lambda: curve.evaluate(t, derivative=derivative), [curve, t], ValueError, "evaluate: the x values",
-             "overflow the float range")
+    _refused(
+        lambda: curve.evaluate(t, derivative=derivative),
+        [curve, t],
+        ValueError,
+        "evaluate: the x values",
+        "overflow the float range",
+    )
     if derivative == 1:
-        _refused(curve.hodograph, [curve], ValueError, "hodograph: the x values", "overflow")
-        _refused(lambda: hodograph(curve.knots, order, np.asarray(x)), [x], ValueError, "overflow the float range")
+        _refused(
+            curve.hodograph, [curve], ValueError, "hodograph: the x values", "overflow"
+        )
+        _refused(
+            lambda: hodograph(curve.knots, order, np.asarray(x)),
+            [x],
+            ValueError,
+            "overflow the float range",
+        )
 
 
 # -- immutability that holds ----------------------------------------------------------------------------
@@ -308,7 +427,9 @@ def _arrays_of_results():
     yield "curve.insert_knot(0.4).knots", plain.insert_knot(0.4).knots
 
 
-@pytest.mark.parametrize("name, arr", list(_arrays_of_results()), ids=[n for n, _ in _arrays_of_results()])
+@pytest.mark.parametrize(
+    "name, arr", list(_arrays_of_results()), ids=[n for n, _ in _arrays_of_results()]
+)
 def test_result_arrays_stay_read_only(name, arr):
     before = arr.copy()
     with pytest.raises(ValueError, match="read-only"):
@@ -323,8 +444,12 @@ def _objects():
     yield "NBSplineCurve", plain
     yield "rational NBSplineCurve", NBSplineCurve(_polygon(), 3, weights=[1, 2, 1, 1])
     yield "ControlPolygon", _polygon()
-    yield "ControlPolygon with provenance", ControlPolygon(*(_polygon().field(f) for f in FIELDS),
-                                                           provenance=PROVENANCE[0])
+    yield (
+        "ControlPolygon with provenance",
+        ControlPolygon(
+            *(_polygon().field(f) for f in FIELDS), provenance=PROVENANCE[0]
+        ),
+    )
     yield "Hodograph", plain.hodograph()
     yield "DeBoorScheme", plain.de_boor(0.3)
     yield "CurvePoints", plain.evaluate([0.1, 0.9])
@@ -341,19 +466,30 @@ def _same(a, b):
     def plain(v):
         return dict(v) if isinstance(v, types.MappingProxyType) else v
 
-    return all(_state(plain(getattr(a, n))) == _state(plain(getattr(b, n))) for n in names)
+    return all(
+        _state(plain(getattr(a, n))) == _state(plain(getattr(b, n))) for n in names
+    )
 
 
 @pytest.mark.parametrize("name, obj", list(_objects()), ids=[n for n, _ in _objects()])
 @pytest.mark.parametrize("how", ["copy", "deepcopy", "pickle"])
 def test_copies_and_pickles_work_and_stay_frozen(name, obj, how):
-    twin = {"copy": copy.copy, "deepcopy": copy.deepcopy,
-            "pickle": lambda o: pickle.loads(pickle.dumps(o))}[how](obj)
+    twin = {
+        "copy": copy.copy,
+        "deepcopy": copy.deepcopy,
+        "pickle": lambda o: pickle.loads(pickle.dumps(o)),
+    }[how](obj)
     assert type(twin) is type(obj) and _same(obj, twin)
     with pytest.raises(AttributeError):
         twin.order = 7
-    arrays = [v for v in (getattr(twin, n, None) for n in ("knots", "t", "truth", "control", "weights", "x"))
-              if isinstance(v, np.ndarray)]
+    arrays = [
+        v
+        for v in (
+            getattr(twin, n, None)
+            for n in ("knots", "t", "truth", "control", "weights", "x")
+        )
+        if isinstance(v, np.ndarray)
+    ]
     if isinstance(twin, NBSplineCurve):
         arrays += [twin.polygon.truth]
     for arr in arrays:
@@ -372,39 +508,91 @@ def test_a_result_mapping_cannot_be_edited():
 
 # -- messages that name the caller's argument ---------------------------------------------------------
 NAMED = [
-    (lambda c, s: s.insert_knot(1.5), ValueError, "value = 1.5 is outside the parameter range"),
-    (lambda c, s: s.insert_knot(0.5, direction="w", times=4), ValueError, "value = 0.5 already has multiplicity 1"),
+    (
+        lambda c, s: s.insert_knot(1.5),
+        ValueError,
+        "value = 1.5 is outside the parameter range",
+    ),
+    (
+        lambda c, s: s.insert_knot(0.5, direction="w", times=4),
+        ValueError,
+        "value = 0.5 already has multiplicity 1",
+    ),
     (lambda c, s: s.insert_knot("0.5"), TypeError, "value = '0.5'"),
     (lambda c, s: s.evaluate(1.5, [0.5]), ValueError, "u = 1.5 is outside"),
     (lambda c, s: s.evaluate([0.5], -0.25), ValueError, "w = -0.25 is outside"),
     (lambda c, s: s.evaluate([0.5, 1.5], [0.5]), ValueError, "u[1] = 1.5 is outside"),
     (lambda c, s: s.isocurve(u=1.5), ValueError, "u = 1.5 is outside"),
-    (lambda c, s: isocurve("x", u=0.5), TypeError, "surface must be an NBSplineSurface, got str"),
-    (lambda c, s: c.evaluate(2.0), ValueError, "t = 2.0 is outside the parameter range [0.0, 1.0]"),
+    (
+        lambda c, s: isocurve("x", u=0.5),
+        TypeError,
+        "surface must be an NBSplineSurface, got str",
+    ),
+    (
+        lambda c, s: c.evaluate(2.0),
+        ValueError,
+        "t = 2.0 is outside the parameter range [0.0, 1.0]",
+    ),
     (lambda c, s: c.evaluate([0.1, 2.0]), ValueError, "t[1] = 2.0 is outside"),
     (lambda c, s: c.hodograph().evaluate(-1.0), ValueError, "t = -1.0 is outside"),
-    (lambda c, s: c.insert_knot(1.5), ValueError, "t = 1.5 is outside the parameter range"),
+    (
+        lambda c, s: c.insert_knot(1.5),
+        ValueError,
+        "t = 1.5 is outside the parameter range",
+    ),
     (lambda c, s: c.refine([0.5, 2.0, 0.1]), ValueError, "values[1] = 2.0 is outside"),
-    (lambda c, s: c.refine([0.5, 0.5, 0.5, 0.25]), ValueError, "values[0] = 0.5 already has multiplicity 1"),
+    (
+        lambda c, s: c.refine([0.5, 0.5, 0.5, 0.25]),
+        ValueError,
+        "values[0] = 0.5 already has multiplicity 1",
+    ),
     (lambda c, s: ControlPolygon.from_points([]), ValueError, "points is empty"),
-    (lambda c, s: ControlPolygon.from_points(5), TypeError, "points must be a sequence"),
-    (lambda c, s: ControlPolygon.from_csv(c.polygon.to_csv().replace("\n1,", "\n\n\n1,").replace(",0.5,", ",x5,")),
-     ValueError, "CSV line 5"),
+    (
+        lambda c, s: ControlPolygon.from_points(5),
+        TypeError,
+        "points must be a sequence",
+    ),
+    (
+        lambda c, s: ControlPolygon.from_csv(
+            c.polygon.to_csv().replace("\n1,", "\n\n\n1,").replace(",0.5,", ",x5,")
+        ),
+        ValueError,
+        "CSV line 5",
+    ),
 ]
 
 
 @pytest.mark.parametrize("call, exc, named", NAMED)
 def test_messages_name_the_callers_argument(call, exc, named):
-    curve, surface = NBSplineCurve(_polygon(), 3), NBSplineSurface(paper_example(), 4, 3)
+    curve, surface = (
+        NBSplineCurve(_polygon(), 3),
+        NBSplineSurface(paper_example(), 4, 3),
+    )
     _refused(lambda: call(curve, surface), [curve, surface], exc, named)
 
 
 # -- requests that grow without bound ---------------------------------------------------------------------
 GROWTH = [
-    (lambda c: c.elevate_degree(10**6), ValueError, "times = 1000000 would raise order 3"),
-    (lambda c: c.insert_knot(0.5, times=10**9), ValueError, "inserting it 1000000000 more times"),
-    (lambda c: c.evaluate([0.5], derivative=10**9), ValueError, "derivative = 1000000000"),
-    (lambda c: elevate_degree(c.knots, 3, c.polygon.as_array(), 10**12), ValueError, "order + times <= 128"),
+    (
+        lambda c: c.elevate_degree(10**6),
+        ValueError,
+        "times = 1000000 would raise order 3",
+    ),
+    (
+        lambda c: c.insert_knot(0.5, times=10**9),
+        ValueError,
+        "inserting it 1000000000 more times",
+    ),
+    (
+        lambda c: c.evaluate([0.5], derivative=10**9),
+        ValueError,
+        "derivative = 1000000000",
+    ),
+    (
+        lambda c: elevate_degree(c.knots, 3, c.polygon.as_array(), 10**12),
+        ValueError,
+        "order + times <= 128",
+    ),
 ]
 
 

@@ -16,6 +16,7 @@ Categories (several inputs each, per builder where the argument exists):
 non-numbers, bools where numbers are expected (and non-bools where a flag is),
 NaN/inf, out of range, wrong shapes and lengths, wrong types of objects, empty.
 """
+
 from __future__ import annotations
 
 import html
@@ -63,7 +64,9 @@ def _message(box):
 
 # -- shared data ------------------------------------------------------------------------
 def _grid():
-    return elevation_grid([0.0, 0.1, 0.2], [0.0, 0.1], [[-300.0, -1.0, 80.0], [-500.0, 20.0, 400.0]])
+    return elevation_grid(
+        [0.0, 0.1, 0.2], [0.0, 0.1], [[-300.0, -1.0, 80.0], [-500.0, 20.0, 400.0]]
+    )
 
 
 _RNG = np.random.default_rng(7)
@@ -85,187 +88,741 @@ def _fit_data(position, value):
 # -- builders: (id, call, exception, what the message must contain) --------------------------------
 CASES = [
     # triple_checker: the three degrees, the step
-    ("triple-truth-str", lambda: widgets.triple_checker(truth="0.5"), TypeError, ["truth", "'0.5'"]),
-    ("triple-truth-bool", lambda: widgets.triple_checker(truth=True), TypeError, ["truth = True", "bool"]),
-    ("triple-indet-nan", lambda: widgets.triple_checker(indeterminacy=NAN), ValueError, ["indeterminacy = nan"]),
-    ("triple-falsity-range", lambda: widgets.triple_checker(falsity=1.5), ValueError, ["falsity = 1.5", "[0, 1]"]),
-    ("triple-falsity-none", lambda: widgets.triple_checker(falsity=None), TypeError, ["falsity = None"]),
-    ("triple-step-zero", lambda: widgets.triple_checker(step=0), ValueError, ["step = 0.0", "> 0"]),
-    ("triple-step-neg", lambda: widgets.triple_checker(step=-0.1), ValueError, ["step = -0.1"]),
-    ("triple-step-big", lambda: widgets.triple_checker(step=2), ValueError, ["step = 2.0", "step <= 1"]),
-    ("triple-step-bool", lambda: widgets.triple_checker(step=True), TypeError, ["step = True", "bool"]),
-    ("triple-step-inf", lambda: widgets.triple_checker(step=INF), ValueError, ["step = inf"]),
-    ("triple-step-str", lambda: widgets.triple_checker(step="0.1"), TypeError, ["step = '0.1'"]),
+    (
+        "triple-truth-str",
+        lambda: widgets.triple_checker(truth="0.5"),
+        TypeError,
+        ["truth", "'0.5'"],
+    ),
+    (
+        "triple-truth-bool",
+        lambda: widgets.triple_checker(truth=True),
+        TypeError,
+        ["truth = True", "bool"],
+    ),
+    (
+        "triple-indet-nan",
+        lambda: widgets.triple_checker(indeterminacy=NAN),
+        ValueError,
+        ["indeterminacy = nan"],
+    ),
+    (
+        "triple-falsity-range",
+        lambda: widgets.triple_checker(falsity=1.5),
+        ValueError,
+        ["falsity = 1.5", "[0, 1]"],
+    ),
+    (
+        "triple-falsity-none",
+        lambda: widgets.triple_checker(falsity=None),
+        TypeError,
+        ["falsity = None"],
+    ),
+    (
+        "triple-step-zero",
+        lambda: widgets.triple_checker(step=0),
+        ValueError,
+        ["step = 0.0", "> 0"],
+    ),
+    (
+        "triple-step-neg",
+        lambda: widgets.triple_checker(step=-0.1),
+        ValueError,
+        ["step = -0.1"],
+    ),
+    (
+        "triple-step-big",
+        lambda: widgets.triple_checker(step=2),
+        ValueError,
+        ["step = 2.0", "step <= 1"],
+    ),
+    (
+        "triple-step-bool",
+        lambda: widgets.triple_checker(step=True),
+        TypeError,
+        ["step = True", "bool"],
+    ),
+    (
+        "triple-step-inf",
+        lambda: widgets.triple_checker(step=INF),
+        ValueError,
+        ["step = inf"],
+    ),
+    (
+        "triple-step-str",
+        lambda: widgets.triple_checker(step="0.1"),
+        TypeError,
+        ["step = '0.1'"],
+    ),
     # basis_explorer: order, n_ctrl, kind, interior, labels, max_ctrl
-    ("basis-order-float", lambda: widgets.basis_explorer(order=2.0), TypeError, ["order = 2.0", "integer"]),
-    ("basis-order-bool", lambda: widgets.basis_explorer(order=True), TypeError, ["order = True", "bool"]),
-    ("basis-order-zero", lambda: widgets.basis_explorer(order=0, n_ctrl=4), ValueError, ["order = 0"]),
-    ("basis-order-big", lambda: widgets.basis_explorer(order=5, n_ctrl=4), ValueError, ["order = 5", "n_ctrl = 4"]),
-    ("basis-nctrl-str", lambda: widgets.basis_explorer(n_ctrl="4"), TypeError, ["n_ctrl = '4'"]),
-    ("basis-nctrl-clipped", lambda: widgets.basis_explorer(3, 10), ValueError, ["n_ctrl = 10", "n_ctrl <= 8"]),
-    ("basis-kind-unknown", lambda: widgets.basis_explorer(kind="open"), ValueError, ["kind = 'open'", "clamped"]),
+    (
+        "basis-order-float",
+        lambda: widgets.basis_explorer(order=2.0),
+        TypeError,
+        ["order = 2.0", "integer"],
+    ),
+    (
+        "basis-order-bool",
+        lambda: widgets.basis_explorer(order=True),
+        TypeError,
+        ["order = True", "bool"],
+    ),
+    (
+        "basis-order-zero",
+        lambda: widgets.basis_explorer(order=0, n_ctrl=4),
+        ValueError,
+        ["order = 0"],
+    ),
+    (
+        "basis-order-big",
+        lambda: widgets.basis_explorer(order=5, n_ctrl=4),
+        ValueError,
+        ["order = 5", "n_ctrl = 4"],
+    ),
+    (
+        "basis-nctrl-str",
+        lambda: widgets.basis_explorer(n_ctrl="4"),
+        TypeError,
+        ["n_ctrl = '4'"],
+    ),
+    (
+        "basis-nctrl-clipped",
+        lambda: widgets.basis_explorer(3, 10),
+        ValueError,
+        ["n_ctrl = 10", "n_ctrl <= 8"],
+    ),
+    (
+        "basis-kind-unknown",
+        lambda: widgets.basis_explorer(kind="open"),
+        ValueError,
+        ["kind = 'open'", "clamped"],
+    ),
     ("basis-kind-int", lambda: widgets.basis_explorer(kind=1), TypeError, ["kind = 1"]),
-    ("basis-interior-len", lambda: widgets.basis_explorer(3, 5, "custom", [0.5]), ValueError,
-     ["interior has 1 knots", "n_ctrl - order = 2"]),
-    ("basis-interior-nan", lambda: widgets.basis_explorer(3, 5, "custom", [0.2, NAN]), ValueError,
-     ["interior[1] = nan"]),
-    ("basis-interior-none-entry", lambda: widgets.basis_explorer(3, 5, "custom", [0.5, None]), TypeError,
-     ["interior[1]", "None"]),
-    ("basis-interior-bool", lambda: widgets.basis_explorer(3, 5, "custom", [0.2, True]), TypeError,
-     ["interior[1] = True"]),
-    ("basis-interior-range", lambda: widgets.basis_explorer(3, 5, "custom", [0.2, 1.5]), ValueError,
-     ["interior[1] = 1.5", "outside [0, 1]"]),
-    ("basis-interior-ignored", lambda: widgets.basis_explorer(3, 5, "clamped", [0.2, 0.3]), ValueError,
-     ["interior", "only used with kind = 'custom'"]),
-    ("basis-name-int", lambda: widgets.basis_explorer(name=1), TypeError, ["name = 1", "string"]),
-    ("basis-param-empty", lambda: widgets.basis_explorer(param=" "), ValueError, ["param = ' '", "empty"]),
-    ("basis-max-zero", lambda: widgets.basis_explorer(max_ctrl=0), ValueError, ["max_ctrl = 0"]),
-    ("basis-max-bool", lambda: widgets.basis_explorer(max_ctrl=True), TypeError, ["max_ctrl = True"]),
-    ("basis-max-huge", lambda: widgets.basis_explorer(max_ctrl=10**6), ValueError, ["max_ctrl = 1000000"]),
+    (
+        "basis-interior-len",
+        lambda: widgets.basis_explorer(3, 5, "custom", [0.5]),
+        ValueError,
+        ["interior has 1 knots", "n_ctrl - order = 2"],
+    ),
+    (
+        "basis-interior-nan",
+        lambda: widgets.basis_explorer(3, 5, "custom", [0.2, NAN]),
+        ValueError,
+        ["interior[1] = nan"],
+    ),
+    (
+        "basis-interior-none-entry",
+        lambda: widgets.basis_explorer(3, 5, "custom", [0.5, None]),
+        TypeError,
+        ["interior[1]", "None"],
+    ),
+    (
+        "basis-interior-bool",
+        lambda: widgets.basis_explorer(3, 5, "custom", [0.2, True]),
+        TypeError,
+        ["interior[1] = True"],
+    ),
+    (
+        "basis-interior-range",
+        lambda: widgets.basis_explorer(3, 5, "custom", [0.2, 1.5]),
+        ValueError,
+        ["interior[1] = 1.5", "outside [0, 1]"],
+    ),
+    (
+        "basis-interior-ignored",
+        lambda: widgets.basis_explorer(3, 5, "clamped", [0.2, 0.3]),
+        ValueError,
+        ["interior", "only used with kind = 'custom'"],
+    ),
+    (
+        "basis-name-int",
+        lambda: widgets.basis_explorer(name=1),
+        TypeError,
+        ["name = 1", "string"],
+    ),
+    (
+        "basis-param-empty",
+        lambda: widgets.basis_explorer(param=" "),
+        ValueError,
+        ["param = ' '", "empty"],
+    ),
+    (
+        "basis-max-zero",
+        lambda: widgets.basis_explorer(max_ctrl=0),
+        ValueError,
+        ["max_ctrl = 0"],
+    ),
+    (
+        "basis-max-bool",
+        lambda: widgets.basis_explorer(max_ctrl=True),
+        TypeError,
+        ["max_ctrl = True"],
+    ),
+    (
+        "basis-max-huge",
+        lambda: widgets.basis_explorer(max_ctrl=10**6),
+        ValueError,
+        ["max_ctrl = 1000000"],
+    ),
     # surface_explorer: net, orders, knots, membership, point, camera, n
-    ("surface-net-array", lambda: widgets.surface_explorer(net=np.zeros((4, 4))), TypeError,
-     ["net must be a ControlNet", "ndarray"]),
-    ("surface-orderu-big", lambda: widgets.surface_explorer(order_u=5), ValueError, ["order_u = 5"]),
-    ("surface-orderw-bool", lambda: widgets.surface_explorer(order_w=True), TypeError, ["order_w", "True"]),
-    ("surface-knots-unknown", lambda: widgets.surface_explorer(knots="custom"), ValueError, ["knots = 'custom'"]),
-    ("surface-membership", lambda: widgets.surface_explorer(membership="T"), ValueError, ["membership = 'T'"]),
-    ("surface-point-short", lambda: widgets.surface_explorer(point=(1,)), ValueError,
-     ["point = (1,)", "pair"]),
-    ("surface-point-long", lambda: widgets.surface_explorer(point=(1, 2, 3)), ValueError, ["point = (1, 2, 3)"]),
-    ("surface-point-int", lambda: widgets.surface_explorer(point=1), TypeError, ["point = 1", "pair"]),
-    ("surface-point-str", lambda: widgets.surface_explorer(point="13"), TypeError, ["point = '13'"]),
-    ("surface-point-float", lambda: widgets.surface_explorer(point=(1.5, 2)), TypeError, ["point[0] = 1.5"]),
-    ("surface-point-bool", lambda: widgets.surface_explorer(point=(1, True)), TypeError, ["point[1] = True"]),
-    ("surface-point-outside", lambda: widgets.surface_explorer(point=(4, 0)), ValueError, ["i = 4", "0 <= i < 4"]),
-    ("surface-point-negative", lambda: widgets.surface_explorer(point=(0, -1)), ValueError, ["j = -1"]),
-    ("surface-point-empty", lambda: widgets.surface_explorer(point=()), ValueError, ["point = ()"]),
-    ("surface-elevation-nan", lambda: widgets.surface_explorer(elevation=NAN), ValueError, ["elevation = nan"]),
-    ("surface-azimuth-str", lambda: widgets.surface_explorer(azimuth="-60"), TypeError, ["azimuth = '-60'"]),
-    ("surface-azimuth-bool", lambda: widgets.surface_explorer(azimuth=False), TypeError, ["azimuth = False"]),
-    ("surface-n-one", lambda: widgets.surface_explorer(n=1), ValueError, ["n = 1", "n >= 2"]),
-    ("surface-n-huge", lambda: widgets.surface_explorer(n=10**7), ValueError, ["n = 10000000", "n <= 2000"]),
-    ("surface-n-float", lambda: widgets.surface_explorer(n=33.0), TypeError, ["n = 33.0"]),
+    (
+        "surface-net-array",
+        lambda: widgets.surface_explorer(net=np.zeros((4, 4))),
+        TypeError,
+        ["net must be a ControlNet", "ndarray"],
+    ),
+    (
+        "surface-orderu-big",
+        lambda: widgets.surface_explorer(order_u=5),
+        ValueError,
+        ["order_u = 5"],
+    ),
+    (
+        "surface-orderw-bool",
+        lambda: widgets.surface_explorer(order_w=True),
+        TypeError,
+        ["order_w", "True"],
+    ),
+    (
+        "surface-knots-unknown",
+        lambda: widgets.surface_explorer(knots="custom"),
+        ValueError,
+        ["knots = 'custom'"],
+    ),
+    (
+        "surface-membership",
+        lambda: widgets.surface_explorer(membership="T"),
+        ValueError,
+        ["membership = 'T'"],
+    ),
+    (
+        "surface-point-short",
+        lambda: widgets.surface_explorer(point=(1,)),
+        ValueError,
+        ["point = (1,)", "pair"],
+    ),
+    (
+        "surface-point-long",
+        lambda: widgets.surface_explorer(point=(1, 2, 3)),
+        ValueError,
+        ["point = (1, 2, 3)"],
+    ),
+    (
+        "surface-point-int",
+        lambda: widgets.surface_explorer(point=1),
+        TypeError,
+        ["point = 1", "pair"],
+    ),
+    (
+        "surface-point-str",
+        lambda: widgets.surface_explorer(point="13"),
+        TypeError,
+        ["point = '13'"],
+    ),
+    (
+        "surface-point-float",
+        lambda: widgets.surface_explorer(point=(1.5, 2)),
+        TypeError,
+        ["point[0] = 1.5"],
+    ),
+    (
+        "surface-point-bool",
+        lambda: widgets.surface_explorer(point=(1, True)),
+        TypeError,
+        ["point[1] = True"],
+    ),
+    (
+        "surface-point-outside",
+        lambda: widgets.surface_explorer(point=(4, 0)),
+        ValueError,
+        ["i = 4", "0 <= i < 4"],
+    ),
+    (
+        "surface-point-negative",
+        lambda: widgets.surface_explorer(point=(0, -1)),
+        ValueError,
+        ["j = -1"],
+    ),
+    (
+        "surface-point-empty",
+        lambda: widgets.surface_explorer(point=()),
+        ValueError,
+        ["point = ()"],
+    ),
+    (
+        "surface-elevation-nan",
+        lambda: widgets.surface_explorer(elevation=NAN),
+        ValueError,
+        ["elevation = nan"],
+    ),
+    (
+        "surface-azimuth-str",
+        lambda: widgets.surface_explorer(azimuth="-60"),
+        TypeError,
+        ["azimuth = '-60'"],
+    ),
+    (
+        "surface-azimuth-bool",
+        lambda: widgets.surface_explorer(azimuth=False),
+        TypeError,
+        ["azimuth = False"],
+    ),
+    (
+        "surface-n-one",
+        lambda: widgets.surface_explorer(n=1),
+        ValueError,
+        ["n = 1", "n >= 2"],
+    ),
+    (
+        "surface-n-huge",
+        lambda: widgets.surface_explorer(n=10**7),
+        ValueError,
+        ["n = 10000000", "n <= 2000"],
+    ),
+    (
+        "surface-n-float",
+        lambda: widgets.surface_explorer(n=33.0),
+        TypeError,
+        ["n = 33.0"],
+    ),
     # nurbs_explorer
-    ("nurbs-net-str", lambda: widgets.nurbs_explorer(net="paper"), TypeError, ["net must be a ControlNet", "str"]),
-    ("nurbs-point-short", lambda: widgets.nurbs_explorer(point=(1,)), ValueError, ["point = (1,)"]),
-    ("nurbs-point-outside", lambda: widgets.nurbs_explorer(point=(1, 9)), ValueError, ["j = 9"]),
-    ("nurbs-point-float", lambda: widgets.nurbs_explorer(point=(1, 1.0)), TypeError, ["point[1] = 1.0"]),
-    ("nurbs-weight-bool", lambda: widgets.nurbs_explorer(weight=True), TypeError, ["weight = True"]),
-    ("nurbs-weight-zero", lambda: widgets.nurbs_explorer(weight=0), ValueError, ["weight = 0.0", "> 0"]),
-    ("nurbs-weight-nan", lambda: widgets.nurbs_explorer(weight=NAN), ValueError, ["weight = nan"]),
-    ("nurbs-weight-outside", lambda: widgets.nurbs_explorer(weight=100.0), ValueError,
-     ["weight = 100.0", "weight_range = (0.05, 50.0)"]),
-    ("nurbs-range-zero", lambda: widgets.nurbs_explorer(weight_range=(0, 50)), ValueError,
-     ["weight_range[0] = 0.0", "> 0"]),
-    ("nurbs-range-inf", lambda: widgets.nurbs_explorer(weight_range=(0.1, INF)), ValueError,
-     ["weight_range[1] = inf"]),
-    ("nurbs-range-reversed", lambda: widgets.nurbs_explorer(weight_range=(50, 0.1)), ValueError,
-     ["weight_range = (50.0, 0.1)", "weight_range[0] < weight_range[1]"]),
-    ("nurbs-range-equal", lambda: widgets.nurbs_explorer(weight=4, weight_range=(4, 4)), ValueError,
-     ["weight_range = (4.0, 4.0)"]),
-    ("nurbs-range-tiny", lambda: widgets.nurbs_explorer(weight_range=(1e-320, 50)), ValueError,
-     ["weight_range[0] = 1e-320", "ratio"]),
-    ("nurbs-range-scalar", lambda: widgets.nurbs_explorer(weight_range=50), TypeError, ["weight_range = 50"]),
-    ("nurbs-range-bool", lambda: widgets.nurbs_explorer(weight_range=(True, 50)), TypeError,
-     ["weight_range[0] = True"]),
-    ("nurbs-membership", lambda: widgets.nurbs_explorer(membership="x"), ValueError, ["membership = 'x'"]),
-    ("nurbs-membership-none", lambda: widgets.nurbs_explorer(membership=None), TypeError, ["membership = None"]),
+    (
+        "nurbs-net-str",
+        lambda: widgets.nurbs_explorer(net="paper"),
+        TypeError,
+        ["net must be a ControlNet", "str"],
+    ),
+    (
+        "nurbs-point-short",
+        lambda: widgets.nurbs_explorer(point=(1,)),
+        ValueError,
+        ["point = (1,)"],
+    ),
+    (
+        "nurbs-point-outside",
+        lambda: widgets.nurbs_explorer(point=(1, 9)),
+        ValueError,
+        ["j = 9"],
+    ),
+    (
+        "nurbs-point-float",
+        lambda: widgets.nurbs_explorer(point=(1, 1.0)),
+        TypeError,
+        ["point[1] = 1.0"],
+    ),
+    (
+        "nurbs-weight-bool",
+        lambda: widgets.nurbs_explorer(weight=True),
+        TypeError,
+        ["weight = True"],
+    ),
+    (
+        "nurbs-weight-zero",
+        lambda: widgets.nurbs_explorer(weight=0),
+        ValueError,
+        ["weight = 0.0", "> 0"],
+    ),
+    (
+        "nurbs-weight-nan",
+        lambda: widgets.nurbs_explorer(weight=NAN),
+        ValueError,
+        ["weight = nan"],
+    ),
+    (
+        "nurbs-weight-outside",
+        lambda: widgets.nurbs_explorer(weight=100.0),
+        ValueError,
+        ["weight = 100.0", "weight_range = (0.05, 50.0)"],
+    ),
+    (
+        "nurbs-range-zero",
+        lambda: widgets.nurbs_explorer(weight_range=(0, 50)),
+        ValueError,
+        ["weight_range[0] = 0.0", "> 0"],
+    ),
+    (
+        "nurbs-range-inf",
+        lambda: widgets.nurbs_explorer(weight_range=(0.1, INF)),
+        ValueError,
+        ["weight_range[1] = inf"],
+    ),
+    (
+        "nurbs-range-reversed",
+        lambda: widgets.nurbs_explorer(weight_range=(50, 0.1)),
+        ValueError,
+        ["weight_range = (50.0, 0.1)", "weight_range[0] < weight_range[1]"],
+    ),
+    (
+        "nurbs-range-equal",
+        lambda: widgets.nurbs_explorer(weight=4, weight_range=(4, 4)),
+        ValueError,
+        ["weight_range = (4.0, 4.0)"],
+    ),
+    (
+        "nurbs-range-tiny",
+        lambda: widgets.nurbs_explorer(weight_range=(1e-320, 50)),
+        ValueError,
+        ["weight_range[0] = 1e-320", "ratio"],
+    ),
+    (
+        "nurbs-range-scalar",
+        lambda: widgets.nurbs_explorer(weight_range=50),
+        TypeError,
+        ["weight_range = 50"],
+    ),
+    (
+        "nurbs-range-bool",
+        lambda: widgets.nurbs_explorer(weight_range=(True, 50)),
+        TypeError,
+        ["weight_range[0] = True"],
+    ),
+    (
+        "nurbs-membership",
+        lambda: widgets.nurbs_explorer(membership="x"),
+        ValueError,
+        ["membership = 'x'"],
+    ),
+    (
+        "nurbs-membership-none",
+        lambda: widgets.nurbs_explorer(membership=None),
+        TypeError,
+        ["membership = None"],
+    ),
     ("nurbs-n-one", lambda: widgets.nurbs_explorer(n=1), ValueError, ["n = 1"]),
-    ("nurbs-order-big", lambda: widgets.nurbs_explorer(order_u=9), ValueError, ["order_u = 9"]),
+    (
+        "nurbs-order-big",
+        lambda: widgets.nurbs_explorer(order_u=9),
+        ValueError,
+        ["order_u = 9"],
+    ),
     # fit_explorer
     ("fit-x-str", _fit_data(0, "abc"), TypeError, ["x", "'abc'"]),
-    ("fit-truth-nan", _fit_data(2, np.where(np.arange(200) == 3, NAN, 0.5)), ValueError, ["truth[3]", "nan"]),
-    ("fit-falsity-range", _fit_data(4, np.full(200, 1.5)), ValueError, ["falsity[0] = 1.5"]),
+    (
+        "fit-truth-nan",
+        _fit_data(2, np.where(np.arange(200) == 3, NAN, 0.5)),
+        ValueError,
+        ["truth[3]", "nan"],
+    ),
+    (
+        "fit-falsity-range",
+        _fit_data(4, np.full(200, 1.5)),
+        ValueError,
+        ["falsity[0] = 1.5"],
+    ),
     ("fit-y-short", _fit_data(1, _PY[:10]), ValueError, ["y"]),
     ("fit-nu-bool", lambda: _fit(n_u=True), TypeError, ["n_u = True"]),
     ("fit-nu-float", lambda: _fit(n_u=4.0), TypeError, ["n_u = 4.0"]),
-    ("fit-nu-outside", lambda: _fit(n_u=50), ValueError, ["n_u = 50", "n_range = (4, 40)"]),
+    (
+        "fit-nu-outside",
+        lambda: _fit(n_u=50),
+        ValueError,
+        ["n_u = 50", "n_range = (4, 40)"],
+    ),
     ("fit-nu-data", lambda: _fit(n_u=30), ValueError, ["200 samples", "n_u"]),
     ("fit-nrange-zero", lambda: _fit(n_range=(0, 5)), ValueError, ["n_range[0] = 0"]),
-    ("fit-nrange-reversed", lambda: _fit(n_range=(10, 4)), ValueError, ["n_range = (10, 4)"]),
-    ("fit-nrange-float", lambda: _fit(n_range=(4, 40.5)), TypeError, ["n_range[1] = 40.5"]),
-    ("fit-smoothing-neg", lambda: _fit(smoothing=-1e-6), ValueError, ["smoothing = -1e-06"]),
+    (
+        "fit-nrange-reversed",
+        lambda: _fit(n_range=(10, 4)),
+        ValueError,
+        ["n_range = (10, 4)"],
+    ),
+    (
+        "fit-nrange-float",
+        lambda: _fit(n_range=(4, 40.5)),
+        TypeError,
+        ["n_range[1] = 40.5"],
+    ),
+    (
+        "fit-smoothing-neg",
+        lambda: _fit(smoothing=-1e-6),
+        ValueError,
+        ["smoothing = -1e-06"],
+    ),
     ("fit-smoothing-nan", lambda: _fit(smoothing=NAN), ValueError, ["smoothing = nan"]),
-    ("fit-smoothing-bool", lambda: _fit(smoothing=True), TypeError, ["smoothing = True"]),
-    ("fit-smoothing-outside", lambda: _fit(smoothing=1.0), ValueError,
-     ["smoothing = 1.0", "smoothing_range = (1e-10, 0.01)"]),
-    ("fit-srange-zero", lambda: _fit(smoothing_range=(0, 1e-2)), ValueError, ["smoothing_range[0] = 0.0"]),
-    ("fit-srange-reversed", lambda: _fit(smoothing_range=(1e-2, 1e-10)), ValueError,
-     ["smoothing_range = (0.01, 1e-10)"]),
-    ("fit-srange-short", lambda: _fit(smoothing_range=(1e-2,)), ValueError, ["smoothing_range = (0.01,)"]),
+    (
+        "fit-smoothing-bool",
+        lambda: _fit(smoothing=True),
+        TypeError,
+        ["smoothing = True"],
+    ),
+    (
+        "fit-smoothing-outside",
+        lambda: _fit(smoothing=1.0),
+        ValueError,
+        ["smoothing = 1.0", "smoothing_range = (1e-10, 0.01)"],
+    ),
+    (
+        "fit-srange-zero",
+        lambda: _fit(smoothing_range=(0, 1e-2)),
+        ValueError,
+        ["smoothing_range[0] = 0.0"],
+    ),
+    (
+        "fit-srange-reversed",
+        lambda: _fit(smoothing_range=(1e-2, 1e-10)),
+        ValueError,
+        ["smoothing_range = (0.01, 1e-10)"],
+    ),
+    (
+        "fit-srange-short",
+        lambda: _fit(smoothing_range=(1e-2,)),
+        ValueError,
+        ["smoothing_range = (0.01,)"],
+    ),
     ("fit-aspect-neg", lambda: _fit(aspect=-1), ValueError, ["aspect = -1.0"]),
     ("fit-aspect-inf", lambda: _fit(aspect=INF), ValueError, ["aspect = inf"]),
     ("fit-order-short", lambda: _fit(order=(4,)), TypeError, ["order", "(4,)"]),
     ("fit-n-bool", lambda: _fit(n=False), TypeError, ["n = False"]),
     # decision_explorer
-    ("decision-surface-net", lambda: widgets.decision_explorer(surface=paper_example()), TypeError,
-     ["surface must be an NBSplineSurface", "ControlNet"]),
-    ("decision-point-short", lambda: widgets.decision_explorer(point=(0,)), ValueError, ["point = (0,)"]),
-    ("decision-point-outside", lambda: widgets.decision_explorer(point=(5, 0)), ValueError, ["i = 5"]),
-    ("decision-point-bool", lambda: widgets.decision_explorer(point=(True, 1)), TypeError, ["point[0] = True"]),
-    ("decision-point-none", lambda: widgets.decision_explorer(point=None), TypeError, ["point = None"]),
-    ("decision-key", lambda: widgets.decision_explorer(key="best"), ValueError, ["key = 'best'"]),
-    ("decision-regions-zero", lambda: widgets.decision_explorer(n_regions=(0, 1)), ValueError,
-     ["n_regions[0] = 0"]),
+    (
+        "decision-surface-net",
+        lambda: widgets.decision_explorer(surface=paper_example()),
+        TypeError,
+        ["surface must be an NBSplineSurface", "ControlNet"],
+    ),
+    (
+        "decision-point-short",
+        lambda: widgets.decision_explorer(point=(0,)),
+        ValueError,
+        ["point = (0,)"],
+    ),
+    (
+        "decision-point-outside",
+        lambda: widgets.decision_explorer(point=(5, 0)),
+        ValueError,
+        ["i = 5"],
+    ),
+    (
+        "decision-point-bool",
+        lambda: widgets.decision_explorer(point=(True, 1)),
+        TypeError,
+        ["point[0] = True"],
+    ),
+    (
+        "decision-point-none",
+        lambda: widgets.decision_explorer(point=None),
+        TypeError,
+        ["point = None"],
+    ),
+    (
+        "decision-key",
+        lambda: widgets.decision_explorer(key="best"),
+        ValueError,
+        ["key = 'best'"],
+    ),
+    (
+        "decision-regions-zero",
+        lambda: widgets.decision_explorer(n_regions=(0, 1)),
+        ValueError,
+        ["n_regions[0] = 0"],
+    ),
     ("decision-n-one", lambda: widgets.decision_explorer(n=1), ValueError, ["n = 1"]),
-    ("decision-n-str", lambda: widgets.decision_explorer(n="41"), TypeError, ["n = '41'"]),
+    (
+        "decision-n-str",
+        lambda: widgets.decision_explorer(n="41"),
+        TypeError,
+        ["n = '41'"],
+    ),
     # curve_editor
-    ("curve-polygon-str", lambda: widgets.curve_editor(polygon="abc"), TypeError,
-     ["polygon = 'abc'", "ControlPolygon"]),
-    ("curve-polygon-dict", lambda: widgets.curve_editor(polygon={"x": [0, 1]}), TypeError, ["polygon", "dict"]),
-    ("curve-polygon-shape", lambda: widgets.curve_editor(polygon=[[0, 1, 2], [1, 2, 3]]), ValueError,
-     ["polygon has shape (2, 3)", "(n, 2)"]),
-    ("curve-polygon-empty", lambda: widgets.curve_editor(polygon=np.zeros((0, 2))), ValueError,
-     ["polygon has shape (0, 2)"]),
-    ("curve-polygon-nan", lambda: widgets.curve_editor(polygon=[[0, 0], [1, NAN], [2, 0]]), ValueError,
-     ["polygon[1, 1] = nan"]),
-    ("curve-polygon-bool", lambda: widgets.curve_editor(polygon=[[0, 0], [1, True], [2, 0]]), TypeError,
-     ["polygon[1, 1] = True"]),
-    ("curve-order-zero", lambda: widgets.curve_editor(order=0), ValueError, ["order = 0"]),
-    ("curve-order-big", lambda: widgets.curve_editor(order=6), ValueError, ["order = 6", "n_ctrl = 5"]),
-    ("curve-order-bool", lambda: widgets.curve_editor(order=True), TypeError, ["order = True"]),
-    ("curve-knots", lambda: widgets.curve_editor(knots="open"), ValueError, ["knots = 'open'"]),
-    ("curve-memberships-str", lambda: widgets.curve_editor(memberships="no"), TypeError,
-     ["memberships = 'no'", "True or False"]),
-    ("curve-memberships-int", lambda: widgets.curve_editor(memberships=0), TypeError, ["memberships = 0"]),
-    ("curve-n-zero", lambda: widgets.curve_editor(n=0), ValueError, ["n = 0", "n >= 2"]),
-    ("curve-height-neg", lambda: widgets.curve_editor(height=-1), ValueError, ["height = -1", "height >= 200"]),
-    ("curve-height-float", lambda: widgets.curve_editor(height=560.0), TypeError, ["height = 560.0"]),
+    (
+        "curve-polygon-str",
+        lambda: widgets.curve_editor(polygon="abc"),
+        TypeError,
+        ["polygon = 'abc'", "ControlPolygon"],
+    ),
+    (
+        "curve-polygon-dict",
+        lambda: widgets.curve_editor(polygon={"x": [0, 1]}),
+        TypeError,
+        ["polygon", "dict"],
+    ),
+    (
+        "curve-polygon-shape",
+        lambda: widgets.curve_editor(polygon=[[0, 1, 2], [1, 2, 3]]),
+        ValueError,
+        ["polygon has shape (2, 3)", "(n, 2)"],
+    ),
+    (
+        "curve-polygon-empty",
+        lambda: widgets.curve_editor(polygon=np.zeros((0, 2))),
+        ValueError,
+        ["polygon has shape (0, 2)"],
+    ),
+    (
+        "curve-polygon-nan",
+        lambda: widgets.curve_editor(polygon=[[0, 0], [1, NAN], [2, 0]]),
+        ValueError,
+        ["polygon[1, 1] = nan"],
+    ),
+    (
+        "curve-polygon-bool",
+        lambda: widgets.curve_editor(polygon=[[0, 0], [1, True], [2, 0]]),
+        TypeError,
+        ["polygon[1, 1] = True"],
+    ),
+    (
+        "curve-order-zero",
+        lambda: widgets.curve_editor(order=0),
+        ValueError,
+        ["order = 0"],
+    ),
+    (
+        "curve-order-big",
+        lambda: widgets.curve_editor(order=6),
+        ValueError,
+        ["order = 6", "n_ctrl = 5"],
+    ),
+    (
+        "curve-order-bool",
+        lambda: widgets.curve_editor(order=True),
+        TypeError,
+        ["order = True"],
+    ),
+    (
+        "curve-knots",
+        lambda: widgets.curve_editor(knots="open"),
+        ValueError,
+        ["knots = 'open'"],
+    ),
+    (
+        "curve-memberships-str",
+        lambda: widgets.curve_editor(memberships="no"),
+        TypeError,
+        ["memberships = 'no'", "True or False"],
+    ),
+    (
+        "curve-memberships-int",
+        lambda: widgets.curve_editor(memberships=0),
+        TypeError,
+        ["memberships = 0"],
+    ),
+    (
+        "curve-n-zero",
+        lambda: widgets.curve_editor(n=0),
+        ValueError,
+        ["n = 0", "n >= 2"],
+    ),
+    (
+        "curve-height-neg",
+        lambda: widgets.curve_editor(height=-1),
+        ValueError,
+        ["height = -1", "height >= 200"],
+    ),
+    (
+        "curve-height-float",
+        lambda: widgets.curve_editor(height=560.0),
+        TypeError,
+        ["height = 560.0"],
+    ),
     # coast_explorer
-    ("coast-grid-path", lambda: widgets.coast_explorer("grid.npz"), TypeError,
-     ["grid = 'grid.npz'", "ElevationGrid"]),
-    ("coast-grid-array", lambda: widgets.coast_explorer(np.zeros((3, 3))), TypeError, ["grid", "ElevationGrid"]),
-    ("coast-depth-neg", lambda: widgets.coast_explorer(_grid(), depth_scale=-5), ValueError,
-     ["depth_scale = -5.0", "> 0"]),
-    ("coast-depth-bool", lambda: widgets.coast_explorer(_grid(), depth_scale=True), TypeError,
-     ["depth_scale = True"]),
-    ("coast-height-inf", lambda: widgets.coast_explorer(_grid(), height_scale=INF), ValueError,
-     ["height_scale = inf"]),
-    ("coast-height-str", lambda: widgets.coast_explorer(_grid(), height_scale="20"), TypeError,
-     ["height_scale = '20'"]),
-    ("coast-reach-big", lambda: widgets.coast_explorer(_grid(), reach=1.5), ValueError,
-     ["reach = 1.5", "0 < reach <= 1"]),
-    ("coast-reach-zero", lambda: widgets.coast_explorer(_grid(), reach=0), ValueError, ["reach = 0.0"]),
-    ("coast-reach-nan", lambda: widgets.coast_explorer(_grid(), reach=NAN), ValueError, ["reach = nan"]),
-    ("coast-flag-range", lambda: widgets.coast_explorer(_grid(), flag_indeterminacy=-1), ValueError,
-     ["flag_indeterminacy = -1.0", "[0, 1]"]),
-    ("coast-flag-none", lambda: widgets.coast_explorer(_grid(), flag_indeterminacy=None), TypeError,
-     ["flag_indeterminacy = None"]),
-    ("coast-old-field", lambda: widgets.coast_explorer(_grid(), border_scale=50.0), TypeError, ["border_scale"]),
+    (
+        "coast-grid-path",
+        lambda: widgets.coast_explorer("grid.npz"),
+        TypeError,
+        ["grid = 'grid.npz'", "ElevationGrid"],
+    ),
+    (
+        "coast-grid-array",
+        lambda: widgets.coast_explorer(np.zeros((3, 3))),
+        TypeError,
+        ["grid", "ElevationGrid"],
+    ),
+    (
+        "coast-depth-neg",
+        lambda: widgets.coast_explorer(_grid(), depth_scale=-5),
+        ValueError,
+        ["depth_scale = -5.0", "> 0"],
+    ),
+    (
+        "coast-depth-bool",
+        lambda: widgets.coast_explorer(_grid(), depth_scale=True),
+        TypeError,
+        ["depth_scale = True"],
+    ),
+    (
+        "coast-height-inf",
+        lambda: widgets.coast_explorer(_grid(), height_scale=INF),
+        ValueError,
+        ["height_scale = inf"],
+    ),
+    (
+        "coast-height-str",
+        lambda: widgets.coast_explorer(_grid(), height_scale="20"),
+        TypeError,
+        ["height_scale = '20'"],
+    ),
+    (
+        "coast-reach-big",
+        lambda: widgets.coast_explorer(_grid(), reach=1.5),
+        ValueError,
+        ["reach = 1.5", "0 < reach <= 1"],
+    ),
+    (
+        "coast-reach-zero",
+        lambda: widgets.coast_explorer(_grid(), reach=0),
+        ValueError,
+        ["reach = 0.0"],
+    ),
+    (
+        "coast-reach-nan",
+        lambda: widgets.coast_explorer(_grid(), reach=NAN),
+        ValueError,
+        ["reach = nan"],
+    ),
+    (
+        "coast-flag-range",
+        lambda: widgets.coast_explorer(_grid(), flag_indeterminacy=-1),
+        ValueError,
+        ["flag_indeterminacy = -1.0", "[0, 1]"],
+    ),
+    (
+        "coast-flag-none",
+        lambda: widgets.coast_explorer(_grid(), flag_indeterminacy=None),
+        TypeError,
+        ["flag_indeterminacy = None"],
+    ),
+    (
+        "coast-old-field",
+        lambda: widgets.coast_explorer(_grid(), border_scale=50.0),
+        TypeError,
+        ["border_scale"],
+    ),
     # interact_with_picture
-    ("picture-function-int", lambda: widgets.interact_with_picture(1), TypeError, ["function = 1", "callable"]),
-    ("picture-function-str", lambda: widgets.interact_with_picture("draw"), TypeError, ["function = 'draw'"]),
+    (
+        "picture-function-int",
+        lambda: widgets.interact_with_picture(1),
+        TypeError,
+        ["function = 1", "callable"],
+    ),
+    (
+        "picture-function-str",
+        lambda: widgets.interact_with_picture("draw"),
+        TypeError,
+        ["function = 'draw'"],
+    ),
 ]
 
 
-@pytest.mark.parametrize("build, error, needles", [c[1:] for c in CASES], ids=[c[0] for c in CASES])
+@pytest.mark.parametrize(
+    "build, error, needles", [c[1:] for c in CASES], ids=[c[0] for c in CASES]
+)
 def test_builder_refuses_bad_arguments_before_building_anything(build, error, needles):
     _refused(build, error, needles)
 
 
 def test_every_builder_is_covered():
     prefixes = {c[0].split("-")[0] for c in CASES}
-    assert prefixes == {"triple", "basis", "surface", "nurbs", "fit", "decision", "curve", "coast", "picture"}
+    assert prefixes == {
+        "triple",
+        "basis",
+        "surface",
+        "nurbs",
+        "fit",
+        "decision",
+        "curve",
+        "coast",
+        "picture",
+    }
     assert len(widgets.__all__) and all(hasattr(widgets, n) for n in widgets.__all__)
 
 
@@ -286,82 +843,187 @@ def test_callers_arguments_are_not_changed():
 def test_a_good_start_inside_the_checked_ranges_is_kept_exactly():
     # the start values that used to be clipped by their sliders are kept when they are inside the range
     box = widgets.nurbs_explorer(weight=50.0, weight_range=(0.05, 50.0))
-    assert box.state.weight == 50.0 and box.controls["weight"].value == pytest.approx(50.0)
+    assert box.state.weight == 50.0 and box.controls["weight"].value == pytest.approx(
+        50.0
+    )
     box = widgets.basis_explorer(3, 8)
     assert box.state.n_ctrl == 8
-    box = _fit(smoothing=0.0)                        # no log slider position is 0: the box is ticked
+    box = _fit(smoothing=0.0)  # no log slider position is 0: the box is ticked
     assert box.controls["zero"].value is True and box.state.smoothing == 0.0
 
 
 # -- live controls: a bad value shown, the control set back, the state kept ---------------------------
 def _live_refusal(box, name, bad, needles):
     good_state, good_value = box.state, box.controls[name].value
-    box.controls[name].value = bad                   # what the browser (or a notebook) does
+    box.controls[name].value = bad  # what the browser (or a notebook) does
     text = _message(box)
     assert text.startswith("Refused:"), text
-    assert style.ERROR_COLOR in box.message.value              # one error colour, the style's, everywhere
+    assert (
+        style.ERROR_COLOR in box.message.value
+    )  # one error colour, the style's, everywhere
     for needle in needles:
         assert needle in text, f"{needle!r} not in {text!r}"
     now = box.controls[name].value
-    assert now == good_value or (isinstance(now, float) and math.isclose(now, good_value))
+    assert now == good_value or (
+        isinstance(now, float) and math.isclose(now, good_value)
+    )
     assert box.state is good_state
 
 
 LIVE = [
-    ("triple-truth-nan", lambda: widgets.triple_checker(0.5, 0.3, 0.2), "truth", NAN, ["truth = nan"]),
-    ("triple-falsity-nan", lambda: widgets.triple_checker(0.5, 0.3, 0.2), "falsity", NAN, ["falsity = nan"]),
-    ("basis-knot-nan", lambda: widgets.basis_explorer(3, 5, "custom"), "knot_3", NAN, ["interior[0] = nan"]),
-    ("basis-knot-cross", lambda: widgets.basis_explorer(3, 5, "custom"), "knot_3", 0.9,
-     ["interior[1] = 0.67", "smaller than its left neighbour"]),
-    ("basis-order-big", lambda: widgets.basis_explorer(3, 5), "order", 6, ["order = 6"]),
-    ("surface-truth-word", lambda: widgets.surface_explorer(point=(1, 3)), "truth", "abc",
-     ["truth[1, 3] = 'abc' is not a number"]),
-    ("surface-falsity-inf", lambda: widgets.surface_explorer(point=(1, 3)), "falsity", "inf",
-     ["falsity[1, 3] = inf"]),
-    ("surface-indet-bool", lambda: widgets.surface_explorer(point=(1, 3)), "indeterminacy", "True",
-     ["indeterminacy[1, 3] = 'True'"]),
-    ("surface-truth-empty", lambda: widgets.surface_explorer(point=(1, 3)), "truth", "", ["truth[1, 3] = ''"]),
-    ("nurbs-weight-nan", lambda: widgets.nurbs_explorer(), "weight", NAN, ["weight = nan"]),
+    (
+        "triple-truth-nan",
+        lambda: widgets.triple_checker(0.5, 0.3, 0.2),
+        "truth",
+        NAN,
+        ["truth = nan"],
+    ),
+    (
+        "triple-falsity-nan",
+        lambda: widgets.triple_checker(0.5, 0.3, 0.2),
+        "falsity",
+        NAN,
+        ["falsity = nan"],
+    ),
+    (
+        "basis-knot-nan",
+        lambda: widgets.basis_explorer(3, 5, "custom"),
+        "knot_3",
+        NAN,
+        ["interior[0] = nan"],
+    ),
+    (
+        "basis-knot-cross",
+        lambda: widgets.basis_explorer(3, 5, "custom"),
+        "knot_3",
+        0.9,
+        ["interior[1] = 0.67", "smaller than its left neighbour"],
+    ),
+    (
+        "basis-order-big",
+        lambda: widgets.basis_explorer(3, 5),
+        "order",
+        6,
+        ["order = 6"],
+    ),
+    (
+        "surface-truth-word",
+        lambda: widgets.surface_explorer(point=(1, 3)),
+        "truth",
+        "abc",
+        ["truth[1, 3] = 'abc' is not a number"],
+    ),
+    (
+        "surface-falsity-inf",
+        lambda: widgets.surface_explorer(point=(1, 3)),
+        "falsity",
+        "inf",
+        ["falsity[1, 3] = inf"],
+    ),
+    (
+        "surface-indet-bool",
+        lambda: widgets.surface_explorer(point=(1, 3)),
+        "indeterminacy",
+        "True",
+        ["indeterminacy[1, 3] = 'True'"],
+    ),
+    (
+        "surface-truth-empty",
+        lambda: widgets.surface_explorer(point=(1, 3)),
+        "truth",
+        "",
+        ["truth[1, 3] = ''"],
+    ),
+    (
+        "nurbs-weight-nan",
+        lambda: widgets.nurbs_explorer(),
+        "weight",
+        NAN,
+        ["weight = nan"],
+    ),
     ("fit-nu-data", lambda: _fit(), "n_u", 40, ["200 samples", "n_u * n_w = 40 * 24"]),
     ("fit-smoothing-nan", lambda: _fit(), "smoothing", NAN, ["smoothing = nan"]),
-    ("decision-indet-nan", lambda: widgets.decision_explorer(point=(0, 1)), "indeterminacy", NAN,
-     ["indeterminacy[0, 1] = nan"]),
-    ("coast-depth-neg", lambda: widgets.coast_explorer(_grid()), "depth_scale", -5.0, ["depth_scale = -5.0"]),
-    ("coast-height-inf", lambda: widgets.coast_explorer(_grid()), "height_scale", -INF, ["height_scale = -inf"]),
-    ("coast-reach-big", lambda: widgets.coast_explorer(_grid()), "reach", 1.5, ["reach = 1.5"]),
-    ("coast-reach-nan", lambda: widgets.coast_explorer(_grid()), "reach", NAN, ["reach = nan"]),
-    ("coast-flag-big", lambda: widgets.coast_explorer(_grid()), "flag_indeterminacy", 2.0,
-     ["flag_indeterminacy = 2.0"]),
+    (
+        "decision-indet-nan",
+        lambda: widgets.decision_explorer(point=(0, 1)),
+        "indeterminacy",
+        NAN,
+        ["indeterminacy[0, 1] = nan"],
+    ),
+    (
+        "coast-depth-neg",
+        lambda: widgets.coast_explorer(_grid()),
+        "depth_scale",
+        -5.0,
+        ["depth_scale = -5.0"],
+    ),
+    (
+        "coast-height-inf",
+        lambda: widgets.coast_explorer(_grid()),
+        "height_scale",
+        -INF,
+        ["height_scale = -inf"],
+    ),
+    (
+        "coast-reach-big",
+        lambda: widgets.coast_explorer(_grid()),
+        "reach",
+        1.5,
+        ["reach = 1.5"],
+    ),
+    (
+        "coast-reach-nan",
+        lambda: widgets.coast_explorer(_grid()),
+        "reach",
+        NAN,
+        ["reach = nan"],
+    ),
+    (
+        "coast-flag-big",
+        lambda: widgets.coast_explorer(_grid()),
+        "flag_indeterminacy",
+        2.0,
+        ["flag_indeterminacy = 2.0"],
+    ),
 ]
 
 
-@pytest.mark.parametrize("make, name, bad, needles", [c[1:] for c in LIVE], ids=[c[0] for c in LIVE])
-def test_a_bad_value_in_a_live_control_is_shown_set_back_and_the_state_kept(make, name, bad, needles):
+@pytest.mark.parametrize(
+    "make, name, bad, needles", [c[1:] for c in LIVE], ids=[c[0] for c in LIVE]
+)
+def test_a_bad_value_in_a_live_control_is_shown_set_back_and_the_state_kept(
+    make, name, bad, needles
+):
     _live_refusal(make(), name, bad, needles)
 
 
 def test_the_controls_work_again_after_a_refusal():
     box = widgets.coast_explorer(_grid(), depth_scale=200.0)
     box.controls["reach"].value = 1.5
-    box.controls["depth_scale"].value = 1200.0       # 300 m deep: evidence 300 / 1200 = 1/4
+    box.controls["depth_scale"].value = 1200.0  # 300 m deep: evidence 300 / 1200 = 1/4
     assert _message(box) == "" and float(box.state.truth[0, 0]) == 0.25
     assert box.controls["reach"].value == 0.5
 
 
-@pytest.mark.parametrize("kind, i, kw, needles", [
-    ("truth", 1, {"y": True}, ["truth[1] = True", "bool"]),
-    ("truth", 1, {"y": NAN}, ["truth[1] = nan"]),
-    ("falsity", 4, {"y": "0.3"}, ["falsity[4] = '0.3'"]),
-    ("point", True, {"x": 1.0}, ["i = True", "bool"]),
-    ("point", 1.0, {"x": 1.0}, ["i = 1.0"]),
-    ("point", 5, {"x": 1.0}, ["i = 5", "0 <= i < 5"]),
-    ("point", -1, {"x": 1.0}, ["i = -1"]),
-    ("point", 2, {"x": INF}, ["x[2] = inf"]),
-    ("point", 2, {"y": False}, ["y[2] = False"]),
-    ("weight", 2, {"y": 0.5}, ["kind = 'weight'", "'point'"]),
-    (None, 2, {"y": 0.5}, ["kind = None"]),
-])
-def test_a_bad_drag_of_the_curve_editor_is_refused_and_changes_nothing(kind, i, kw, needles):
+@pytest.mark.parametrize(
+    "kind, i, kw, needles",
+    [
+        ("truth", 1, {"y": True}, ["truth[1] = True", "bool"]),
+        ("truth", 1, {"y": NAN}, ["truth[1] = nan"]),
+        ("falsity", 4, {"y": "0.3"}, ["falsity[4] = '0.3'"]),
+        ("point", True, {"x": 1.0}, ["i = True", "bool"]),
+        ("point", 1.0, {"x": 1.0}, ["i = 1.0"]),
+        ("point", 5, {"x": 1.0}, ["i = 5", "0 <= i < 5"]),
+        ("point", -1, {"x": 1.0}, ["i = -1"]),
+        ("point", 2, {"x": INF}, ["x[2] = inf"]),
+        ("point", 2, {"y": False}, ["y[2] = False"]),
+        ("weight", 2, {"y": 0.5}, ["kind = 'weight'", "'point'"]),
+        (None, 2, {"y": 0.5}, ["kind = None"]),
+    ],
+)
+def test_a_bad_drag_of_the_curve_editor_is_refused_and_changes_nothing(
+    kind, i, kw, needles
+):
     box = widgets.curve_editor()
     good = box.state
     assert box.move(kind, i, **kw) is False
@@ -375,4 +1037,4 @@ def test_a_refused_drag_puts_the_handle_back():
     box = widgets.curve_editor()
     assert box.move("indeterminacy", 2, y=True) is False
     shape = box.view.figure.layout.shapes[box.view.handle_index("indeterminacy", 2)]
-    assert shape.yanchor == 0.4                       # the example's I of P_2
+    assert shape.yanchor == 0.4  # the example's I of P_2

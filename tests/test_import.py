@@ -1,4 +1,5 @@
 """``import nblib`` stays light: the heavy optional packages are imported on first use only."""
+
 import json
 import subprocess
 import sys
@@ -7,8 +8,17 @@ HEAVY = ("sympy", "scipy", "matplotlib", "ipywidgets")
 
 
 def _modules_after(code):
-    script = code + "\nimport json, sys\nprint(json.dumps(sorted(m.split('.')[0] for m in sys.modules)))"
-    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True, timeout=120)
+    script = (
+        code
+        + "\nimport json, sys\nprint(json.dumps(sorted(m.split('.')[0] for m in sys.modules)))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", script],
+        capture_output=True,
+        text=True,
+        check=True,
+        timeout=120,
+    )
     return set(json.loads(out.stdout.strip().splitlines()[-1]))
 
 

@@ -3,6 +3,7 @@
 Read from the source (every ``import`` statement, module level or inside a
 function), so a lazy import cannot hide a dependency.
 """
+
 from __future__ import annotations
 
 import ast
@@ -66,8 +67,12 @@ def test_core_imports_no_gui_and_no_upper_layer(name):
     bad = []
     for imported in _imports(MODULES[name]):
         top = imported.split(".")[0]
-        if top in GUI and not (name == "nblib.geodata" and imported == "matplotlib.cbook"
-                               or name == "nblib.geodata" and imported == "matplotlib"):
+        if top in GUI and not (
+            name == "nblib.geodata"
+            and imported == "matplotlib.cbook"
+            or name == "nblib.geodata"
+            and imported == "matplotlib"
+        ):
             bad.append(imported)
         if imported in MODULES and _layer(imported) != "core":
             bad.append(imported)
@@ -82,16 +87,24 @@ def test_geodata_reads_only_matplotlibs_sample_data():
 
 @pytest.mark.parametrize("name", [n for n in MODULES if _layer(n) == "plot"])
 def test_plot_layer_imports_no_widgets(name):
-    bad = [m for m in _imports(MODULES[name])
-           if m.split(".")[0] in ("ipywidgets", "plotly", "anywidget") or (m in MODULES and _layer(m) == "widgets")]
+    bad = [
+        m
+        for m in _imports(MODULES[name])
+        if m.split(".")[0] in ("ipywidgets", "plotly", "anywidget")
+        or (m in MODULES and _layer(m) == "widgets")
+    ]
     assert not bad, f"{name} (plot) imports {sorted(bad)}"
 
 
 def test_the_layer_rule_sees_a_violation(tmp_path):
     # the checker itself: a core module that imported pyplot inside a function would be caught
     probe = tmp_path / "probe.py"
-    probe.write_text("def f():\n    import matplotlib.pyplot as plt\n    from .widgets import views\n")
-    assert {"matplotlib.pyplot", "nblib.widgets.views"} <= _imports(probe, name="nblib.probe")
+    probe.write_text(
+        "def f():\n    import matplotlib.pyplot as plt\n    from .widgets import views\n"
+    )
+    assert {"matplotlib.pyplot", "nblib.widgets.views"} <= _imports(
+        probe, name="nblib.probe"
+    )
 
 
 def test_no_import_circles():
@@ -102,14 +115,16 @@ def test_no_import_circles():
 
     def visit(node):
         if node in stack:
-            cycles.append(stack[stack.index(node):] + [node])
+            cycles.append(stack[stack.index(node) :] + [node])
             return
         if node in seen:
             return
         seen.add(node)
         stack.append(node)
         for nxt in sorted(graph[node]):
-            if not (nxt.startswith(node + ".")):  # package -> own submodule is not a circle
+            if not (
+                nxt.startswith(node + ".")
+            ):  # package -> own submodule is not a circle
                 visit(nxt)
         stack.pop()
 
@@ -121,11 +136,17 @@ def test_no_import_circles():
 def test_shims_are_thin():
     for old, new in SHIMS.items():
         assert _nblib_imports(old) <= {new, new.rpartition(".")[0]}, old
-        assert len(MODULES[old].read_text().splitlines()) <= 5, f"{old} should only re-export {new}"
+        assert len(MODULES[old].read_text().splitlines()) <= 5, (
+            f"{old} should only re-export {new}"
+        )
 
 
 def test_import_nblib_needs_only_numpy():
-    code = ("import sys, nblib; heavy = ('sympy', 'scipy', 'matplotlib', 'ipywidgets', 'plotly', 'anywidget');"
-            "print(sorted({m.split('.')[0] for m in sys.modules} & set(heavy)))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    code = (
+        "import sys, nblib; heavy = ('sympy', 'scipy', 'matplotlib', 'ipywidgets', 'plotly', 'anywidget');"
+        "print(sorted({m.split('.')[0] for m in sys.modules} & set(heavy)))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout
     assert out.strip() == "[]"

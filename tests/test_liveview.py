@@ -6,6 +6,7 @@ update with ``_js2py_traceDeltas`` carrying the update's number; a dead front en
 all. The kernel's loop is a recorder of ``call_later`` callbacks, run by hand, so
 nothing here depends on time.
 """
+
 from __future__ import annotations
 
 import ipywidgets as widgets
@@ -49,14 +50,23 @@ def box(monkeypatch):
 
 
 def report(fig, edit_id):
-    fig._js2py_traceDeltas = {"trace_deltas": [{"uid": t.uid} for t in fig.data], "trace_edit_id": edit_id}
+    fig._js2py_traceDeltas = {
+        "trace_deltas": [{"uid": t.uid} for t in fig.data],
+        "trace_edit_id": edit_id,
+    }
 
 
 def test_loader_is_small_and_names_the_bundle():
     text, key = plotly_bundle()
-    assert len(LOADER_ESM) < 5000 < len(text)  # the loader imports in milliseconds, the bundle is MBs
+    assert (
+        len(LOADER_ESM) < 5000 < len(text)
+    )  # the loader imports in milliseconds, the bundle is MBs
     fig = views._figure_widget()
-    assert fig._esm == LOADER_ESM and fig._nblib_bundle == text and fig._nblib_bundle_key == key
+    assert (
+        fig._esm == LOADER_ESM
+        and fig._nblib_bundle == text
+        and fig._nblib_bundle_key == key
+    )
 
 
 def test_a_view_that_reports_the_latest_update_is_live(box):
@@ -67,16 +77,22 @@ def test_a_view_that_reports_the_latest_update_is_live(box):
     assert fig in b.children  # nothing swapped
 
 
-def test_a_view_behind_the_kernel_is_rebuilt_then_falls_back_to_the_picture_with_a_retry(box):
+def test_a_view_behind_the_kernel_is_rebuilt_then_falls_back_to_the_picture_with_a_retry(
+    box,
+):
     b, fig, loop = box
     latest = fig._last_trace_edit_id
     assert latest > 0  # set_surface sent updates after the model opened (with number 0)
     first_id = fig.model_id
-    report(fig, 0)  # rendered, but none of the kernel's updates arrived: it reports what it opened with
+    report(
+        fig, 0
+    )  # rendered, but none of the kernel's updates arrived: it reports what it opened with
     assert fig._last_trace_edit_id == latest + 1  # a probe (empty restyle) was sent
     loop.run(views._LiveWatch.IDLE_S + 2)
     assert list(b.live_status.values()) == ["rebuilt"]
-    assert fig.model_id != first_id and fig in b.children  # a new front-end model, same Python object
+    assert (
+        fig.model_id != first_id and fig in b.children
+    )  # a new front-end model, same Python object
     loop.run(views._LiveWatch.UNSEEN_S + 2)  # the rebuilt view never reports either
     assert list(b.live_status.values()) == ["picture"]
     holder = b.children[1]
@@ -84,7 +100,10 @@ def test_a_view_behind_the_kernel_is_rebuilt_then_falls_back_to_the_picture_with
     image, line = holder.children
     assert image.value[:4] == b"\x89PNG"
     button = line.children[1]
-    assert "nblib-live-retry" in button._dom_classes and button.description == "retry the live view"
+    assert (
+        "nblib-live-retry" in button._dom_classes
+        and button.description == "retry the live view"
+    )
     before = fig.model_id
     button.click()
     assert fig in b.children and fig.model_id != before
@@ -94,13 +113,17 @@ def test_a_view_behind_the_kernel_is_rebuilt_then_falls_back_to_the_picture_with
 
 def test_a_view_behind_but_applying_updates_is_live(box):
     b, fig, loop = box
-    report(fig, 1)  # an older update than the latest, but one sent after the model opened
+    report(
+        fig, 1
+    )  # an older update than the latest, but one sent after the model opened
     assert list(b.live_status.values()) == ["live"]
 
 
 def test_no_verdict_while_a_cell_runs(box, monkeypatch):
     b, fig, loop = box
-    monkeypatch.setitem(views._ACTIVITY, "running", True)  # Run All: the reports wait behind the cells
+    monkeypatch.setitem(
+        views._ACTIVITY, "running", True
+    )  # Run All: the reports wait behind the cells
     loop.run(100)
     assert fig in b.children and list(b.live_status.values()) == ["waiting"]
 

@@ -5,9 +5,11 @@
 * ``tools/nbtool.py student`` (nbgrader's preprocessors) writes copies with a
   placeholder in every answer cell, no solutions, no hidden tests, no outputs;
   each copy runs top to bottom in a fresh kernel and every self-check in it
-  reports "not yet" (and "right" in the teacher copy, which nbval re-runs).  ``tools/nbtool.py`` is a script, not a package: it is
-loaded from its path with importlib.
+  reports "not yet" (and "right" in the teacher copy, which nbval re-runs).
+
+``tools/nbtool.py`` is a script, not a package: it is loaded from its path with importlib.
 """
+
 from __future__ import annotations
 
 import importlib.util
@@ -21,7 +23,9 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def _load_nbtool():
-    spec = importlib.util.spec_from_file_location("nbtool", ROOT / "tools" / "nbtool.py")
+    spec = importlib.util.spec_from_file_location(
+        "nbtool", ROOT / "tools" / "nbtool.py"
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -56,7 +60,9 @@ def _heading_ids(nb):
         if cell.cell_type == "markdown":
             for line in cell.source.splitlines():
                 if re.match(r"#{1,6} ", line):
-                    text = re.sub(r"\[([^\]]*)\]\([^)]*\)", r"\1", line.lstrip("#").strip())
+                    text = re.sub(
+                        r"\[([^\]]*)\]\([^)]*\)", r"\1", line.lstrip("#").strip()
+                    )
                     ids.add(re.sub(r"[`*]", "", text).replace(" ", "-"))
     return ids
 
@@ -64,7 +70,9 @@ def _heading_ids(nb):
 def test_collection_is_numbered_without_gaps():
     numbers = [int(p.name[:2]) for p in NOTEBOOKS]
     assert numbers, "no numbered notebooks found in notebooks/"
-    assert numbers == list(range(len(numbers))), f"notebook numbers {numbers} have gaps or duplicates"
+    assert numbers == list(range(len(numbers))), (
+        f"notebook numbers {numbers} have gaps or duplicates"
+    )
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
@@ -116,12 +124,20 @@ def test_student_copy_has_answer_cells_and_no_solutions(path, student_dir):
     copy = nbformat.read(student_dir / path.name, as_version=4)
     assert len(copy.cells) == len(teacher.cells)
     for cell in copy.cells:
-        assert "### BEGIN SOLUTION" not in cell.source and "HIDDEN TESTS" not in cell.source
+        assert (
+            "### BEGIN SOLUTION" not in cell.source
+            and "HIDDEN TESTS" not in cell.source
+        )
         if cell.cell_type == "code":
             assert cell.outputs == [] and cell.execution_count is None
     answers = [c for c in copy.cells if nbtool.is_answer(c)]
-    assert all(nbtool.CODE_STUB in c.source or nbtool.TEXT_STUB in c.source for c in answers)
-    assert all(c.metadata.get("deletable") is False and c.metadata.get("editable") is False for c in _check_cells(copy))
+    assert all(
+        nbtool.CODE_STUB in c.source or nbtool.TEXT_STUB in c.source for c in answers
+    )
+    assert all(
+        c.metadata.get("deletable") is False and c.metadata.get("editable") is False
+        for c in _check_cells(copy)
+    )
     if not path.name.startswith("00-"):
         assert len(_check_cells(copy)) >= 4 and len(answers) >= 4
 
@@ -134,20 +150,29 @@ def _replayed_by_the_mutation_harness(path):
     return path.name[:2] != "00" and path.name[:2] not in PENDING
 
 
-@pytest.mark.parametrize("path", [p for p in NOTEBOOKS if not _replayed_by_the_mutation_harness(p)],
-                         ids=[p.name for p in NOTEBOOKS if not _replayed_by_the_mutation_harness(p)])
+@pytest.mark.parametrize(
+    "path",
+    [p for p in NOTEBOOKS if not _replayed_by_the_mutation_harness(p)],
+    ids=[p.name for p in NOTEBOOKS if not _replayed_by_the_mutation_harness(p)],
+)
 def test_student_copy_runs_and_every_check_says_not_yet(path, student_dir):
     """A student copy runs top to bottom in a fresh kernel; each self-check reports 'not yet', none crashes."""
     from nbclient import NotebookClient
 
     nb = nbformat.read(student_dir / path.name, as_version=4)
     client = NotebookClient(
-        nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(student_dir)}}
+        nb,
+        timeout=300,
+        kernel_name="python3",
+        resources={"metadata": {"path": str(student_dir)}},
     )
     client.execute()  # raises CellExecutionError on the first failing cell
     for cell in _check_cells(nb):
         text = "".join(o.get("text", "") for o in cell.outputs)
-        assert "not yet" in text and ": right" not in text, (nbtool.nbgrader_meta(cell)["grade_id"], text)
+        assert "not yet" in text and ": right" not in text, (
+            nbtool.nbgrader_meta(cell)["grade_id"],
+            text,
+        )
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
@@ -156,21 +181,32 @@ def test_teacher_checks_say_right(path):
     nb = nbformat.read(path, as_version=4)
     for cell in _check_cells(nb):
         text = "".join(o.get("text", "") for o in cell.get("outputs", []))
-        assert ": right" in text and "not yet" not in text, (nbtool.nbgrader_meta(cell)["grade_id"], text)
+        assert ": right" in text and "not yet" not in text, (
+            nbtool.nbgrader_meta(cell)["grade_id"],
+            text,
+        )
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=IDS)
 def test_no_control_characters_or_plumbing(path):
     """No LaTeX mangled by Python escapes, no test plumbing or outside files in what students read."""
     nb = nbformat.read(path, as_version=4)
-    problems = [m for m in nbtool.check(nb, path.name) if "control character" in m or "plumbing" in m]
+    problems = [
+        m
+        for m in nbtool.check(nb, path.name)
+        if "control character" in m or "plumbing" in m
+    ]
     assert problems == []
 
 
 def test_control_character_check_can_fail():
     """The lint really catches a formula broken by a plain-string escape ("\\times" -> tab + "imes")."""
-    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_markdown_cell("# 99 · x"),
-                                         nbformat.v4.new_code_cell('print("$16 \times 10$")')])
+    nb = nbformat.v4.new_notebook(
+        cells=[
+            nbformat.v4.new_markdown_cell("# 99 · x"),
+            nbformat.v4.new_code_cell('print("$16 \times 10$")'),
+        ]
+    )
     assert any("control character" in m for m in nbtool.check(nb, "99-x.ipynb"))
 
 
@@ -178,11 +214,25 @@ def test_split_prints_are_merged_and_flagged():
     """One printed line that arrived as two stream messages is stored as one output; the lint sees a split."""
     from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
 
-    parts = [new_output("stream", name="stdout", text="a = "), new_output("stream", name="stdout", text="1\n"),
-             new_output("stream", name="stderr", text="warning\n"), new_output("stream", name="stdout", text="b\n")]
+    parts = [
+        new_output("stream", name="stdout", text="a = "),
+        new_output("stream", name="stdout", text="1\n"),
+        new_output("stream", name="stderr", text="warning\n"),
+        new_output("stream", name="stdout", text="b\n"),
+    ]
     assert [(o.name, o.text) for o in nbtool.merge_streams(parts)] == [
-        ("stdout", "a = 1\n"), ("stderr", "warning\n"), ("stdout", "b\n")]
-    nb = new_notebook(cells=[new_markdown_cell("# 99 · T"), new_markdown_cell("nav", metadata={"tags": ["nav"]}),
-                             new_code_cell("print('a =', 1)", outputs=parts[:2])])
-    assert any("split over two stream outputs" in p for p in nbtool.check(nb, "99-t.ipynb"))
+        ("stdout", "a = 1\n"),
+        ("stderr", "warning\n"),
+        ("stdout", "b\n"),
+    ]
+    nb = new_notebook(
+        cells=[
+            new_markdown_cell("# 99 · T"),
+            new_markdown_cell("nav", metadata={"tags": ["nav"]}),
+            new_code_cell("print('a =', 1)", outputs=parts[:2]),
+        ]
+    )
+    assert any(
+        "split over two stream outputs" in p for p in nbtool.check(nb, "99-t.ipynb")
+    )
     assert not any("split" in p for p in nbtool.check(nbtool.tidy(nb), "99-t.ipynb"))

@@ -6,17 +6,26 @@ the unique spline on the elevated knot vector solved independently with scipy
 example 5.1, Bernstein elevation by hand), scipy's ``BSpline.derivative``,
 and evaluation of the unrefined object.
 """
+
 from __future__ import annotations
 
 from fractions import Fraction
 
 import numpy as np
 import pytest
+from conftest import (
+    FAST,
+    SURFACE,
+    F,
+    control_nets,
+    knot_vectors,
+    params_in_range,
+    random_knots,
+)
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.interpolate import BSpline, insert, make_interp_spline
 
-from conftest import FAST, SURFACE, F, control_nets, knot_vectors, params_in_range, random_knots
 from nblib import (
     ControlPolygon,
     NBSplineCurve,
@@ -27,13 +36,22 @@ from nblib import (
     greville,
     paper_example,
 )
-from nblib.refine import clamp, elevate_degree, hodograph, insert_knot, multiplicity, refine
+from nblib.refine import (
+    clamp,
+    elevate_degree,
+    hodograph,
+    insert_knot,
+    multiplicity,
+    refine,
+)
 
 MEMBERSHIPS = ("truth", "indeterminacy", "falsity")
 
 
 def _evaluate(knots, order, control, t):
-    return basis_matrix(t, np.asarray(knots, dtype=float), order) @ np.asarray(control, dtype=float)
+    return basis_matrix(t, np.asarray(knots, dtype=float), order) @ np.asarray(
+        control, dtype=float
+    )
 
 
 # -- knot insertion -----------------------------------------------------------------
@@ -42,7 +60,9 @@ def test_nurbs_book_example_5_1():
     # alpha_3 = 5/6, alpha_4 = 1/2, alpha_5 = 1/6;  Q_3 = 5/6 P_3 + 1/6 P_2,  Q_4 = 1/2 P_4 + 1/2 P_3,
     # Q_5 = 1/6 P_5 + 5/6 P_4, Q_0..2 = P_0..2, Q_6..8 = P_5..7.
     knots = [0, 0, 0, 0, 1, 2, 3, 4, 5, 5, 5, 5]
-    P = np.eye(8, dtype=int).tolist()        # unit control points: the rows are the coefficients
+    P = np.eye(
+        8, dtype=int
+    ).tolist()  # unit control points: the rows are the coefficients
     new = insert_knot(knots, 4, P, F(5, 2))
     Q = np.array(new.control)
     expected = np.zeros((9, 8), dtype=object)
@@ -78,12 +98,16 @@ def test_insertion_against_fitpack(kv, seed):
     c = rng.normal(size=n_ctrl)
     lo, hi = knots[order - 1], knots[n_ctrl]
     t = float(rng.uniform(lo, hi))
-    if multiplicity(knots, t) + 1 > degree:   # FITPACK's insert needs multiplicity <= degree afterwards
+    if (
+        multiplicity(knots, t) + 1 > degree
+    ):  # FITPACK's insert needs multiplicity <= degree afterwards
         return
     t_new, c_new, _ = insert(t, (knots, np.concatenate([c, np.zeros(order)]), degree))
     ours = insert_knot(knots, order, c, t)
     assert np.array_equal(ours.knots, t_new)
-    assert np.allclose(ours.control, c_new[: n_ctrl + 1], rtol=0, atol=1e-12 * (1 + np.abs(c).max()))
+    assert np.allclose(
+        ours.control, c_new[: n_ctrl + 1], rtol=0, atol=1e-12 * (1 + np.abs(c).max())
+    )
 
 
 @FAST
@@ -94,17 +118,28 @@ def test_insertion_keeps_the_curve(kv, seed, times):
     rng = np.random.default_rng(seed)
     P = rng.normal(size=(n_ctrl, 2))
     lo, hi = knots[order - 1], knots[n_ctrl]
-    t = float(rng.choice([rng.uniform(lo, hi), knots[int(rng.integers(order - 1, n_ctrl + 1))]]))
+    t = float(
+        rng.choice(
+            [rng.uniform(lo, hi), knots[int(rng.integers(order - 1, n_ctrl + 1))]]
+        )
+    )
     if multiplicity(knots, t) + times > order:
         with pytest.raises(ValueError, match="multiplicity"):
             insert_knot(knots, order, P, t, times)
         return
     new = insert_knot(knots, order, P, t, times)
-    assert len(new.knots) == len(knots) + times and new.control.shape == (n_ctrl + times, 2)
+    assert len(new.knots) == len(knots) + times and new.control.shape == (
+        n_ctrl + times,
+        2,
+    )
     assert multiplicity(new.knots, t) == multiplicity(knots, t) + times
     params = params_in_range(knots, order, n=20, rng=rng)
-    assert np.allclose(_evaluate(new.knots, order, new.control, params), _evaluate(knots, order, P, params),
-                       rtol=0, atol=1e-12 * (1 + np.abs(P).max()))
+    assert np.allclose(
+        _evaluate(new.knots, order, new.control, params),
+        _evaluate(knots, order, P, params),
+        rtol=0,
+        atol=1e-12 * (1 + np.abs(P).max()),
+    )
 
 
 def test_insertion_exact_with_fractions():
@@ -112,7 +147,10 @@ def test_insertion_exact_with_fractions():
     P = [F(1, 2), F(3, 4), F(1, 5), F(9, 10)]
     new = insert_knot(knots, 3, P, F(2, 3), times=2)
     for t in (F(1, 7), F(1, 2), F(5, 6)):
-        assert de_boor(list(new.knots), 3, list(new.control), t).point == de_boor(knots, 3, P, t).point
+        assert (
+            de_boor(list(new.knots), 3, list(new.control), t).point
+            == de_boor(knots, 3, P, t).point
+        )
 
 
 def test_rational_insertion_keeps_the_quarter_circle():
@@ -130,19 +168,71 @@ def test_rational_insertion_keeps_the_quarter_circle():
 @pytest.mark.parametrize(
     "call, error, text",
     [
-        (lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 1.5), ValueError, "outside the parameter range"),
-        (lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], -0.1), ValueError, "outside the parameter range"),
-        (lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 1.0), ValueError, "multiplicity <= order = 2"),
-        (lambda: insert_knot([0, 0, 0.5, 1, 1], 2, [0.0, 1.0, 2.0], 0.5, 2), ValueError, "multiplicity"),
-        (lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 0.5, 0), ValueError, "times = 0"),
-        (lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 0.5, True), TypeError, "times"),
-        (lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], "0.5"), TypeError, "t = '0.5'"),
-        (lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 0.5, weights=[1, 0]), ValueError, "weights[1]"),
-        (lambda: elevate_degree([0, 0, 1, 1], 2, [0.0, 1.0], 0), ValueError, "times = 0"),
-        (lambda: elevate_degree([0, 0, 1, 1], 2, [0.0, 1.0], 10**9), ValueError, "order + times <= 128"),
-        (lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], float("nan")), ValueError, "t = nan"),
-        (lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 0.5, 10**9), ValueError, "multiplicity"),
-        (lambda: refine([0, 0, 1, 1], 2, [0.0, 1.0], [0.5, 2.0]), ValueError, "values[1] = 2.0"),
+        (
+            lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 1.5),
+            ValueError,
+            "outside the parameter range",
+        ),
+        (
+            lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], -0.1),
+            ValueError,
+            "outside the parameter range",
+        ),
+        (
+            lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 1.0),
+            ValueError,
+            "multiplicity <= order = 2",
+        ),
+        (
+            lambda: insert_knot([0, 0, 0.5, 1, 1], 2, [0.0, 1.0, 2.0], 0.5, 2),
+            ValueError,
+            "multiplicity",
+        ),
+        (
+            lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 0.5, 0),
+            ValueError,
+            "times = 0",
+        ),
+        (
+            lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 0.5, True),
+            TypeError,
+            "times",
+        ),
+        (
+            lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], "0.5"),
+            TypeError,
+            "t = '0.5'",
+        ),
+        (
+            lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 0.5, weights=[1, 0]),
+            ValueError,
+            "weights[1]",
+        ),
+        (
+            lambda: elevate_degree([0, 0, 1, 1], 2, [0.0, 1.0], 0),
+            ValueError,
+            "times = 0",
+        ),
+        (
+            lambda: elevate_degree([0, 0, 1, 1], 2, [0.0, 1.0], 10**9),
+            ValueError,
+            "order + times <= 128",
+        ),
+        (
+            lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], float("nan")),
+            ValueError,
+            "t = nan",
+        ),
+        (
+            lambda: insert_knot([0, 0, 1, 1], 2, [0.0, 1.0], 0.5, 10**9),
+            ValueError,
+            "multiplicity",
+        ),
+        (
+            lambda: refine([0, 0, 1, 1], 2, [0.0, 1.0], [0.5, 2.0]),
+            ValueError,
+            "values[1] = 2.0",
+        ),
         (lambda: hodograph([0, 1], 1, [3.0]), ValueError, "order >= 2"),
     ],
 )
@@ -158,7 +248,9 @@ def test_bernstein_elevation_by_hand():
     new = elevate_degree([0, 0, 0, 0, 1, 1, 1, 1], 4, [0, 3, 3, 0])
     assert list(new.control) == [0, F(9, 4), 3, F(9, 4), 0]
     twice = elevate_degree([0, 0, 0, 0, 1, 1, 1, 1], 4, [0, 3, 3, 0], times=2)
-    assert list(twice.control) == list(elevate_degree(list(new.knots), 5, list(new.control)).control)
+    assert list(twice.control) == list(
+        elevate_degree(list(new.knots), 5, list(new.control)).control
+    )
 
 
 def _elevated_knots(knots, times):
@@ -169,13 +261,21 @@ def _elevated_knots(knots, times):
 
 
 @FAST
-@given(knot_vectors(min_order=2, max_order=5, clamped=True), st.integers(0, 2**32 - 1), st.integers(1, 2))
+@given(
+    knot_vectors(min_order=2, max_order=5, clamped=True),
+    st.integers(0, 2**32 - 1),
+    st.integers(1, 2),
+)
 def test_elevation_is_the_unique_spline_on_the_elevated_knots(kv, seed, times):
     """Independent solution: interpolate the original curve at the elevated Greville points with scipy."""
     knots, order = kv
-    if max(multiplicity(knots, v) for v in knots[order:-order]) if len(knots) > 2 * order else 0:
+    if (
+        max(multiplicity(knots, v) for v in knots[order:-order])
+        if len(knots) > 2 * order
+        else 0
+    ):
         if max(multiplicity(knots, v) for v in knots[order:-order]) >= order:
-            return      # a discontinuous curve: scipy's interpolation cannot represent the jump
+            return  # a discontinuous curve: scipy's interpolation cannot represent the jump
     n_ctrl = len(knots) - order
     rng = np.random.default_rng(seed)
     P = rng.normal(size=(n_ctrl, 2))
@@ -186,10 +286,16 @@ def test_elevation_is_the_unique_spline_on_the_elevated_knots(kv, seed, times):
     g[-1] = np.nextafter(g[-1], -np.inf) if g[-1] == expected_knots[-1] else g[-1]
     data = _evaluate(knots, order, P, np.clip(g, knots[0], knots[-1]))
     solved = make_interp_spline(g, data, k=order + times - 1, t=expected_knots)
-    assert np.allclose(ours.control, solved.c, rtol=0, atol=1e-9 * (1 + np.abs(P).max()))
+    assert np.allclose(
+        ours.control, solved.c, rtol=0, atol=1e-9 * (1 + np.abs(P).max())
+    )
     params = params_in_range(knots, order, n=20, rng=rng)
-    assert np.allclose(_evaluate(ours.knots, order + times, ours.control, params), _evaluate(knots, order, P, params),
-                       rtol=0, atol=1e-11 * (1 + np.abs(P).max()))
+    assert np.allclose(
+        _evaluate(ours.knots, order + times, ours.control, params),
+        _evaluate(knots, order, P, params),
+        rtol=0,
+        atol=1e-11 * (1 + np.abs(P).max()),
+    )
 
 
 @FAST
@@ -206,14 +312,24 @@ def test_elevation_keeps_any_curve(kv, seed):
     # the range of the elevated knots can be wider: where the old range ended at a knot of full
     # multiplicity, the old curve takes its left limit there and the new one (now inside) its right value
     params = params[params < knots[n_ctrl]]
-    assert np.allclose(_evaluate(ours.knots, order + 1, ours.control, params), _evaluate(knots, order, P, params),
-                       rtol=0, atol=1e-10 * (1 + np.abs(P).max()))
+    assert np.allclose(
+        _evaluate(ours.knots, order + 1, ours.control, params),
+        _evaluate(knots, order, P, params),
+        rtol=0,
+        atol=1e-10 * (1 + np.abs(P).max()),
+    )
     kept = elevate_degree(knots, order, P, keep_range=True)
     lo, hi = knots[order - 1], knots[n_ctrl]
-    assert list(kept.knots[: order + 1]) == [lo] * (order + 1) and list(kept.knots[-order - 1 :]) == [hi] * (order + 1)
+    assert list(kept.knots[: order + 1]) == [lo] * (order + 1) and list(
+        kept.knots[-order - 1 :]
+    ) == [hi] * (order + 1)
     params = params_in_range(knots, order, n=20, rng=rng)
-    assert np.allclose(_evaluate(kept.knots, order + 1, kept.control, params), _evaluate(knots, order, P, params),
-                       rtol=0, atol=1e-10 * (1 + np.abs(P).max()))
+    assert np.allclose(
+        _evaluate(kept.knots, order + 1, kept.control, params),
+        _evaluate(knots, order, P, params),
+        rtol=0,
+        atol=1e-10 * (1 + np.abs(P).max()),
+    )
 
 
 @FAST
@@ -227,17 +343,29 @@ def test_clamp_keeps_the_curve(kv, seed):
     assert multiplicity(new.knots, lo) == order == multiplicity(new.knots, hi)
     assert new.knots[0] == lo and new.knots[-1] == hi
     params = params_in_range(knots, order, n=20)
-    assert np.allclose(_evaluate(new.knots, order, new.control, params), _evaluate(knots, order, P, params),
-                       rtol=0, atol=1e-10 * (1 + np.abs(P).max()))
+    assert np.allclose(
+        _evaluate(new.knots, order, new.control, params),
+        _evaluate(knots, order, P, params),
+        rtol=0,
+        atol=1e-10 * (1 + np.abs(P).max()),
+    )
 
 
 def test_elevation_exact_with_fractions():
     knots = [0, 0, 0, F(1, 4), F(1, 4), F(2, 3), 1, 1, 1]
     P = [F(1, 2), F(3, 4), F(1, 5), F(9, 10), F(0), F(1)]
     new = elevate_degree(knots, 3, P, times=2)
-    assert [multiplicity(new.knots, v) for v in (0, F(1, 4), F(2, 3), 1)] == [5, 4, 3, 5]
+    assert [multiplicity(new.knots, v) for v in (0, F(1, 4), F(2, 3), 1)] == [
+        5,
+        4,
+        3,
+        5,
+    ]
     for t in (F(1, 7), F(1, 4), F(1, 2), F(5, 6), F(1)):
-        assert de_boor(list(new.knots), 5, list(new.control), t).point == de_boor(knots, 3, P, t).point
+        assert (
+            de_boor(list(new.knots), 5, list(new.control), t).point
+            == de_boor(knots, 3, P, t).point
+        )
 
 
 # -- the convex-combination theorem -------------------------------------------------------
@@ -257,11 +385,16 @@ def test_refinement_matrices_are_stochastic(kv, seed):
     t = float(rng.uniform(lo, hi))
     if multiplicity(knots, t) < order:
         matrices.append(_coefficients(insert_knot, knots, order, n_ctrl, t))
-    clamped = multiplicity(knots, knots[0]) == order and multiplicity(knots, knots[-1]) == order
+    clamped = (
+        multiplicity(knots, knots[0]) == order
+        and multiplicity(knots, knots[-1]) == order
+    )
     for A in matrices:
         assert A.min() >= -1e-12
         assert A.sum(axis=1).max() <= 1 + 1e-12
-        if clamped or A is matrices[-1] and len(matrices) == 2:   # insertion rows always sum to one
+        if (
+            clamped or A is matrices[-1] and len(matrices) == 2
+        ):  # insertion rows always sum to one
             assert np.allclose(A.sum(axis=1), 1.0, rtol=0, atol=1e-12)
 
 
@@ -271,7 +404,11 @@ def test_refinement_keeps_a_valid_polygon_valid(kv, seed):
     knots, order = kv
     n_ctrl = len(knots) - order
     rng = np.random.default_rng(seed)
-    m = rng.choice([0.0, 1.0, 0.5, 0.999999], size=(3, n_ctrl)) if seed % 2 else rng.uniform(size=(3, n_ctrl))
+    m = (
+        rng.choice([0.0, 1.0, 0.5, 0.999999], size=(3, n_ctrl))
+        if seed % 2
+        else rng.uniform(size=(3, n_ctrl))
+    )
     poly = ControlPolygon(rng.normal(size=n_ctrl), rng.normal(size=n_ctrl), *m)
     curve = NBSplineCurve(poly, order, knots)
     t = float(rng.uniform(*curve.range))
@@ -294,11 +431,17 @@ def test_refinement_converges_to_the_curve():
     for _ in range(7):
         g = greville(curve.knots, curve.order)
         c = curve.evaluate(g)
-        gaps.append(max(np.abs(curve.polygon.field(f) - c[f]).max() for f in ("x", "y", "truth")))
+        gaps.append(
+            max(
+                np.abs(curve.polygon.field(f) - c[f]).max() for f in ("x", "y", "truth")
+            )
+        )
         inner = np.unique(curve.knots)
         curve = curve.refine((inner[:-1] + inner[1:]) / 2)
     ratios = np.array(gaps[:-1]) / np.array(gaps[1:])
-    assert np.all(ratios > 2.0) and ratios[-1] > 3.6, ratios   # second order: tends to 4 per halving
+    assert np.all(ratios > 2.0) and ratios[-1] > 3.6, (
+        ratios
+    )  # second order: tends to 4 per halving
 
 
 # -- hodograph and derivatives ------------------------------------------------------------
@@ -311,14 +454,22 @@ def test_hodograph_against_scipy(kv, seed):
     d = hodograph(knots, order, P)
     try:
         spline = BSpline(np.asarray(knots), P, order - 1).derivative()
-    except ValueError:   # scipy refuses a knot of full multiplicity inside; covered in test_curve
+    except (
+        ValueError
+    ):  # scipy refuses a knot of full multiplicity inside; covered in test_curve
         return
     lo, hi = knots[order - 1], knots[n_ctrl]
     t = np.linspace(lo, hi, 15)[1:-1]
-    t = t[~np.isin(t, knots)]        # derivatives jump at knots of full multiplicity
+    t = t[~np.isin(t, knots)]  # derivatives jump at knots of full multiplicity
     if t.size:
-        assert np.allclose(_evaluate(d.knots, order - 1, d.control, t), spline(t), rtol=0,
-                           atol=1e-9 * (1 + np.abs(P).max()) * max(1, 1 / np.diff(np.unique(knots)).min()))
+        assert np.allclose(
+            _evaluate(d.knots, order - 1, d.control, t),
+            spline(t),
+            rtol=0,
+            atol=1e-9
+            * (1 + np.abs(P).max())
+            * max(1, 1 / np.diff(np.unique(knots)).min()),
+        )
 
 
 # -- surfaces -------------------------------------------------------------------------
@@ -337,21 +488,45 @@ def test_surface_insertion_and_elevation_on_the_worked_example(direction):
     n_u, n_w = s.net.shape
     if direction == "u":
         assert inserted.net.shape == (n_u + 2, n_w) and elevated.order_u == 6
-        assert elevated.net.shape == (6, 4) and np.array_equal(elevated.knots_w, s.knots_w)
+        assert elevated.net.shape == (6, 4) and np.array_equal(
+            elevated.knots_w, s.knots_w
+        )
     else:
         assert inserted.net.shape == (n_u, n_w + 2) and elevated.order_w == 5
-        assert elevated.knots_w.tolist() == [0, 0, 0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1, 1, 1]
+        assert elevated.knots_w.tolist() == [
+            0,
+            0,
+            0,
+            0,
+            0,
+            0.5,
+            0.5,
+            0.5,
+            1,
+            1,
+            1,
+            1,
+            1,
+        ]
     assert _same_surface(s, inserted) < 1e-13
     assert _same_surface(s, elevated) < 1e-13
 
 
 @SURFACE
-@given(control_nets(max_points=5), st.integers(0, 2**32 - 1), st.sampled_from(["u", "w"]))
+@given(
+    control_nets(max_points=5), st.integers(0, 2**32 - 1), st.sampled_from(["u", "w"])
+)
 def test_surface_refinement_property(net, seed, direction):
     rng = np.random.default_rng(seed)
     n_u, n_w = net.shape
     order_u, order_w = int(rng.integers(1, n_u + 1)), int(rng.integers(1, n_w + 1))
-    s = NBSplineSurface(net, order_u, order_w, random_knots(rng, n_u, order_u), random_knots(rng, n_w, order_w))
+    s = NBSplineSurface(
+        net,
+        order_u,
+        order_w,
+        random_knots(rng, n_u, order_u),
+        random_knots(rng, n_w, order_w),
+    )
     lo, hi = s.range_u if direction == "u" else s.range_w
     t = float(rng.uniform(lo, hi))
     knots, order = (s.knots_u, order_u) if direction == "u" else (s.knots_w, order_w)
@@ -361,7 +536,7 @@ def test_surface_refinement_property(net, seed, direction):
     for new in results:
         scale = 1 + max(np.abs(net.x).max(), np.abs(net.y).max())
         assert _same_surface(s, new, n=5) < 1e-9 * scale
-        for name in MEMBERSHIPS:     # convex combinations: inside the old [min, max]
+        for name in MEMBERSHIPS:  # convex combinations: inside the old [min, max]
             assert net.field(name).min() - 1e-12 <= new.net.field(name).min()
             assert new.net.field(name).max() <= net.field(name).max() + 1e-12
 
@@ -369,8 +544,12 @@ def test_surface_refinement_property(net, seed, direction):
 def test_rational_surface_refinement():
     patch = cylinder_patch(radius=2.0, height=3.0, n_w=4)
     s = patch.surface
-    for new in (s.insert_knot(0.4, "u"), s.insert_knot(0.7, "w", times=2), s.elevate_degree("u"),
-                s.elevate_degree("w", 2)):
+    for new in (
+        s.insert_knot(0.4, "u"),
+        s.insert_knot(0.7, "w", times=2),
+        s.elevate_degree("u"),
+        s.elevate_degree("w", 2),
+    ):
         assert new.weights is not None
         assert _same_surface(s, new) < 1e-13
         g = new.evaluate(np.linspace(0, 1, 11), np.linspace(0, 1, 5))
@@ -407,7 +586,10 @@ def _values_in_range(rng, knots, order, count):
     """Insertion values on the knot grid (quarters, so repeats are exact) and off it, inside the range."""
     lo, hi = float(knots[order - 1]), float(knots[len(knots) - order])
     grid = [v / 8 for v in range(int(np.ceil(lo * 8)), int(np.floor(hi * 8)) + 1)]
-    out = [float(rng.choice(grid)) if rng.integers(2) else float(rng.uniform(lo, hi)) for _ in range(count)]
+    out = [
+        float(rng.choice(grid)) if rng.integers(2) else float(rng.uniform(lo, hi))
+        for _ in range(count)
+    ]
     return out
 
 
@@ -427,21 +609,35 @@ def test_refine_equals_boehm_one_by_one_exactly(kv, seed, count):
     rng = np.random.default_rng(seed)
     n_ctrl = len(knots) - order
     exact_knots = [Fraction(v).limit_denominator(8) for v in knots]
-    P = [[Fraction(int(rng.integers(-9, 10)), int(rng.integers(1, 9))) for _ in range(2)] for _ in range(n_ctrl)]
-    values = [Fraction(v).limit_denominator(64) for v in _values_in_range(rng, knots, order, count)]
+    P = [
+        [Fraction(int(rng.integers(-9, 10)), int(rng.integers(1, 9))) for _ in range(2)]
+        for _ in range(n_ctrl)
+    ]
+    values = [
+        Fraction(v).limit_denominator(64)
+        for v in _values_in_range(rng, knots, order, count)
+    ]
     merged = sorted(exact_knots + values)
     if max(merged.count(v) for v in merged) > order:
-        with pytest.raises(ValueError, match=r"values\[\d+\] = .* expected multiplicity <= order"):
+        with pytest.raises(
+            ValueError, match=r"values\[\d+\] = .* expected multiplicity <= order"
+        ):
             refine(exact_knots, order, P, values)
         return
     ours = refine(exact_knots, order, P, values)
     ref = _insert_one_by_one(exact_knots, order, np.array(P, dtype=object), values)
     assert list(ours.knots) == list(ref.knots) == merged
-    assert (np.asarray(ours.control) == np.asarray(ref.control)).all()     # exact rationals, equal
+    assert (
+        np.asarray(ours.control) == np.asarray(ref.control)
+    ).all()  # exact rationals, equal
 
 
 @FAST
-@given(knot_vectors(min_order=2, max_order=6), st.integers(0, 2**32 - 1), st.integers(1, 30))
+@given(
+    knot_vectors(min_order=2, max_order=6),
+    st.integers(0, 2**32 - 1),
+    st.integers(1, 30),
+)
 def test_refine_against_fitpack_one_by_one(kv, seed, count):
     knots, order = kv
     degree, n_ctrl = order - 1, len(knots) - order
@@ -449,52 +645,98 @@ def test_refine_against_fitpack_one_by_one(kv, seed, count):
     c = rng.normal(size=n_ctrl)
     values = sorted(_values_in_range(rng, knots, order, count))
     merged = np.sort(np.concatenate([knots, values]))
-    if np.unique(merged, return_counts=True)[1].max() > degree:   # FITPACK needs multiplicity <= degree
+    if (
+        np.unique(merged, return_counts=True)[1].max() > degree
+    ):  # FITPACK needs multiplicity <= degree
         return
     tck = (knots, np.concatenate([c, np.zeros(order)]), degree)
     for v in values:
         tck = insert(v, tck)
     ours = refine(knots, order, c, values)
     assert np.array_equal(ours.knots, tck[0])
-    assert np.allclose(ours.control, tck[1][: n_ctrl + count], rtol=0, atol=1e-11 * (1 + np.abs(c).max()))
+    assert np.allclose(
+        ours.control,
+        tck[1][: n_ctrl + count],
+        rtol=0,
+        atol=1e-11 * (1 + np.abs(c).max()),
+    )
 
 
 @FAST
-@given(knot_vectors(max_order=5), st.integers(0, 2**32 - 1), st.integers(1, 3), st.booleans())
+@given(
+    knot_vectors(max_order=5),
+    st.integers(0, 2**32 - 1),
+    st.integers(1, 3),
+    st.booleans(),
+)
 def test_elevation_exact_on_any_knots(kv, seed, times, keep_range):
     knots, order = kv
     rng = np.random.default_rng(seed)
     n_ctrl = len(knots) - order
     exact_knots = [Fraction(v).limit_denominator(8) for v in knots]
-    P = [Fraction(int(rng.integers(-9, 10)), int(rng.integers(1, 9))) for _ in range(n_ctrl)]
+    P = [
+        Fraction(int(rng.integers(-9, 10)), int(rng.integers(1, 9)))
+        for _ in range(n_ctrl)
+    ]
     new = elevate_degree(exact_knots, order, P, times, keep_range=keep_range)
     lo, hi = exact_knots[order - 1], exact_knots[n_ctrl]
     new_knots = list(new.knots)
-    if keep_range:                                   # the range stays
-        assert new_knots[order + times - 1] == lo and new_knots[len(new_knots) - order - times] == hi
+    if keep_range:  # the range stays
+        assert (
+            new_knots[order + times - 1] == lo
+            and new_knots[len(new_knots) - order - times] == hi
+        )
     # (without keep_range the elevated range is wider: at the old right end a knot of multiplicity
     # `order` is then inside it, where the curve takes its right-hand piece; so hi only with keep_range)
     ends = [lo, hi] if keep_range else [lo]
-    for t in ends + [lo + (hi - lo) * Fraction(int(a), 17) for a in rng.integers(0, 17, 6)]:
-        assert de_boor(new_knots, order + times, list(new.control), t).point == de_boor(exact_knots, order, P, t).point
+    for t in ends + [
+        lo + (hi - lo) * Fraction(int(a), 17) for a in rng.integers(0, 17, 6)
+    ]:
+        assert (
+            de_boor(new_knots, order + times, list(new.control), t).point
+            == de_boor(exact_knots, order, P, t).point
+        )
 
 
 def test_refine_refuses_non_numbers_and_names_the_callers_index():
-    with pytest.raises(TypeError, match="values must be an ordered sequence of real numbers, got dict"):
+    with pytest.raises(
+        TypeError, match="values must be an ordered sequence of real numbers, got dict"
+    ):
         refine([0, 0, 1, 1], 2, [0.0, 1.0], {0.5: "x"})
-    with pytest.raises(ValueError, match=r"^values\[0\] = 2\.0 is outside the parameter range"):
-        refine([0, 0, 1, 1], 2, [0.0, 1.0], [2.0, 0.5])           # sorted it would be position 1
+    with pytest.raises(
+        ValueError, match=r"^values\[0\] = 2\.0 is outside the parameter range"
+    ):
+        refine([0, 0, 1, 1], 2, [0.0, 1.0], [2.0, 0.5])  # sorted it would be position 1
     with pytest.raises(TypeError, match="keep_range = 'no'"):
         elevate_degree([0, 0, 1, 1], 2, [0.0, 1.0], keep_range="no")
 
 
 def test_refine_with_no_values_and_with_weights():
     same = refine([0, 0, 1, 1], 2, [0.0, 1.0], [])
-    assert same.knots.tolist() == [0.0, 0.0, 1.0, 1.0] and same.control.tolist() == [0.0, 1.0]
+    assert same.knots.tolist() == [0.0, 0.0, 1.0, 1.0] and same.control.tolist() == [
+        0.0,
+        1.0,
+    ]
     w = [1.0, 2.0, 1.0]
-    ours = refine([0, 0, 0, 1, 1, 1], 3, [[0.0, 1.0], [1.0, 0.0], [2.0, 1.0]], [0.25, 0.5, 0.5], weights=w)
-    ref = _insert_one_by_one([0, 0, 0, 1, 1, 1], 3, np.array([[0.0, 1.0], [1.0, 0.0], [2.0, 1.0]]),
-                             [0.25, 0.5, 0.5], weights=w)
+    ours = refine(
+        [0, 0, 0, 1, 1, 1],
+        3,
+        [[0.0, 1.0], [1.0, 0.0], [2.0, 1.0]],
+        [0.25, 0.5, 0.5],
+        weights=w,
+    )
+    ref = _insert_one_by_one(
+        [0, 0, 0, 1, 1, 1],
+        3,
+        np.array([[0.0, 1.0], [1.0, 0.0], [2.0, 1.0]]),
+        [0.25, 0.5, 0.5],
+        weights=w,
+    )
     assert np.allclose(ours.control, ref.control, rtol=0, atol=1e-14)
     # weights are scale-free (each step divides them by the largest): compare the ratios
-    assert np.allclose(ours.weights / ours.weights.max(), ref.weights / ref.weights.max(), rtol=0, atol=1e-14)
+    assert np.allclose(
+        ours.weights / ours.weights.max(),
+        ref.weights / ref.weights.max(),
+        rtol=0,
+        atol=1e-14,
+    )

@@ -5,13 +5,15 @@ polynomials.  It uses closed intervals on every span, so the comparison is
 made span by span: on each non-empty span the polynomial that is active at
 the span's midpoint.
 """
+
 from fractions import Fraction
 
 import numpy as np
 import pytest
 import sympy
-
 from conftest import F, params_in_range, random_knots, simple_net
+from test_basis_exact import W_PIECES_HAND
+
 from nblib import ControlNet, NBSplineSurface, basis_matrix, paper_example
 from nblib.symbolic import (
     basis_latex,
@@ -24,22 +26,50 @@ from nblib.symbolic import (
     symbolic_basis,
     to_rational,
 )
-from test_basis_exact import W_PIECES_HAND
 
 x = sympy.Symbol("x")
 
 # (knots as given to nblib, the same knots written exactly for sympy, order)
 KNOT_CASES = [
-    ([0, 0, 0, 0.5, 1, 1, 1], ["0", "0", "0", "1/2", "1", "1", "1"], 3),  # the example's w
+    (
+        [0, 0, 0, 0.5, 1, 1, 1],
+        ["0", "0", "0", "1/2", "1", "1", "1"],
+        3,
+    ),  # the example's w
     ([0, 0, 0, 0, 1, 1, 1, 1], ["0"] * 4 + ["1"] * 4, 4),  # the example's u (Bernstein)
-    ([0, 0, 0, 0.1, 0.3, 0.3, 1, 1, 1], ["0", "0", "0", "1/10", "3/10", "3/10", "1", "1", "1"], 3),  # floats, double knot
-    ([F(0), F(0), F(1, 3), F(1, 3), F(2, 3), F(1), F(1)], ["0", "0", "1/3", "1/3", "2/3", "1", "1"], 2),  # Fractions
+    (
+        [0, 0, 0, 0.1, 0.3, 0.3, 1, 1, 1],
+        ["0", "0", "0", "1/10", "3/10", "3/10", "1", "1", "1"],
+        3,
+    ),  # floats, double knot
+    (
+        [F(0), F(0), F(1, 3), F(1, 3), F(2, 3), F(1), F(1)],
+        ["0", "0", "1/3", "1/3", "2/3", "1", "1"],
+        2,
+    ),  # Fractions
     ([0, 1, 2, 3, 4, 5], [str(v) for v in range(6)], 3),  # uniform, unclamped
-    ([0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5], ["0", "0", "0", "1", "2", "3", "4", "4", "5", "5", "5"], 3),  # NURBS Book
-    ([-1, -1, 0.25, 0.25, 2, 2], ["-1", "-1", "1/4", "1/4", "2", "2"], 2),  # C^-1 knot (multiplicity = order)
+    (
+        [0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5],
+        ["0", "0", "0", "1", "2", "3", "4", "4", "5", "5", "5"],
+        3,
+    ),  # NURBS Book
+    (
+        [-1, -1, 0.25, 0.25, 2, 2],
+        ["-1", "-1", "1/4", "1/4", "2", "2"],
+        2,
+    ),  # C^-1 knot (multiplicity = order)
     ([0, 0.5, 1], ["0", "1/2", "1"], 1),  # order 1: indicator functions
 ]
-IDS = ["w", "u-bernstein", "floats-0.1", "fractions", "unclamped", "nurbs-book", "discontinuous", "order1"]
+IDS = [
+    "w",
+    "u-bernstein",
+    "floats-0.1",
+    "fractions",
+    "unclamped",
+    "nurbs-book",
+    "discontinuous",
+    "order1",
+]
 
 
 def active_polynomial(piecewise, point):
@@ -52,20 +82,28 @@ def active_polynomial(piecewise, point):
 
 def spans(exact, order):
     n_ctrl = len(exact) - order
-    return [(exact[s], exact[s + 1]) for s in range(order - 1, n_ctrl) if exact[s] < exact[s + 1]]
+    return [
+        (exact[s], exact[s + 1])
+        for s in range(order - 1, n_ctrl)
+        if exact[s] < exact[s + 1]
+    ]
 
 
 @pytest.fixture(scope="module")
 def sympy_reference():
     """sympy's bases, computed once per module (they are slow)."""
     return {
-        case_id: sympy.bspline_basis_set(order - 1, [sympy.Rational(v) for v in exact], x)
+        case_id: sympy.bspline_basis_set(
+            order - 1, [sympy.Rational(v) for v in exact], x
+        )
         for case_id, (_, exact, order) in zip(IDS, KNOT_CASES)
     }
 
 
 @pytest.mark.parametrize("knots, exact, order", KNOT_CASES, ids=IDS)
-def test_symbolic_basis_equals_sympy_span_by_span(knots, exact, order, sympy_reference, request):
+def test_symbolic_basis_equals_sympy_span_by_span(
+    knots, exact, order, sympy_reference, request
+):
     reference = sympy_reference[request.node.callspec.id]
     exact = [sympy.Rational(v) for v in exact]
     ours = symbolic_basis(knots, order, x)
@@ -73,8 +111,12 @@ def test_symbolic_basis_equals_sympy_span_by_span(knots, exact, order, sympy_ref
     for a, b in spans(exact, order):
         mid = (a + b) / 2
         for i, (mine, theirs) in enumerate(zip(ours, reference)):
-            diff = sympy.expand(active_polynomial(mine, mid) - active_polynomial(theirs, mid))
-            assert diff == 0, f"N_{i} on [{a}, {b}]: {active_polynomial(mine, mid)} != {active_polynomial(theirs, mid)}"
+            diff = sympy.expand(
+                active_polynomial(mine, mid) - active_polynomial(theirs, mid)
+            )
+            assert diff == 0, (
+                f"N_{i} on [{a}, {b}]: {active_polynomial(mine, mid)} != {active_polynomial(theirs, mid)}"
+            )
 
 
 @pytest.mark.parametrize("knots, exact, order", KNOT_CASES, ids=IDS)
@@ -95,7 +137,9 @@ def test_example_w_pieces_equal_hand_derivation():
     pieces = basis_pieces([0, 0, 0, 0.5, 1, 1, 1], 3, w)
     got = {
         (Fraction(str(p.interval[0])), Fraction(str(p.interval[1]))): [
-            list(reversed(poly.all_coeffs())) + [0] * (3 - len(poly.all_coeffs())) if not poly.is_zero else [0, 0, 0]
+            list(reversed(poly.all_coeffs())) + [0] * (3 - len(poly.all_coeffs()))
+            if not poly.is_zero
+            else [0, 0, 0]
             for poly in p.polynomials
         ]
         for p in pieces
@@ -107,11 +151,18 @@ def test_example_u_basis_is_bernstein_exactly():
     u = sympy.Symbol("u")
     (piece,) = basis_pieces([0, 0, 0, 0, 1, 1, 1, 1], 4, u)
     for i, poly in enumerate(piece.polynomials):
-        assert sympy.expand(poly.as_expr() - sympy.binomial(3, i) * u**i * (1 - u) ** (3 - i)) == 0
+        assert (
+            sympy.expand(
+                poly.as_expr() - sympy.binomial(3, i) * u**i * (1 - u) ** (3 - i)
+            )
+            == 0
+        )
 
 
 def test_float_knots_are_read_by_their_decimal_repr():
-    assert exact_knots([0, 0, 0.1, 1, 1], 2) == tuple(sympy.Rational(v) for v in ("0", "0", "1/10", "1", "1"))
+    assert exact_knots([0, 0, 0.1, 1, 1], 2) == tuple(
+        sympy.Rational(v) for v in ("0", "0", "1/10", "1", "1")
+    )
     assert to_rational(0.5) == sympy.Rational(1, 2)
     assert to_rational(0.1) == sympy.Rational(1, 10)
     assert to_rational(Fraction(2, 3)) == sympy.Rational(2, 3)
@@ -125,12 +176,18 @@ def test_symbolic_equals_numeric_at_and_between_knots(knots, exact, order):
     exact = [sympy.Rational(v) for v in exact]
     lo, hi = exact[order - 1], exact[len(exact) - order]
     inside = sorted({v for v in exact if lo <= v <= hi})
-    points = inside + [a + (b - a) * sympy.Rational(r, 7) for a, b in zip(inside, inside[1:]) for r in (1, 3, 6)]
+    points = inside + [
+        a + (b - a) * sympy.Rational(r, 7)
+        for a, b in zip(inside, inside[1:])
+        for r in (1, 3, 6)
+    ]
     numeric = basis_matrix([float(p) for p in points], [float(v) for v in exact], order)
     basis = symbolic_basis(knots, order, x)
     for a, point in enumerate(points):
         row = [float(f.subs(x, point)) for f in basis]
-        np.testing.assert_allclose(numeric[a], row, rtol=0, atol=1e-14, err_msg=f"at x = {point}")
+        np.testing.assert_allclose(
+            numeric[a], row, rtol=0, atol=1e-14, err_msg=f"at x = {point}"
+        )
 
 
 @pytest.mark.parametrize("seed", range(6))
@@ -141,7 +198,10 @@ def test_lambdify_basis_agrees_with_basis_matrix(seed):
         knots = random_knots(rng, order + int(rng.integers(0, 6)), order)
         params = params_in_range(knots, order, n=40, rng=rng)
         np.testing.assert_allclose(
-            lambdify_basis(knots, order)(params), basis_matrix(params, knots, order), rtol=0, atol=1e-12,
+            lambdify_basis(knots, order)(params),
+            basis_matrix(params, knots, order),
+            rtol=0,
+            atol=1e-12,
             err_msg=f"knots={knots.tolist()}, order={order}",
         )
 
@@ -196,9 +256,12 @@ def _check_polynomials_against_evaluate(surface, fields, n=5):
             for b, ww in enumerate(ws):
                 # the patch that holds (uu, ww): half-open spans, the last one closed
                 key = next(
-                    (iu, iw) for (iu, iw) in polys
-                    if iu[0] <= uu and (uu < iu[1] or iu[1] == max(k[0][1] for k in polys))
-                    and iw[0] <= ww and (ww < iw[1] or iw[1] == max(k[1][1] for k in polys))
+                    (iu, iw)
+                    for (iu, iw) in polys
+                    if iu[0] <= uu
+                    and (uu < iu[1] or iu[1] == max(k[0][1] for k in polys))
+                    and iw[0] <= ww
+                    and (ww < iw[1] or iw[1] == max(k[1][1] for k in polys))
                 )
                 value = float(polys[key].subs({u: uu, w: ww}))
                 scale = max(1.0, abs(value))
@@ -208,18 +271,29 @@ def _check_polynomials_against_evaluate(surface, fields, n=5):
 @pytest.mark.parametrize("variant", ["printed-y", "printed-label"])
 def test_surface_polynomials_agree_with_evaluate_on_the_paper_example(variant):
     surface = NBSplineSurface(paper_example(variant), order_u=4, order_w=3)
-    _check_polynomials_against_evaluate(surface, ("x", "y", "truth", "indeterminacy", "falsity"))
+    _check_polynomials_against_evaluate(
+        surface, ("x", "y", "truth", "indeterminacy", "falsity")
+    )
 
 
 def test_surface_polynomials_agree_with_evaluate_custom_knots_and_weights():
     # short decimals keep the exact rationals small (and the test fast)
     def rounded(n_u, n_w, seed):
         net = simple_net(n_u, n_w, seed=seed)
-        return ControlNet(**{f: np.round(net.field(f), 2) for f in ("x", "y", "truth", "indeterminacy", "falsity")})
+        return ControlNet(
+            **{
+                f: np.round(net.field(f), 2)
+                for f in ("x", "y", "truth", "indeterminacy", "falsity")
+            }
+        )
 
-    plain = NBSplineSurface(rounded(4, 3, 3), 2, 2, knots_u=[0, 0, 0.25, 0.5, 1, 1], knots_w=[0, 1, 2, 3, 4])
+    plain = NBSplineSurface(
+        rounded(4, 3, 3), 2, 2, knots_u=[0, 0, 0.25, 0.5, 1, 1], knots_w=[0, 1, 2, 3, 4]
+    )
     _check_polynomials_against_evaluate(plain, ("x", "truth"))
-    rational = NBSplineSurface(rounded(3, 3, 4), 3, 3, weights=np.arange(1, 10).reshape(3, 3) / 4)
+    rational = NBSplineSurface(
+        rounded(3, 3, 4), 3, 3, weights=np.arange(1, 10).reshape(3, 3) / 4
+    )
     _check_polynomials_against_evaluate(rational, ("y", "falsity"), n=4)
 
 
@@ -237,11 +311,18 @@ def test_example_truth_polynomial_corners_are_the_control_values():
     # the two patches join continuously along w = 1/2
     assert sympy.expand(left.subs(w, half) - right.subs(w, half)) == 0
     # and with continuous first derivative (quadratic, simple knot)
-    assert sympy.expand(sympy.diff(left, w).subs(w, half) - sympy.diff(right, w).subs(w, half)) == 0
+    assert (
+        sympy.expand(
+            sympy.diff(left, w).subs(w, half) - sympy.diff(right, w).subs(w, half)
+        )
+        == 0
+    )
 
 
 @pytest.mark.parametrize("knots, exact, order", KNOT_CASES, ids=IDS)
-def test_continuity_across_interior_knots_is_degree_minus_multiplicity(knots, exact, order):
+def test_continuity_across_interior_knots_is_degree_minus_multiplicity(
+    knots, exact, order
+):
     # A knot of multiplicity m joins the polynomial pieces with C^(degree - m) continuity:
     # derivatives 0 .. degree - m agree exactly, derivative degree - m + 1 jumps for some N_i.
     exact = [sympy.Rational(v) for v in exact]
@@ -253,10 +334,13 @@ def test_continuity_across_interior_knots_is_degree_minus_multiplicity(knots, ex
         m = exact.count(v)
         for d in range(0, degree - m + 1):
             for i, (pl, pr) in enumerate(zip(left.polynomials, right.polynomials)):
-                assert sympy.diff(pl.as_expr(), x, d).subs(x, v) == sympy.diff(pr.as_expr(), x, d).subs(x, v), (v, i, d)
+                assert sympy.diff(pl.as_expr(), x, d).subs(x, v) == sympy.diff(
+                    pr.as_expr(), x, d
+                ).subs(x, v), (v, i, d)
         d = degree - m + 1
         jumps = [
-            sympy.diff(pl.as_expr(), x, d).subs(x, v) != sympy.diff(pr.as_expr(), x, d).subs(x, v)
+            sympy.diff(pl.as_expr(), x, d).subs(x, v)
+            != sympy.diff(pr.as_expr(), x, d).subs(x, v)
             for pl, pr in zip(left.polynomials, right.polynomials)
         ]
         assert any(jumps), (v, d)
@@ -266,18 +350,21 @@ def test_continuity_across_interior_knots_is_degree_minus_multiplicity(knots, ex
 @pytest.mark.parametrize(
     "knots, order",
     [
-        ([0, 1, 2, 3, 4], 2),                       # the issue's example: x and 4 - x on the outer spans
-        ([0, 1, 2, 3, 4, 5, 6], 3),                 # uniform, quadratic
-        ([0, 1, 2, 3, 4, 5, 6, 7, 8], 4),           # uniform, cubic
-        ([0, 0.5, 2, 3, 3, 5, 6, 7], 3),            # non-uniform with a double interior knot
-        ([-2, -1, 0, 0, 1, 1, 2], 2),                 # negative knots, repeated knots
-        ([0, 0, 0, 1, 2, 3, 3, 3], 3),              # clamped: unchanged
+        ([0, 1, 2, 3, 4], 2),  # the issue's example: x and 4 - x on the outer spans
+        ([0, 1, 2, 3, 4, 5, 6], 3),  # uniform, quadratic
+        ([0, 1, 2, 3, 4, 5, 6, 7, 8], 4),  # uniform, cubic
+        ([0, 0.5, 2, 3, 3, 5, 6, 7], 3),  # non-uniform with a double interior knot
+        ([-2, -1, 0, 0, 1, 1, 2], 2),  # negative knots, repeated knots
+        ([0, 0, 0, 1, 2, 3, 3, 3], 3),  # clamped: unchanged
     ],
 )
 def test_symbolic_basis_matches_sympy_on_its_whole_support(knots, order):
     x = sympy.Symbol("x")
     ours = symbolic_basis(knots, order, x)
-    exact = [sympy.Rational(repr(float(v))) if isinstance(v, float) else sympy.Integer(v) for v in knots]
+    exact = [
+        sympy.Rational(repr(float(v))) if isinstance(v, float) else sympy.Integer(v)
+        for v in knots
+    ]
     ref = sympy.bspline_basis_set(order - 1, exact, x)
     assert len(ours) == len(ref) == len(knots) - order
     # compare at the midpoint and two inner points of every non-empty span of the knot vector,

@@ -165,7 +165,11 @@ def is_check(cell):
     )
 
 
-KERNELSPEC = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
+KERNELSPEC = {
+    "display_name": "Python 3 (ipykernel)",
+    "language": "python",
+    "name": "python3",
+}
 
 
 def merge_streams(outputs):
@@ -443,7 +447,9 @@ def check(nb, name):
     if "widgets" in nb.metadata:
         problems.append("notebook-level widget state is stored")
     if nb.metadata.get("kernelspec") != KERNELSPEC:
-        problems.append("kernelspec differs from what JupyterLab writes back (the notebook opens 'unsaved')")
+        problems.append(
+            "kernelspec differs from what JupyterLab writes back (the notebook opens 'unsaved')"
+        )
     for c in code:
         for o in c.get("outputs", []):
             if o.output_type == "error":
@@ -453,13 +459,20 @@ def check(nb, name):
     for c in code:
         outs = c.get("outputs", [])
         if any(
-            a.get("output_type") == b.get("output_type") == "stream" and a.get("name") == b.get("name")
+            a.get("output_type") == b.get("output_type") == "stream"
+            and a.get("name") == b.get("name")
             for a, b in zip(outs, outs[1:])
         ):
-            problems.append("a printed text split over two stream outputs (store with `nbtool execute`)")
+            problems.append(
+                "a printed text split over two stream outputs (store with `nbtool execute`)"
+            )
     for c in nb.cells:
-        if (is_answer(c) or "solution" in tags(c)) and c.metadata.get("jupyter", {}).get("source_hidden"):
-            problems.append("a collapsed answer cell (nbgrader would ship it folded to the students)")
+        if (is_answer(c) or "solution" in tags(c)) and c.metadata.get(
+            "jupyter", {}
+        ).get("source_hidden"):
+            problems.append(
+                "a collapsed answer cell (nbgrader would ship it folded to the students)"
+            )
     for c in nb.cells:
         bad = CONTROL_RE.search(c.source)
         if bad:

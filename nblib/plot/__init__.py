@@ -21,6 +21,7 @@ Examples
 ['$N_{0,3}(u)$', '$N_{1,3}(u)$']
 >>> import matplotlib.pyplot as plt; plt.close(ax.figure)
 """
+
 from . import fit, maps
 from ._png import figure_png
 from .surfaces import (

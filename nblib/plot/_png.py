@@ -1,4 +1,5 @@
 """One figure-to-PNG helper for every stored picture (widgets, live views, tools)."""
+
 from __future__ import annotations
 
 import io
@@ -36,9 +37,16 @@ def save_paper_figures(surface, names, directory, formats=("png",), dpi=150, n=4
 
     metadata = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
     written = []
-    with matplotlib.rc_context({"svg.hashsalt": "nblib-figures", "svg.fonttype": "path"}):
+    with matplotlib.rc_context(
+        {"svg.hashsalt": "nblib-figures", "svg.fonttype": "path"}
+    ):
         for number, stem in names.items():
-            ax = paper_figure(number, surface, ax=Figure(figsize=(6, 5)).add_subplot(projection="3d"), n=n)
+            ax = paper_figure(
+                number,
+                surface,
+                ax=Figure(figsize=(6, 5)).add_subplot(projection="3d"),
+                n=n,
+            )
             for fmt in formats:
                 path = Path(directory) / f"{stem}.{fmt}"
                 ax.figure.savefig(path, format=fmt, dpi=dpi, metadata=metadata[fmt])

@@ -5,6 +5,7 @@ caller's ``**options`` override its defaults, never calls ``plt.show()`` and
 returns the axes.  The validity band [0, 1] is drawn light gray, so values
 outside it stand out.
 """
+
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
@@ -12,7 +13,13 @@ import numpy as np
 
 from .. import style
 
-__all__ = ["plot_section", "plot_membership_map", "plot_residual_map", "plot_gcv", "unit_band"]
+__all__ = [
+    "plot_section",
+    "plot_membership_map",
+    "plot_residual_map",
+    "plot_gcv",
+    "unit_band",
+]
 
 CMAPS = {"truth": "Blues", "indeterminacy": "YlOrBr", "falsity": "Reds"}
 """Sequential colour maps that run towards each membership's colour (for maps of one membership)."""
@@ -32,8 +39,17 @@ def unit_band(ax, **options):
     return ax
 
 
-def plot_section(surface, field="truth", w=None, ax=None, n=201, control=True, data=None, label=None,
-                 **options):
+def plot_section(
+    surface,
+    field="truth",
+    w=None,
+    ax=None,
+    n=201,
+    control=True,
+    data=None,
+    label=None,
+    **options,
+):
     """The curve ``u -> S_field(u, w)`` of a surface at a fixed ``w``, against ``u``.
 
     Parameters
@@ -76,16 +92,35 @@ def plot_section(surface, field="truth", w=None, ax=None, n=201, control=True, d
     u = np.linspace(lo, hi, n)
     values = surface.evaluate(u, [w])[field][:, 0]
     color = options.pop("color", style.COLORS.get(field, "k"))
-    ax.plot(u, values, **{"color": color, "lw": 2, "ls": style.LINESTYLES.get(field, "-"),
-                          "label": label or f"{field} at w = {w:.3g}", **options})
+    ax.plot(
+        u,
+        values,
+        **{
+            "color": color,
+            "lw": 2,
+            "ls": style.LINESTYLES.get(field, "-"),
+            "label": label or f"{field} at w = {w:.3g}",
+            **options,
+        },
+    )
     if control:
         gu = greville(surface.knots_u, surface.order_u)
         gw = greville(surface.knots_w, surface.order_w)
         j = int(np.argmin(np.abs(gw - w)))
         P = np.asarray(surface.net.field(field))[:, j]
         # one artist, so the legend entry shows both: the grey polygon through the hollow control markers
-        ax.plot(gu, P, ls="-", color=style.NET_COLOR, lw=0.8, marker=style.MARKERS.get(field, "s"), mfc="white",
-                mec=color, ms=6, label=f"control values and polygon (column {j})")
+        ax.plot(
+            gu,
+            P,
+            ls="-",
+            color=style.NET_COLOR,
+            lw=0.8,
+            marker=style.MARKERS.get(field, "s"),
+            mfc="white",
+            mec=color,
+            ms=6,
+            label=f"control values and polygon (column {j})",
+        )
     if data is not None:
         du, dv = data
         ax.plot(du, dv, "o", color="k", ms=5, label="data", zorder=5)
@@ -99,8 +134,17 @@ def _axis_label(name, units):
     return f"{name} ({units})" if units else name
 
 
-def plot_membership_map(surface, field="truth", ax=None, n=121, colorbar=True, vmin=0.0, vmax=1.0, units=None,
-                        **options):
+def plot_membership_map(
+    surface,
+    field="truth",
+    ax=None,
+    n=121,
+    colorbar=True,
+    vmin=0.0,
+    vmax=1.0,
+    units=None,
+    **options,
+):
     """A membership surface of a fitted surface as a colour map over ``(x, y)``.
 
     Uses ``x(u, w)`` and ``y(u, w)`` from the surface, so it works for any
@@ -118,8 +162,12 @@ def plot_membership_map(surface, field="truth", ax=None, n=121, colorbar=True, v
     ax = _axes(ax, figsize=(5.5, 4))
     g = surface.evaluate(*surface.params(n))
     cmap = options.pop("cmap", CMAPS.get(field, "viridis"))
-    mesh = ax.pcolormesh(g.x, g.y, g[field], **{"cmap": cmap, "vmin": vmin, "vmax": vmax, "shading": "gouraud",
-                                                 **options})
+    mesh = ax.pcolormesh(
+        g.x,
+        g.y,
+        g[field],
+        **{"cmap": cmap, "vmin": vmin, "vmax": vmax, "shading": "gouraud", **options},
+    )
     if colorbar:
         ax.figure.colorbar(mesh, ax=ax, shrink=0.85)
     ax.set_title(field)
@@ -129,7 +177,17 @@ def plot_membership_map(surface, field="truth", ax=None, n=121, colorbar=True, v
     return ax
 
 
-def plot_residual_map(x, y, residual, ax=None, colorbar=True, limit=None, title=None, units=None, **options):
+def plot_residual_map(
+    x,
+    y,
+    residual,
+    ax=None,
+    colorbar=True,
+    limit=None,
+    title=None,
+    units=None,
+    **options,
+):
     """Residuals ``data - fit`` at the sample positions, coloured on a diverging scale centred at 0.
 
     ``units`` (e.g. ``"m"``) is added to the x and y axis labels.
@@ -148,7 +206,12 @@ def plot_residual_map(x, y, residual, ax=None, colorbar=True, limit=None, title=
     residual = np.asarray(residual)
     limit = float(np.abs(residual).max()) if limit is None else float(limit)
     limit = limit if limit > 0 else 1.0
-    sc = ax.scatter(x, y, c=residual, **{"cmap": "coolwarm", "vmin": -limit, "vmax": limit, "s": 4, **options})
+    sc = ax.scatter(
+        x,
+        y,
+        c=residual,
+        **{"cmap": "coolwarm", "vmin": -limit, "vmax": limit, "s": 4, **options},
+    )
     if colorbar:
         ax.figure.colorbar(sc, ax=ax, shrink=0.85)
     ax.set_title(title or "residual (data - fit)")
@@ -172,12 +235,20 @@ def plot_gcv(gcv, ax=None, **options):
     """
     ax = _axes(ax)
     ok = np.isfinite(gcv.scores) & (gcv.candidates > 0)
-    ax.loglog(gcv.candidates[ok], gcv.scores[ok], **{"marker": ".", "color": "k", **options})
+    ax.loglog(
+        gcv.candidates[ok], gcv.scores[ok], **{"marker": ".", "color": "k", **options}
+    )
     best = int(np.argmin(np.where(np.isfinite(gcv.scores), gcv.scores, np.inf)))
-    ax.plot(gcv.candidates[best], gcv.scores[best], "o", ms=10, mfc="none", mec="tab:orange",
-            label=f"GCV minimum, smoothing = {gcv.best:.2g}")
+    ax.plot(
+        gcv.candidates[best],
+        gcv.scores[best],
+        "o",
+        ms=10,
+        mfc="none",
+        mec="tab:orange",
+        label=f"GCV minimum, smoothing = {gcv.best:.2g}",
+    )
     ax.set_xlabel("smoothing $\\lambda$")
     ax.set_ylabel("GCV score")
     ax.legend()
     return ax
-

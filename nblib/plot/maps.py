@@ -3,6 +3,7 @@
 Matplotlib only; the data, the projection and the membership rule are in
 :mod:`nblib.geodata` (numpy only).
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -79,8 +80,18 @@ def plot_heights(grid, ax=None, coastline=True, colorbar=True, **options):
     h = grid.height
     lo, hi = float(h.min()), float(h.max())
     norm = TwoSlopeNorm(vcenter=0.0, vmin=min(lo, -1.0), vmax=max(hi, 1.0))
-    mesh = ax.pcolormesh(grid.x, grid.y, h, **{"cmap": _height_cmap(), "norm": norm, "shading": "nearest",
-                                              "rasterized": True, **options})
+    mesh = ax.pcolormesh(
+        grid.x,
+        grid.y,
+        h,
+        **{
+            "cmap": _height_cmap(),
+            "norm": norm,
+            "shading": "nearest",
+            "rasterized": True,
+            **options,
+        },
+    )
     if coastline and lo < 0 < hi:
         ax.contour(grid.x, grid.y, h, levels=[0.0], colors="k", linewidths=0.8)
     if colorbar:
@@ -114,22 +125,50 @@ def plot_classes(grid, flag_value=-1.0, ax=None, legend=True):
     flag = _checks.real(flag_value, "flag_value")
     kinds = np.select([h == flag, h == 0, h < 0, h > 0], [1, 2, 0, 3])
     colours = ["#1f4e8c", "#8fd3e8", "#000000", "#e8d8a8"]
-    ax.pcolormesh(grid.x, grid.y, kinds, cmap=ListedColormap(colours), norm=BoundaryNorm([-0.5, 0.5, 1.5, 2.5, 3.5], 4),
-                  shading="nearest", rasterized=True)
+    ax.pcolormesh(
+        grid.x,
+        grid.y,
+        kinds,
+        cmap=ListedColormap(colours),
+        norm=BoundaryNorm([-0.5, 0.5, 1.5, 2.5, 3.5], 4),
+        shading="nearest",
+        rasterized=True,
+    )
     if h.min() < 0 < h.max():
         ax.contour(grid.x, grid.y, h, levels=[0.0], colors="k", linewidths=0.6)
     if legend:
         counts = [int(np.sum(kinds == k)) for k in range(4)]
-        labels = [f"sea below {flag:g} m: {counts[0]} points", f"exactly {flag:g} m: {counts[1]}",
-                  f"exactly 0 m: {counts[2]}", f"land: {counts[3]}"]
-        ax.legend([Patch(facecolor=c, edgecolor="0.3") for c in colours], labels, loc="upper right", fontsize=8,
-                  framealpha=0.9)
+        labels = [
+            f"sea below {flag:g} m: {counts[0]} points",
+            f"exactly {flag:g} m: {counts[1]}",
+            f"exactly 0 m: {counts[2]}",
+            f"land: {counts[3]}",
+        ]
+        ax.legend(
+            [Patch(facecolor=c, edgecolor="0.3") for c in colours],
+            labels,
+            loc="upper right",
+            fontsize=8,
+            framealpha=0.9,
+        )
     _km_labels(ax, grid)
     return ax
 
 
-def plot_field(x, y, values, field=None, ax=None, coastline=None, colorbar=True, vmin=None, vmax=None,
-               title=None, label=None, **options):
+def plot_field(
+    x,
+    y,
+    values,
+    field=None,
+    ax=None,
+    coastline=None,
+    colorbar=True,
+    vmin=None,
+    vmax=None,
+    title=None,
+    label=None,
+    **options,
+):
     """A map of ``values[j, i]`` at ``(x[i], y[j])`` (image orientation), with a colorbar.
 
     ``field`` (``"truth"``, ``"indeterminacy"``, ``"falsity"``) picks the
@@ -153,15 +192,28 @@ def plot_field(x, y, values, field=None, ax=None, coastline=None, colorbar=True,
 
     x = _checks.reals(x, "x")
     y = _checks.reals(y, "y")
-    values = _checks.reals(values, "values", ndim=2, shape=(y.size, x.size), finite=False)  # NaN: blank cells
+    values = _checks.reals(
+        values, "values", ndim=2, shape=(y.size, x.size), finite=False
+    )  # NaN: blank cells
     ax = _axes(ax, (6, 4.2))
     if field is not None:
         field = _checks.choice(field, "field", MEMBERSHIP_NAMES)
         options.setdefault("cmap", membership_cmap(field))
         vmin = 0.0 if vmin is None else vmin
         vmax = 1.0 if vmax is None else vmax
-    mesh = ax.pcolormesh(x, y, values, **{"cmap": "viridis", "vmin": vmin, "vmax": vmax, "shading": "nearest",
-                                         "rasterized": True, **options})
+    mesh = ax.pcolormesh(
+        x,
+        y,
+        values,
+        **{
+            "cmap": "viridis",
+            "vmin": vmin,
+            "vmax": vmax,
+            "shading": "nearest",
+            "rasterized": True,
+            **options,
+        },
+    )
     if coastline is not None:
         c = np.asarray(coastline, dtype=float)
         if c.min() < 0 < c.max():
@@ -194,8 +246,16 @@ def plot_rule(grid, memberships, axes=None, coastline=True):
 
         _, axes = plt.subplots(1, 3, figsize=(14, 3.9), layout="constrained")
     if len(axes) != 3:
-        raise ValueError(f"axes has {len(axes)} entries; expected 3 (truth, indeterminacy, falsity)")
+        raise ValueError(
+            f"axes has {len(axes)} entries; expected 3 (truth, indeterminacy, falsity)"
+        )
     for ax, name in zip(axes, MEMBERSHIP_NAMES):
-        plot_field(grid.x, grid.y, memberships[name], field=name, ax=ax,
-                   coastline=grid.height if coastline else None)
+        plot_field(
+            grid.x,
+            grid.y,
+            memberships[name],
+            field=name,
+            ax=ax,
+            coastline=grid.height if coastline else None,
+        )
     return axes

@@ -11,6 +11,7 @@ their membership's colour and marker, control polygons are grey.
 (The paper's own figures used green/red/blue and red control points; the
 collection uses one colour-blind-safe palette everywhere instead.)
 """
+
 from __future__ import annotations
 
 import matplotlib.pyplot as plt
@@ -38,7 +39,12 @@ __all__ = [
     "plot_explorer",
 ]
 
-FIGURE_FIELDS = {1: ("truth",), 2: ("falsity",), 3: ("indeterminacy",), 4: MEMBERSHIP_NAMES}
+FIGURE_FIELDS = {
+    1: ("truth",),
+    2: ("falsity",),
+    3: ("indeterminacy",),
+    4: MEMBERSHIP_NAMES,
+}
 
 
 def _defaults(options, **defaults):
@@ -93,12 +99,27 @@ def plot_net(net, field="truth", ax=None, points=True, polygon=True, **options):
     x, y, z = net.x, net.y, net.field(field)
     if polygon:  # one collection for all rows and columns: one artist, fast to redraw
         pts = np.stack([x, y, z], axis=-1)
-        lines = [pts[i] for i in range(x.shape[0])] + [pts[:, j] for j in range(x.shape[1])]
-        ax.add_collection3d(Line3DCollection(lines, colors=style.NET_COLOR, linewidths=1))
+        lines = [pts[i] for i in range(x.shape[0])] + [
+            pts[:, j] for j in range(x.shape[1])
+        ]
+        ax.add_collection3d(
+            Line3DCollection(lines, colors=style.NET_COLOR, linewidths=1)
+        )
     if points:
-        ax.scatter(x.ravel(), y.ravel(), z.ravel(),
-                   **_defaults(options, color=style.COLORS.get(field, "0.2"), marker=style.MARKERS.get(field, "o"),
-                               s=22, depthshade=False, edgecolors="white", linewidths=0.5))
+        ax.scatter(
+            x.ravel(),
+            y.ravel(),
+            z.ravel(),
+            **_defaults(
+                options,
+                color=style.COLORS.get(field, "0.2"),
+                marker=style.MARKERS.get(field, "o"),
+                s=22,
+                depthshade=False,
+                edgecolors="white",
+                linewidths=0.5,
+            ),
+        )
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_zlabel(style.LABELS.get(field, field))
@@ -107,9 +128,22 @@ def plot_net(net, field="truth", ax=None, points=True, polygon=True, **options):
 
 def _net_handles(fields):
     """Legend entries for the control points (one marker per membership, in its colour) and the grey net."""
-    dots = tuple(Line2D([], [], ls="none", marker=style.MARKERS.get(f, "o"), color=style.COLORS.get(f, "0.2"),
-                        markeredgecolor="white", markersize=7) for f in fields)
-    return [dots, Line2D([], [], color=style.NET_COLOR, lw=1.2)], ["control points", "control net"]
+    dots = tuple(
+        Line2D(
+            [],
+            [],
+            ls="none",
+            marker=style.MARKERS.get(f, "o"),
+            color=style.COLORS.get(f, "0.2"),
+            markeredgecolor="white",
+            markersize=7,
+        )
+        for f in fields
+    )
+    return [dots, Line2D([], [], color=style.NET_COLOR, lw=1.2)], [
+        "control points",
+        "control net",
+    ]
 
 
 def _tidy_ticks(ax):
@@ -118,7 +152,16 @@ def _tidy_ticks(ax):
     ax.yaxis.set_major_locator(MaxNLocator(5, steps=[1, 2, 5, 10]))
 
 
-def plot_surface(surface, field="truth", ax=None, n=41, grid=None, show_net=True, legend=False, **options):
+def plot_surface(
+    surface,
+    field="truth",
+    ax=None,
+    n=41,
+    grid=None,
+    show_net=True,
+    legend=False,
+    **options,
+):
     """One membership surface over ``(x(u, w), y(u, w))``, with its control net.
 
     Parameters
@@ -156,8 +199,17 @@ def plot_surface(surface, field="truth", ax=None, n=41, grid=None, show_net=True
         grid = surface.evaluate(*surface.params(n))
     color = style.COLORS.get(field, "tab:gray")
     ax.plot_surface(
-        grid.x, grid.y, grid[field],
-        **_defaults(options, color=color, alpha=0.75, linewidth=0.2, edgecolor=color, antialiased=True),
+        grid.x,
+        grid.y,
+        grid[field],
+        **_defaults(
+            options,
+            color=color,
+            alpha=0.75,
+            linewidth=0.2,
+            edgecolor=color,
+            antialiased=True,
+        ),
     )
     if show_net:
         plot_net(surface.net, field, ax=ax)
@@ -171,13 +223,27 @@ def plot_surface(surface, field="truth", ax=None, n=41, grid=None, show_net=True
         if show_net:
             more, names = _net_handles([field])
             handles, labels = handles + more, labels + names
-        ax.legend(handles, labels, loc="upper left", fontsize="small", handlelength=3,
-                  handler_map={tuple: HandlerTuple(ndivide=None)})
+        ax.legend(
+            handles,
+            labels,
+            loc="upper left",
+            fontsize="small",
+            handlelength=3,
+            handler_map={tuple: HandlerTuple(ndivide=None)},
+        )
     return ax
 
 
-def plot_memberships(surface, ax=None, fields=MEMBERSHIP_NAMES, n=41, grid=None,
-                     show_net=True, legend=True, **options):
+def plot_memberships(
+    surface,
+    ax=None,
+    fields=MEMBERSHIP_NAMES,
+    n=41,
+    grid=None,
+    show_net=True,
+    legend=True,
+    **options,
+):
     """Several membership surfaces on one axes (the paper's Figure 4).
 
     Examples
@@ -192,20 +258,37 @@ def plot_memberships(surface, ax=None, fields=MEMBERSHIP_NAMES, n=41, grid=None,
     if grid is None:
         grid = surface.evaluate(*surface.params(n))
     for field in fields:
-        plot_surface(surface, field, ax=ax, grid=grid, show_net=show_net, **_defaults(options, alpha=0.6))
+        plot_surface(
+            surface,
+            field,
+            ax=ax,
+            grid=grid,
+            show_net=show_net,
+            **_defaults(options, alpha=0.6),
+        )
     ax.set_zlabel("membership degree")
     if legend:
-        handles = [Line2D([], [], color=style.COLORS[f], lw=6, alpha=0.7) for f in fields]
+        handles = [
+            Line2D([], [], color=style.COLORS[f], lw=6, alpha=0.7) for f in fields
+        ]
         labels = [style.LABELS[f] for f in fields]
         if show_net:
             more, names = _net_handles(fields)
             handles, labels = handles + more, labels + names
-        ax.legend(handles, labels, loc="upper left", fontsize="small", handlelength=3,
-                  handler_map={tuple: HandlerTuple(ndivide=None)})
+        ax.legend(
+            handles,
+            labels,
+            loc="upper left",
+            fontsize="small",
+            handlelength=3,
+            handler_map={tuple: HandlerTuple(ndivide=None)},
+        )
     return ax
 
 
-def plot_basis(knots, order, ax=None, n=401, derivative=0, name="N", param="u", **options):
+def plot_basis(
+    knots, order, ax=None, n=401, derivative=0, name="N", param="u", **options
+):
     """All basis functions ``N_{i,order}`` (or a derivative) over the parameter range.
 
     Knots are marked on the axis.
@@ -224,10 +307,21 @@ def plot_basis(knots, order, ax=None, n=401, derivative=0, name="N", param="u", 
     prime = "'" * derivative
     for i in range(B.shape[1]):
         color, dash = style.SERIES[i % len(style.SERIES)]
-        ax.plot(t, B[:, i], **_defaults(options, lw=2, color=color, linestyle=dash,
-                                        label=f"${name}_{{{i},{order}}}{prime}({param})$"))
+        ax.plot(
+            t,
+            B[:, i],
+            **_defaults(
+                options,
+                lw=2,
+                color=color,
+                linestyle=dash,
+                label=f"${name}_{{{i},{order}}}{prime}({param})$",
+            ),
+        )
     lo, hi = parameter_range(knots, order)
-    inner = [float(v) for v in np.unique(np.asarray(knots, dtype=float)) if lo <= v <= hi]
+    inner = [
+        float(v) for v in np.unique(np.asarray(knots, dtype=float)) if lo <= v <= hi
+    ]
     ax.plot(inner, np.zeros(len(inner)), "k|", ms=12, mew=1.5, zorder=3)
     ax.set_xlabel(param)
     ax.set_xlim(lo, hi)
@@ -251,7 +345,9 @@ def paper_figure(number, surface, ax=None, n=41, **options):
         raise ValueError(f"number = {number!r}; the paper has Figures 1, 2, 3 and 4")
     fields = FIGURE_FIELDS[number]
     if len(fields) == 1:
-        ax = plot_surface(surface, fields[0], ax=ax, n=n, **_defaults(options, legend=True))
+        ax = plot_surface(
+            surface, fields[0], ax=ax, n=n, **_defaults(options, legend=True)
+        )
         ax.set_title(f"Figure {number}: NB-sSA, {fields[0]} membership")
     else:
         ax = plot_memberships(surface, ax=ax, fields=fields, n=n, **options)
@@ -259,16 +355,29 @@ def paper_figure(number, surface, ax=None, n=41, **options):
     return ax
 
 
-
 # --------------------------------------------------------------------------- static pictures of live views
-_FROM_PLOTLY_MARKER = {"circle": "o", "square": "s", "diamond": "D", "cross": "P", "x": "X"}
-_FROM_PLOTLY_DASH = {"solid": "-", "dash": "--", "dot": ":", "dashdot": "-.", "longdash": (0, (8, 3)),
-                     "longdashdot": (0, (8, 3, 1, 3))}
+_FROM_PLOTLY_MARKER = {
+    "circle": "o",
+    "square": "s",
+    "diamond": "D",
+    "cross": "P",
+    "x": "X",
+}
+_FROM_PLOTLY_DASH = {
+    "solid": "-",
+    "dash": "--",
+    "dot": ":",
+    "dashdot": "-.",
+    "longdash": (0, (8, 3)),
+    "longdashdot": (0, (8, 3, 1, 3)),
+}
 
 
 def _segments(x, y, z):
     """Split NaN-broken 1-D coordinates into a list of (k, 3) polylines."""
-    pts = np.column_stack([np.asarray(x, float), np.asarray(y, float), np.asarray(z, float)])
+    pts = np.column_stack(
+        [np.asarray(x, float), np.asarray(y, float), np.asarray(z, float)]
+    )
     bad = np.isnan(pts).any(axis=1)
     cuts = np.flatnonzero(bad)
     pieces, start = [], 0
@@ -279,8 +388,16 @@ def _segments(x, y, z):
     return pieces
 
 
-def plot_layers(layers, ax=None, elevation=25, azimuth=-60, zlabel="membership degree", zrange=(0.0, 1.0),
-                title="", net_legend=True):
+def plot_layers(
+    layers,
+    ax=None,
+    elevation=25,
+    azimuth=-60,
+    zlabel="membership degree",
+    zrange=(0.0, 1.0),
+    title="",
+    net_legend=True,
+):
     """Draw the layers of a live view (:class:`nblib.widgets.views.Layer`) with matplotlib.
 
     This is the stored picture of a :class:`nblib.widgets.views.MembershipView`:
@@ -313,31 +430,87 @@ def plot_layers(layers, ax=None, elevation=25, azimuth=-60, zlabel="membership d
                 continue
             if layer.cmap:
                 lo, hi = layer.clim or (None, None)
-                surf = ax.plot_surface(layer.x, layer.y, layer.z, cmap=layer.cmap.lower(), vmin=lo, vmax=hi,
-                                       linewidth=0, antialiased=True, alpha=layer.opacity)
+                surf = ax.plot_surface(
+                    layer.x,
+                    layer.y,
+                    layer.z,
+                    cmap=layer.cmap.lower(),
+                    vmin=lo,
+                    vmax=hi,
+                    linewidth=0,
+                    antialiased=True,
+                    alpha=layer.opacity,
+                )
                 ax.figure.colorbar(surf, ax=ax, shrink=0.6, label=layer.label)
             else:
-                ax.plot_surface(layer.x, layer.y, layer.z, color=layer.color, alpha=min(layer.opacity, 0.75),
-                                linewidth=0.2, edgecolor=layer.color, shade=True)
+                ax.plot_surface(
+                    layer.x,
+                    layer.y,
+                    layer.z,
+                    color=layer.color,
+                    alpha=min(layer.opacity, 0.75),
+                    linewidth=0.2,
+                    edgecolor=layer.color,
+                    shade=True,
+                )
                 if layer.legend:
-                    handles.append(Line2D([], [], color=layer.color, lw=6, alpha=0.75, label=layer.label))
+                    handles.append(
+                        Line2D(
+                            [],
+                            [],
+                            color=layer.color,
+                            lw=6,
+                            alpha=0.75,
+                            label=layer.label,
+                        )
+                    )
         elif layer.kind == "points":
             if np.size(layer.z) == 0:
                 continue
-            marker = style.MARKERS.get(layer.group) if layer.net else _FROM_PLOTLY_MARKER.get(layer.marker, "o")
-            ax.scatter(layer.x, layer.y, layer.z, color=layer.color, marker=marker or "o",
-                       s=4 * layer.size ** 1.6, depthshade=False, edgecolors="white", linewidths=0.5)
+            marker = (
+                style.MARKERS.get(layer.group)
+                if layer.net
+                else _FROM_PLOTLY_MARKER.get(layer.marker, "o")
+            )
+            ax.scatter(
+                layer.x,
+                layer.y,
+                layer.z,
+                color=layer.color,
+                marker=marker or "o",
+                s=4 * layer.size**1.6,
+                depthshade=False,
+                edgecolors="white",
+                linewidths=0.5,
+            )
             if layer.legend:
-                handles.append(Line2D([], [], color=layer.color, marker=marker or "o", ls="none", label=layer.label))
+                handles.append(
+                    Line2D(
+                        [],
+                        [],
+                        color=layer.color,
+                        marker=marker or "o",
+                        ls="none",
+                        label=layer.label,
+                    )
+                )
         elif layer.kind == "lines":
             pieces = _segments(layer.x, layer.y, layer.z)
             color = style.NET_COLOR if layer.net else layer.color
             dash = _FROM_PLOTLY_DASH.get(layer.dash, "-")
             if pieces:
-                ax.add_collection3d(Line3DCollection(pieces, colors=color, linewidths=layer.width * 0.6,
-                                                     linestyles=[dash]))
+                ax.add_collection3d(
+                    Line3DCollection(
+                        pieces,
+                        colors=color,
+                        linewidths=layer.width * 0.6,
+                        linestyles=[dash],
+                    )
+                )
             if layer.legend and (pieces or layer.group == "net"):
-                handles.append(Line2D([], [], color=color, lw=1.5, ls=dash, label=layer.label))
+                handles.append(
+                    Line2D([], [], color=color, lw=1.5, ls=dash, label=layer.label)
+                )
     if zrange:
         ax.set_zlim(*zrange)
     ax.set_xlabel("x")
@@ -348,7 +521,9 @@ def plot_layers(layers, ax=None, elevation=25, azimuth=-60, zlabel="membership d
     if title:
         ax.set_title(title, fontsize="medium")
     if drew_net and net_legend:
-        handles.append(Line2D([], [], color=style.NET_COLOR, lw=1.5, label="control net"))
+        handles.append(
+            Line2D([], [], color=style.NET_COLOR, lw=1.5, label="control net")
+        )
     if handles:
         ax.legend(handles=handles, loc="upper left", fontsize="small")
     return ax
@@ -380,24 +555,61 @@ def plot_triple_cube(report=None, ax=None, regions=True, elev=18, azim=-130):
     >>> import matplotlib.pyplot as plt; plt.close(ax.figure)
     """
     ax = axes3d(ax, figsize=(5.2, 4.6))
-    corners = np.array([[a, b, c] for a in (0, 1) for b in (0, 1) for c in (0, 1)], dtype=float)
+    corners = np.array(
+        [[a, b, c] for a in (0, 1) for b in (0, 1) for c in (0, 1)], dtype=float
+    )
     for p in corners:
         for q in corners:
             if np.sum(np.abs(p - q)) == 1 and tuple(p) < tuple(q):
                 ax.plot(*zip(p, q), color="0.6", lw=1)
     if regions:
-        tri = Poly3DCollection([[(1, 0, 0), (0, 1, 0), (0, 0, 1)]], alpha=0.25, facecolor="#AA3377",
-                               edgecolor="#AA3377")
+        tri = Poly3DCollection(
+            [[(1, 0, 0), (0, 1, 0), (0, 0, 1)]],
+            alpha=0.25,
+            facecolor="#AA3377",
+            edgecolor="#AA3377",
+        )
         ax.add_collection3d(tri)
-        ax.plot([1, 0], [0, 0], [0, 1], color="#EE7733", lw=4, label="fuzzy: T + F = 1, I = 0")
-        ax.plot([], [], color="#AA3377", lw=6, alpha=0.4, label="intuitionistic: I = 1 - T - F")
+        ax.plot(
+            [1, 0],
+            [0, 0],
+            [0, 1],
+            color="#EE7733",
+            lw=4,
+            label="fuzzy: T + F = 1, I = 0",
+        )
+        ax.plot(
+            [],
+            [],
+            color="#AA3377",
+            lw=6,
+            alpha=0.4,
+            label="intuitionistic: I = 1 - T - F",
+        )
         ax.plot([], [], color="0.6", lw=1, label="neutrosophic: the whole cube")
     if report is not None:
-        colour = "#EE7733" if report.fuzzy else "#AA3377" if report.intuitionistic else "black"
+        colour = (
+            "#EE7733"
+            if report.fuzzy
+            else "#AA3377"
+            if report.intuitionistic
+            else "black"
+        )
         t, i, f = report.truth, report.indeterminacy, report.falsity
         ax.plot([t, t], [i, i], [0, f], color=colour, lw=1, ls=":")
-        ax.scatter([t], [i], [f], s=80, color=colour, depthshade=False, edgecolor="white", zorder=5)
-        ax.set_title(f"({t:g}, {i:g}, {f:g}): " + ", ".join(report.kinds), fontsize="medium")
+        ax.scatter(
+            [t],
+            [i],
+            [f],
+            s=80,
+            color=colour,
+            depthshade=False,
+            edgecolor="white",
+            zorder=5,
+        )
+        ax.set_title(
+            f"({t:g}, {i:g}, {f:g}): " + ", ".join(report.kinds), fontsize="medium"
+        )
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
     ax.set_zlim(0, 1)
@@ -445,46 +657,101 @@ def plot_explorer(state, ax=None, n=33, elevation=25, azimuth=-60, highlight=Tru
     inside = ((uc > u0) & (uc < u1))[:, None] & ((wc > w0) & (wc < w1))[None, :]
     i, j = state.point
     several = len(state.memberships) > 1
-    ax.computed_zorder = several  # one surface: draw in call order, so the net and the star stay visible
+    ax.computed_zorder = (
+        several  # one surface: draw in call order, so the net and the star stay visible
+    )
     for field in state.memberships:
         base = style.COLORS[field]
         if highlight:
-
             colours = np.empty(inside.shape + (4,))
             colours[...] = to_rgba(base, 0.35 if several else 0.45)
             colours[inside] = to_rgba(base, 0.95)
             # one colour at creation, then all face colours at once: much faster than
             # facecolors=, which matplotlib converts face by face (faces are row-major)
-            surf = ax.plot_surface(grid.x, grid.y, grid[field], color=base, shade=False, linewidth=0.1)
+            surf = ax.plot_surface(
+                grid.x, grid.y, grid[field], color=base, shade=False, linewidth=0.1
+            )
             surf.set_facecolor(colours.reshape(-1, 4))
             plot_net(surface.net, field, ax=ax)
         else:
-            plot_surface(surface, field, ax=ax, grid=grid, alpha=0.6 if several else 0.75)
+            plot_surface(
+                surface, field, ax=ax, grid=grid, alpha=0.6 if several else 0.75
+            )
         if highlight:
             a0, a1 = np.searchsorted(u, [u0, u1])
             b0, b1 = np.searchsorted(w, [w0, w1])
             a1, b1 = min(a1, u.size - 1), min(b1, w.size - 1)
             z = grid[field]
-            rim = [(slice(a0, a1 + 1), b0), (a1, slice(b0, b1 + 1)), (slice(a0, a1 + 1), b1), (a0, slice(b0, b1 + 1))]
-            ax.add_collection3d(Line3DCollection(  # the outline of the influenced patch, one artist
-                [np.column_stack([grid.x[idx], grid.y[idx], z[idx]]) for idx in rim], colors=style.HIGHLIGHT, linewidths=1.6))
+            rim = [
+                (slice(a0, a1 + 1), b0),
+                (a1, slice(b0, b1 + 1)),
+                (slice(a0, a1 + 1), b1),
+                (a0, slice(b0, b1 + 1)),
+            ]
+            ax.add_collection3d(
+                Line3DCollection(  # the outline of the influenced patch, one artist
+                    [
+                        np.column_stack([grid.x[idx], grid.y[idx], z[idx]])
+                        for idx in rim
+                    ],
+                    colors=style.HIGHLIGHT,
+                    linewidths=1.6,
+                )
+            )
             p = surface.net
-            ax.scatter([p.x[i, j]], [p.y[i, j]], [p.field(field)[i, j]], marker="*", s=260, color=style.HIGHLIGHT,
-                       edgecolor="white", depthshade=False, zorder=6)
+            ax.scatter(
+                [p.x[i, j]],
+                [p.y[i, j]],
+                [p.field(field)[i, j]],
+                marker="*",
+                s=260,
+                color=style.HIGHLIGHT,
+                edgecolor="white",
+                depthshade=False,
+                zorder=6,
+            )
     ax.set_zlim(0.0, 1.0)
-    ax.set_zlabel("membership degree" if several else style.LABELS[state.memberships[0]])
+    ax.set_zlabel(
+        "membership degree" if several else style.LABELS[state.memberships[0]]
+    )
     ax.view_init(elev=elevation, azim=azimuth)
     if several:
-        handles = [Line2D([], [], color=style.COLORS[f], lw=6, alpha=0.7, label=style.LABELS[f])
-                   for f in state.memberships]
+        handles = [
+            Line2D(
+                [], [], color=style.COLORS[f], lw=6, alpha=0.7, label=style.LABELS[f]
+            )
+            for f in state.memberships
+        ]
         if highlight:
-            handles.append(Line2D([], [], color=style.HIGHLIGHT, lw=1.6, label=f"influenced by P[{i}, {j}]"))
+            handles.append(
+                Line2D(
+                    [],
+                    [],
+                    color=style.HIGHLIGHT,
+                    lw=1.6,
+                    label=f"influenced by P[{i}, {j}]",
+                )
+            )
         ax.legend(handles=handles, loc="upper left", fontsize="small")
     elif highlight:
-        ax.legend(handles=[Line2D([], [], color=style.HIGHLIGHT, lw=1.6, label=f"influenced by P[{i}, {j}]")],
-                  loc="upper left", fontsize="small")
-    ax.set_title(f"{', '.join(state.memberships)}: order_u = {surface.order_u}, order_w = {surface.order_w}, "
-                 f"{state.knot_kind} knots", fontsize="medium")
+        ax.legend(
+            handles=[
+                Line2D(
+                    [],
+                    [],
+                    color=style.HIGHLIGHT,
+                    lw=1.6,
+                    label=f"influenced by P[{i}, {j}]",
+                )
+            ],
+            loc="upper left",
+            fontsize="small",
+        )
+    ax.set_title(
+        f"{', '.join(state.memberships)}: order_u = {surface.order_u}, order_w = {surface.order_w}, "
+        f"{state.knot_kind} knots",
+        fontsize="medium",
+    )
     return ax
 
 
@@ -506,8 +773,14 @@ def plot_curve_state(state, fig=None, selected=None, memberships=True):
     """
     if fig is None:
         fig = plt.figure(figsize=(11, 4.8))
-    grid = fig.add_gridspec(2, 2, hspace=0.45)  # room for "basis functions" below the membership ticks
-    plane, mem, bas = fig.add_subplot(grid[:, 0]), fig.add_subplot(grid[0, 1]), fig.add_subplot(grid[1, 1])
+    grid = fig.add_gridspec(
+        2, 2, hspace=0.45
+    )  # room for "basis functions" below the membership ticks
+    plane, mem, bas = (
+        fig.add_subplot(grid[:, 0]),
+        fig.add_subplot(grid[0, 1]),
+        fig.add_subplot(grid[1, 1]),
+    )
     poly, v, t = state.polygon, state.values, state.t
     plane.plot(poly.x, poly.y, color=style.NET_COLOR, lw=1.2)
     plane.plot(poly.x, poly.y, "o", color="0.2", ms=7, mec="white")
@@ -517,13 +790,28 @@ def plot_curve_state(state, fig=None, selected=None, memberships=True):
     if memberships:
         for f in MEMBERSHIP_NAMES:
             mem.plot(state.greville, poly.field(f), color=style.NET_COLOR, lw=0.8)
-            mem.plot(state.greville, poly.field(f), ls="none", marker=style.MARKERS[f], color=style.COLORS[f],
-                     mec="white")
-            mem.plot(t, v[f], color=style.COLORS[f], ls=style.LINESTYLES[f], lw=2, label=style.LABELS[f])
+            mem.plot(
+                state.greville,
+                poly.field(f),
+                ls="none",
+                marker=style.MARKERS[f],
+                color=style.COLORS[f],
+                mec="white",
+            )
+            mem.plot(
+                t,
+                v[f],
+                color=style.COLORS[f],
+                ls=style.LINESTYLES[f],
+                lw=2,
+                label=style.LABELS[f],
+            )
         mem.legend(fontsize="small", ncol=3, loc="upper center")
     mem.set(title="memberships along the curve", ylim=(-0.05, 1.05), xlim=(t[0], t[-1]))
     for i in range(state.N.shape[1]):
         thick = i == selected
-        bas.plot(t, state.N[:, i], color="k" if thick else "0.6", lw=2.5 if thick else 1)
+        bas.plot(
+            t, state.N[:, i], color="k" if thick else "0.6", lw=2.5 if thick else 1
+        )
     bas.set(title="basis functions", ylim=(-0.05, 1.05), xlim=(t[0], t[-1]), xlabel="t")
     return [plane, mem, bas]

@@ -53,6 +53,7 @@ Stable hooks (for the browser test and for styling), all added here:
   code; ``box.state`` is the state drawn, ``box.message`` the message line,
   ``box.view`` the live view (when there is one).
 """
+
 from ..basis_setup import KNOT_KINDS, BasisState, basis_state, default_interior
 from ..explore import (
     EXPLORER_MEMBERSHIPS,

@@ -1,4 +1,5 @@
 """Shared plumbing: see :mod:`nblib.widgets`."""
+
 from __future__ import annotations
 
 import html
@@ -12,18 +13,28 @@ from ..plot import figure_png as _figure_png
 from .views import LiveBox
 
 # -- the builders' argument checks (generic ones: _checks; these only add the widgets' own shapes) --------
-MAX_DRAWN = 2_000  # grid lines or parameters a builder draws along one direction at most
+MAX_DRAWN = (
+    2_000  # grid lines or parameters a builder draws along one direction at most
+)
 
 
 def _pair(value, name):
     """``value`` as a tuple of two entries (a point ``(i, j)``, a range ``(lo, hi)``), not yet checked."""
-    if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or not hasattr(value, "__getitem__"):
-        raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); "
-                        f"expected a pair of two values")
+    if (
+        isinstance(value, (str, bytes))
+        or not hasattr(value, "__len__")
+        or not hasattr(value, "__getitem__")
+    ):
+        raise TypeError(
+            f"{name} = {_checks._describe(value)} ({type(value).__name__}); "
+            f"expected a pair of two values"
+        )
     if len(value) != 2:
         entries = "entry" if len(value) == 1 else "entries"
-        raise ValueError(f"{name} = {_checks._describe(value)} has {len(value)} {entries}; "
-                         f"expected a pair of two values")
+        raise ValueError(
+            f"{name} = {_checks._describe(value)} has {len(value)} {entries}; "
+            f"expected a pair of two values"
+        )
     return value[0], value[1]
 
 
@@ -71,22 +82,28 @@ def _inside(value, bounds, name, range_name):
     """Raise unless ``bounds[0] <= value <= bounds[1]`` (a slider would clip the value silently)."""
     lo, hi = bounds
     if not lo <= value <= hi:
-        raise ValueError(f"{name} = {value!r} is outside {range_name} = ({lo!r}, {hi!r}); "
-                         f"expected {lo!r} <= {name} <= {hi!r}")
+        raise ValueError(
+            f"{name} = {value!r} is outside {range_name} = ({lo!r}, {hi!r}); "
+            f"expected {lo!r} <= {name} <= {hi!r}"
+        )
     return value
 
 
 def _flag(value, name):
     """A bool (``True``/``False``, numpy's too); anything else, e.g. the string ``"no"``, is a TypeError."""
     if not isinstance(value, (bool, np.bool_)):
-        raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected True or False")
+        raise TypeError(
+            f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected True or False"
+        )
     return bool(value)
 
 
 def _label(value, name):
     """A non-empty string (a label drawn in a title or an axis)."""
     if not isinstance(value, str):
-        raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected a string")
+        raise TypeError(
+            f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected a string"
+        )
     if not value.strip():
         raise ValueError(f"{name} = {value!r} is empty; expected a label")
     return value
@@ -100,7 +117,9 @@ def _count(value, name, minimum=2, maximum=MAX_DRAWN):
 def _instance(value, name, cls, what):
     """``value`` if it is a ``cls``; else a TypeError saying ``what`` is expected."""
     if not isinstance(value, cls):
-        raise TypeError(f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected {what}")
+        raise TypeError(
+            f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected {what}"
+        )
     return value
 
 
@@ -133,7 +152,11 @@ def _plot_widget():
 
 def _set_message(msg, text):
     """Show ``text`` (an error in words) in the message widget; '' clears it."""
-    msg.value = "" if not text else f'<span style="color:{style.ERROR_COLOR}">{html.escape(str(text))}</span>'
+    msg.value = (
+        ""
+        if not text
+        else f'<span style="color:{style.ERROR_COLOR}">{html.escape(str(text))}</span>'
+    )
 
 
 def _describe(exc):
@@ -183,7 +206,12 @@ class _Controller:
 
     def __init__(self, controls, compute, render, message, on_accept=None):
         self.controls = {}
-        self.compute, self.render, self.message, self.on_accept = compute, render, message, on_accept
+        self.compute, self.render, self.message, self.on_accept = (
+            compute,
+            render,
+            message,
+            on_accept,
+        )
         self.busy = False
         self.state = None
         self.changed_name = None
@@ -200,6 +228,7 @@ class _Controller:
         def changed(change):
             if not self.busy and self.controls.get(name) is change["owner"]:
                 self.update(name)
+
         return changed
 
     def unwatch(self, name):
@@ -259,5 +288,3 @@ def _box(children, cls, controls, message, png, **extra):
     for name, value in extra.items():
         setattr(box, name, value)
     return box
-
-

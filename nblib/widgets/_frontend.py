@@ -28,13 +28,14 @@ upstream added the timeout on purpose (manzt/anywidget#828), so the fix is on ou
 
 The kernel side (the watchdog that falls back to the stored picture) is :class:`nblib.widgets.views.LiveBox`.
 """
+
 from __future__ import annotations
 
 import functools
 import hashlib
 import pathlib
 
-__all__ = ["LOADER_ESM", "FigureWidget", "plotly_bundle"]
+__all__ = ["LOADER_ESM", "FigureWidget", "plotly_bundle"]  # noqa: F822 (FigureWidget: module __getattr__)
 
 LOADER_ESM = r"""
 const PY2JS = ["_py2js_addTraces", "_py2js_deleteTraces", "_py2js_moveTraces", "_py2js_restyle",
@@ -131,7 +132,11 @@ def plotly_bundle() -> tuple[str, str]:
     from plotly.basewidget import BaseFigureWidget
 
     esm = BaseFigureWidget._esm
-    text = pathlib.Path(esm).read_text(encoding="utf-8") if isinstance(esm, pathlib.Path) else str(esm)
+    text = (
+        pathlib.Path(esm).read_text(encoding="utf-8")
+        if isinstance(esm, pathlib.Path)
+        else str(esm)
+    )
     return text, hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
 
 
@@ -161,10 +166,16 @@ def _figure_widget_class():
         @staticmethod
         def _remove_overlapping_props(input_data, delta_data, prop_path=()):
             if isinstance(input_data, dict) and isinstance(delta_data, dict):
-                for k in [k for k, v in delta_data.items()
-                          if isinstance(v, dict) and isinstance(input_data.get(k), (np.ndarray, list, tuple))]:
+                for k in [
+                    k
+                    for k, v in delta_data.items()
+                    if isinstance(v, dict)
+                    and isinstance(input_data.get(k), (np.ndarray, list, tuple))
+                ]:
                     delta_data.pop(k)
-            return BaseFigureWidget._remove_overlapping_props(input_data, delta_data, prop_path)
+            return BaseFigureWidget._remove_overlapping_props(
+                input_data, delta_data, prop_path
+            )
 
     return FigureWidget
 

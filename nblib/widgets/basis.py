@@ -1,4 +1,5 @@
 """03: basis functions: see :mod:`nblib.widgets`."""
+
 from __future__ import annotations
 
 import html
@@ -23,7 +24,9 @@ from ._controller import (
 MAX_BASIS = 40  # basis functions drawn in one picture at most (more are a blur)
 
 
-def basis_explorer(order=3, n_ctrl=4, kind="clamped", interior=None, name="N", param="u", max_ctrl=8):
+def basis_explorer(
+    order=3, n_ctrl=4, kind="clamped", interior=None, name="N", param="u", max_ctrl=8
+):
     """Order, knot kind and knots of a B-spline basis; plots every ``N_{i,order}``.
 
     Controls: ``order`` and ``n_ctrl`` sliders, the knot kind
@@ -75,21 +78,51 @@ def basis_explorer(order=3, n_ctrl=4, kind="clamped", interior=None, name="N", p
     first_guess = basis_state(order, n_ctrl, kind, interior, max_ctrl=max_ctrl)
     message, status, out = _message_widget(), _status_widget(), _plot_widget()
     fixed = {
-        "order": widgets.IntSlider(value=first_guess.order, min=1, max=max_ctrl, description="order",
-                                   continuous_update=False),
-        "n_ctrl": widgets.IntSlider(value=first_guess.n_ctrl, min=1, max=max_ctrl, description="n_ctrl",
-                                    continuous_update=False),
-        "kind": widgets.ToggleButtons(options=KNOT_KINDS, value=first_guess.kind, description="knots"),
+        "order": widgets.IntSlider(
+            value=first_guess.order,
+            min=1,
+            max=max_ctrl,
+            description="order",
+            continuous_update=False,
+        ),
+        "n_ctrl": widgets.IntSlider(
+            value=first_guess.n_ctrl,
+            min=1,
+            max=max_ctrl,
+            description="n_ctrl",
+            continuous_update=False,
+        ),
+        "kind": widgets.ToggleButtons(
+            options=KNOT_KINDS, value=first_guess.kind, description="knots"
+        ),
     }
     fixed["kind"].style.button_width = "80px"
     knot_box = widgets.VBox([])
-    start_interior = (first_guess.interior if first_guess.kind == "custom"
-                      else default_interior(first_guess.n_ctrl, first_guess.order))
-    box = _box([widgets.HBox([widgets.VBox([fixed["order"], fixed["n_ctrl"]]), fixed["kind"]]), knot_box, status,
-                message, out], "nblib-basis", fixed, message, png=lambda: out._nblib_png())
+    start_interior = (
+        first_guess.interior
+        if first_guess.kind == "custom"
+        else default_interior(first_guess.n_ctrl, first_guess.order)
+    )
+    box = _box(
+        [
+            widgets.HBox(
+                [widgets.VBox([fixed["order"], fixed["n_ctrl"]]), fixed["kind"]]
+            ),
+            knot_box,
+            status,
+            message,
+            out,
+        ],
+        "nblib-basis",
+        fixed,
+        message,
+        png=lambda: out._nblib_png(),
+    )
 
     def knot_values(values):
-        keys = sorted((k for k in values if k.startswith("knot_")), key=lambda k: int(k[5:]))
+        keys = sorted(
+            (k for k in values if k.startswith("knot_")), key=lambda k: int(k[5:])
+        )
         return tuple(values[k] for k in keys)
 
     def compute(order, n_ctrl, kind, **knots):
@@ -97,14 +130,18 @@ def basis_explorer(order=3, n_ctrl=4, kind="clamped", interior=None, name="N", p
         inner = knot_values(knots) if ctl.state is not None else start_interior
         if len(inner) != n - o and n >= o:
             inner = default_interior(n, o)
-        return basis_state(o, n, kd, inner if kd == "custom" else None, max_ctrl=max_ctrl)
+        return basis_state(
+            o, n, kd, inner if kd == "custom" else None, max_ctrl=max_ctrl
+        )
 
     def render(s):
         fig = Figure(figsize=(7.5, 3.4))
         ax = fig.add_subplot()
         plot_basis(list(s.knots), s.order, ax=ax, name=name, param=param)
         ax.set_ylim(-0.05, 1.05)
-        ax.set_title(f"${name}_{{i,{s.order}}}({param})$, {s.kind} knots", fontsize="medium")
+        ax.set_title(
+            f"${name}_{{i,{s.order}}}({param})$, {s.kind} knots", fontsize="medium"
+        )
         status.value = html.escape(s.text)
         _show(out, fig)
 
@@ -113,14 +150,23 @@ def basis_explorer(order=3, n_ctrl=4, kind="clamped", interior=None, name="N", p
         wanted = s.interior if s.kind == "custom" else ()
         have = [k for k in ctl.controls if k.startswith("knot_")]
         if s.kind == "custom" and len(have) == len(wanted):
-            ctl.set_quietly({k: v for k, v in zip(sorted(have, key=lambda k: int(k[5:])), wanted)})
+            ctl.set_quietly(
+                {k: v for k, v in zip(sorted(have, key=lambda k: int(k[5:])), wanted)}
+            )
             return
         for k in have:
             ctl.unwatch(k).close()
         sliders = []
         for a, v in enumerate(wanted, start=s.order):
-            w = widgets.FloatSlider(value=v, min=0.0, max=1.0, step=0.01, description=f"t_{a}",
-                                    continuous_update=False, readout_format=".2f")
+            w = widgets.FloatSlider(
+                value=v,
+                min=0.0,
+                max=1.0,
+                step=0.01,
+                description=f"t_{a}",
+                continuous_update=False,
+                readout_format=".2f",
+            )
             ctl.watch(f"knot_{a}", w)
             sliders.append(w)
         knot_box.children = tuple(sliders)
@@ -134,5 +180,3 @@ def basis_explorer(order=3, n_ctrl=4, kind="clamped", interior=None, name="N", p
     ctl = _Controller(fixed, compute, render, message, on_accept=accepted)
     ctl.start()
     return box
-
-

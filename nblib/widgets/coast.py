@@ -1,4 +1,5 @@
 """13: the coast rule: see :mod:`nblib.widgets`."""
+
 from __future__ import annotations
 
 import html
@@ -29,9 +30,11 @@ _COAST_CONTROLS = (
 def _coast_summary(memberships):
     """One line about a rule's result: shares of the map by membership thresholds."""
     m = memberships
-    return (f"truth >= 0.8 on {np.mean(m.truth >= 0.8):.0%} of the grid points, "
-            f"falsity >= 0.8 on {np.mean(m.falsity >= 0.8):.0%}, "
-            f"indeterminacy >= 0.5 on {np.mean(m.indeterminacy >= 0.5):.0%}")
+    return (
+        f"truth >= 0.8 on {np.mean(m.truth >= 0.8):.0%} of the grid points, "
+        f"falsity >= 0.8 on {np.mean(m.falsity >= 0.8):.0%}, "
+        f"indeterminacy >= 0.5 on {np.mean(m.indeterminacy >= 0.5):.0%}"
+    )
 
 
 def _coast_figure(grid, memberships):
@@ -43,9 +46,13 @@ def _coast_figure(grid, memberships):
     return fig
 
 
-def coast_explorer(grid=None, depth_scale=SEA_RULE_DEFAULTS["depth_scale"],
-                   height_scale=SEA_RULE_DEFAULTS["height_scale"], reach=SEA_RULE_DEFAULTS["reach"],
-                   flag_indeterminacy=SEA_RULE_DEFAULTS["flag_indeterminacy"]):
+def coast_explorer(
+    grid=None,
+    depth_scale=SEA_RULE_DEFAULTS["depth_scale"],
+    height_scale=SEA_RULE_DEFAULTS["height_scale"],
+    reach=SEA_RULE_DEFAULTS["reach"],
+    flag_indeterminacy=SEA_RULE_DEFAULTS["flag_indeterminacy"],
+):
     """The parameters of the rule "this place is sea" as four number fields, and its three membership maps.
 
     Every accepted change recomputes :func:`nblib.geodata.sea_memberships`
@@ -94,28 +101,57 @@ def coast_explorer(grid=None, depth_scale=SEA_RULE_DEFAULTS["depth_scale"],
     """
     from ..geodata import ElevationGrid, load_topobathy, sea_memberships
 
-    grid = load_topobathy() if grid is None else _instance(
-        grid, "grid", ElevationGrid, "an ElevationGrid (nblib.geodata.elevation_grid or load_topobathy)")
-    initial = {"depth_scale": depth_scale, "height_scale": height_scale, "reach": reach,
-               "flag_indeterminacy": flag_indeterminacy}
+    grid = (
+        load_topobathy()
+        if grid is None
+        else _instance(
+            grid,
+            "grid",
+            ElevationGrid,
+            "an ElevationGrid (nblib.geodata.elevation_grid or load_topobathy)",
+        )
+    )
+    initial = {
+        "depth_scale": depth_scale,
+        "height_scale": height_scale,
+        "reach": reach,
+        "flag_indeterminacy": flag_indeterminacy,
+    }
 
     def compute(**values):
         return sea_memberships(grid.height, **values)
 
-    compute(**initial)  # a bad start raises the library's own error before anything is built
-    controls = {key: widgets.FloatText(value=float(initial[key]), description=label, continuous_update=False,
-                                       layout=widgets.Layout(width="230px"))
-                for key, label in _COAST_CONTROLS}
+    compute(
+        **initial
+    )  # a bad start raises the library's own error before anything is built
+    controls = {
+        key: widgets.FloatText(
+            value=float(initial[key]),
+            description=label,
+            continuous_update=False,
+            layout=widgets.Layout(width="230px"),
+        )
+        for key, label in _COAST_CONTROLS
+    }
     for w in controls.values():
         w.style.description_width = "120px"
     message, status, out = _message_widget(), _status_widget(), _plot_widget()
-    box = _box([widgets.HBox(list(controls.values())), status, message, out], "nblib-coast", controls, message,
-               png=lambda: out._nblib_png(), status=status, plot=out)
+    box = _box(
+        [widgets.HBox(list(controls.values())), status, message, out],
+        "nblib-coast",
+        controls,
+        message,
+        png=lambda: out._nblib_png(),
+        status=status,
+        plot=out,
+    )
 
     def render(memberships):
         _show(out, _coast_figure(grid, memberships))
         status.value = html.escape(_coast_summary(memberships))
 
-    ctl = _Controller(controls, compute, render, message, on_accept=lambda m: setattr(box, "state", m))
+    ctl = _Controller(
+        controls, compute, render, message, on_accept=lambda m: setattr(box, "state", m)
+    )
     ctl.start()
     return box

@@ -1,4 +1,5 @@
 """05: the curve editor: see :mod:`nblib.widgets`."""
+
 from __future__ import annotations
 
 import html
@@ -30,9 +31,13 @@ MIN_HEIGHT, MAX_HEIGHT = 200, 4000  # pixels of the view
 def _example_polygon():
     from ..curve import ControlPolygon
 
-    return ControlPolygon(x=[0.0, 1.0, 2.5, 4.0, 5.0], y=[0.0, 2.0, 2.5, 1.0, 2.0],
-                          truth=[0.9, 0.7, 0.5, 0.3, 0.2], indeterminacy=[0.1, 0.3, 0.4, 0.3, 0.1],
-                          falsity=[0.0, 0.2, 0.4, 0.6, 0.8])
+    return ControlPolygon(
+        x=[0.0, 1.0, 2.5, 4.0, 5.0],
+        y=[0.0, 2.0, 2.5, 1.0, 2.0],
+        truth=[0.9, 0.7, 0.5, 0.3, 0.2],
+        indeterminacy=[0.1, 0.3, 0.4, 0.3, 0.1],
+        falsity=[0.0, 0.2, 0.4, 0.6, 0.8],
+    )
 
 
 def _as_polygon(polygon):
@@ -46,17 +51,23 @@ def _as_polygon(polygon):
     if isinstance(polygon, ControlPolygon):
         return polygon
     if not isinstance(polygon, (list, tuple, np.ndarray)):
-        raise TypeError(f"polygon = {_checks._describe(polygon)} ({type(polygon).__name__}); expected a "
-                        f"ControlPolygon, an NBSplineCurve or an (n, 2) array of points")
+        raise TypeError(
+            f"polygon = {_checks._describe(polygon)} ({type(polygon).__name__}); expected a "
+            f"ControlPolygon, an NBSplineCurve or an (n, 2) array of points"
+        )
     pts = _checks.reals(polygon, "polygon", ndim=2)
     if pts.shape[1:] != (2,) or not pts.shape[0]:
-        raise ValueError(f"polygon has shape {pts.shape}; expected a ControlPolygon, an NBSplineCurve or an "
-                         f"(n, 2) array of points with n >= 1")
+        raise ValueError(
+            f"polygon has shape {pts.shape}; expected a ControlPolygon, an NBSplineCurve or an "
+            f"(n, 2) array of points with n >= 1"
+        )
     half = [0.5] * len(pts)
     return ControlPolygon(pts[:, 0], pts[:, 1], half, half, half)
 
 
-def curve_editor(polygon=None, order=3, knots="clamped", memberships=True, n=201, height=560):
+def curve_editor(
+    polygon=None, order=3, knots="clamped", memberships=True, n=201, height=560
+):
     """Drag the control points of a neutrosophic B-spline curve; the curve and its basis follow (notebook 05).
 
     The view (:class:`nblib.widgets.views.CurveView`, plotly) has three panels:
@@ -133,13 +144,31 @@ def curve_editor(polygon=None, order=3, knots="clamped", memberships=True, n=201
     message, status = _message_widget(), _status_widget()
     view = CurveView(n_ctrl, height=height, memberships=memberships)
     controls = {
-        "order": widgets.IntSlider(value=first.order, min=1, max=n_ctrl, description="order",
-                                   continuous_update=False),
-        "knots": widgets.ToggleButtons(options=KNOT_KINDS, value=knots, description="knots"),
+        "order": widgets.IntSlider(
+            value=first.order,
+            min=1,
+            max=n_ctrl,
+            description="order",
+            continuous_update=False,
+        ),
+        "knots": widgets.ToggleButtons(
+            options=KNOT_KINDS, value=knots, description="knots"
+        ),
     }
     controls["knots"].style.button_width = "80px"
-    box = _box([widgets.HBox([controls["order"], controls["knots"]]), status, message, view.figure], "nblib-curve",
-               controls, message, png=view.static_png, view=view)
+    box = _box(
+        [
+            widgets.HBox([controls["order"], controls["knots"]]),
+            status,
+            message,
+            view.figure,
+        ],
+        "nblib-curve",
+        controls,
+        message,
+        png=view.static_png,
+        view=view,
+    )
     current = {"polygon": poly, "selected": None}
 
     def compute(order, knots):
@@ -149,7 +178,9 @@ def curve_editor(polygon=None, order=3, knots="clamped", memberships=True, n=201
         view.draw(state, selected=current["selected"])
         status.value = html.escape(state.text)
 
-    ctl = _Controller(controls, compute, render, message, on_accept=lambda s: setattr(box, "state", s))
+    ctl = _Controller(
+        controls, compute, render, message, on_accept=lambda s: setattr(box, "state", s)
+    )
 
     def move(kind, i, x=None, y=None):
         """Move a handle as a drag does; True if accepted (else the message says why, nothing changes)."""
@@ -158,12 +189,22 @@ def curve_editor(polygon=None, order=3, knots="clamped", memberships=True, n=201
             p = state.polygon
             kind = _checks.choice(kind, "kind", ("point", *MEMBERSHIP_NAMES))
             i = _checks.index(i, "i", len(p))
-            x = None if x is None else _checks.real(x, f"x[{i}]")               # named as the polygon's entry
-            y = None if y is None else _checks.real(y, f"{'y' if kind == 'point' else kind}[{i}]")
+            x = (
+                None if x is None else _checks.real(x, f"x[{i}]")
+            )  # named as the polygon's entry
+            y = (
+                None
+                if y is None
+                else _checks.real(y, f"{'y' if kind == 'point' else kind}[{i}]")
+            )
             if kind == "point":
-                edited = p.replace("x", i, p.x[i] if x is None else x).replace("y", i, p.y[i] if y is None else y)
+                edited = p.replace("x", i, p.x[i] if x is None else x).replace(
+                    "y", i, p.y[i] if y is None else y
+                )
             else:
-                edited = p.replace(kind, i, float(p.field(kind)[i]) if y is None else round(y, 4))
+                edited = p.replace(
+                    kind, i, float(p.field(kind)[i]) if y is None else round(y, 4)
+                )
             new = curve_state(edited, state.order, state.knot_kind, n)
             current["selected"] = int(i)
             render(new)
@@ -179,5 +220,3 @@ def curve_editor(polygon=None, order=3, knots="clamped", memberships=True, n=201
     box.move = move
     ctl.start()
     return box
-
-

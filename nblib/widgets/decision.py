@@ -1,4 +1,5 @@
 """15: decisions: see :mod:`nblib.widgets`."""
+
 from __future__ import annotations
 
 import html
@@ -67,27 +68,81 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
     base = first.surface
     n_rows, n_cols = base.net.shape
     g0 = score_surface(base, *base.params(n))
-    clim = (float(np.floor(g0.score.min() * 10 - 1) / 10), float(np.ceil(g0.score.max() * 10 + 1) / 10))
-    layers = (Layer("surface", "score", "score", cmap="Viridis", clim=clim, opacity=0.95),
-              Layer("lines", "score", "score net", "#737373", net=True),
-              Layer("points", "score", "control scores", "#333333", net=True, size=4, legend=True),
-              Layer("points", "score", "edited point", style.HIGHLIGHT, marker="cross", size=10, legend=True))
-    view = MembershipView(fields=(), zlabel="score", zrange=None, net=False, extra=layers, height=520)
-    view.figure.layout.legend.itemsizing = "constant"  # legend markers at a readable size, not the traces' 4 px
+    clim = (
+        float(np.floor(g0.score.min() * 10 - 1) / 10),
+        float(np.ceil(g0.score.max() * 10 + 1) / 10),
+    )
+    layers = (
+        Layer("surface", "score", "score", cmap="Viridis", clim=clim, opacity=0.95),
+        Layer("lines", "score", "score net", "#737373", net=True),
+        Layer(
+            "points",
+            "score",
+            "control scores",
+            "#333333",
+            net=True,
+            size=4,
+            legend=True,
+        ),
+        Layer(
+            "points",
+            "score",
+            "edited point",
+            style.HIGHLIGHT,
+            marker="cross",
+            size=10,
+            legend=True,
+        ),
+    )
+    view = MembershipView(
+        fields=(), zlabel="score", zrange=None, net=False, extra=layers, height=520
+    )
+    view.figure.layout.legend.itemsizing = (
+        "constant"  # legend markers at a readable size, not the traces' 4 px
+    )
     message, status = _message_widget(), _status_widget()
     controls = {
-        "point": widgets.Dropdown(options=[(f"P[{i},{j}]", (i, j)) for i in range(n_rows) for j in range(n_cols)],
-                                  value=tuple(point), description="point"),
-        "indeterminacy": widgets.FloatSlider(value=float(base.net.indeterminacy[point]), min=0.0, max=1.0,
-                                             step=0.05, description="I", continuous_update=False),
-        "key": widgets.ToggleButtons(options=("score", "accuracy"), value=key, description="rank by"),
+        "point": widgets.Dropdown(
+            options=[
+                (f"P[{i},{j}]", (i, j)) for i in range(n_rows) for j in range(n_cols)
+            ],
+            value=tuple(point),
+            description="point",
+        ),
+        "indeterminacy": widgets.FloatSlider(
+            value=float(base.net.indeterminacy[point]),
+            min=0.0,
+            max=1.0,
+            step=0.05,
+            description="I",
+            continuous_update=False,
+        ),
+        "key": widgets.ToggleButtons(
+            options=("score", "accuracy"), value=key, description="rank by"
+        ),
     }
-    box = _box([widgets.HBox([controls["point"], controls["indeterminacy"]]), controls["key"], status, message,
-                view.figure], "nblib-decision", controls, message, png=view.static_png, view=view)
+    box = _box(
+        [
+            widgets.HBox([controls["point"], controls["indeterminacy"]]),
+            controls["key"],
+            status,
+            message,
+            view.figure,
+        ],
+        "nblib-decision",
+        controls,
+        message,
+        png=view.static_png,
+        view=view,
+    )
 
     def compute(point, indeterminacy, key):
         i, j = point
-        value = float(base.net.indeterminacy[i, j]) if ctl.changed_name == "point" else indeterminacy
+        value = (
+            float(base.net.indeterminacy[i, j])
+            if ctl.changed_name == "point"
+            else indeterminacy
+        )
         return decision_state(base, i, j, value, key, n_regions)
 
     def render(state):
@@ -101,7 +156,9 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
         with view.batch():
             view.set_layer("score", g.x, g.y, g.score)
             view.set_layer("score net", *net_lines(net.x, net.y, sc))
-            view.set_layer("control scores", np.ravel(net.x), np.ravel(net.y), np.ravel(sc))
+            view.set_layer(
+                "control scores", np.ravel(net.x), np.ravel(net.y), np.ravel(sc)
+            )
             view.set_layer("edited point", [net.x[i, j]], [net.y[i, j]], [sc[i, j]])
             view.title = f"score surface; ranked by {state.key}: best region {state.ranking.best.index}"
         status.value = html.escape(state.text)
@@ -114,5 +171,3 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
     ctl = _Controller(controls, compute, render, message, on_accept=accepted)
     ctl.start()
     return box
-
-

@@ -1,4 +1,5 @@
 """12: a fitted survey: see :mod:`nblib.widgets`."""
+
 from __future__ import annotations
 
 import html
@@ -20,8 +21,20 @@ from ._controller import (
 from .views import MembershipView
 
 
-def fit_explorer(x, y, truth, indeterminacy, falsity, n_u=16, smoothing=1e-6, order=(4, 4), aspect=0.6,
-                 n_range=(4, 40), smoothing_range=(1e-10, 1e-2), n=41):
+def fit_explorer(
+    x,
+    y,
+    truth,
+    indeterminacy,
+    falsity,
+    n_u=16,
+    smoothing=1e-6,
+    order=(4, 4),
+    aspect=0.6,
+    n_range=(4, 40),
+    smoothing_range=(1e-10, 1e-2),
+    n=41,
+):
     """Net size and smoothing of a least-squares fit (notebook 12), with the fitted surfaces live in 3-D.
 
     Each change refits with :func:`nblib.fit_surface` (``n_ctrl = (n_u,
@@ -80,7 +93,9 @@ def fit_explorer(x, y, truth, indeterminacy, falsity, n_u=16, smoothing=1e-6, or
 
     n_range = _integer_range(n_range, "n_range", minimum=1)
     n_u = _inside(_checks.integer(n_u, "n_u"), n_range, "n_u", "n_range")
-    smoothing_range = _number_range(smoothing_range, "smoothing_range", positive=True)  # a log slider
+    smoothing_range = _number_range(
+        smoothing_range, "smoothing_range", positive=True
+    )  # a log slider
     smoothing = _checks.real(smoothing, "smoothing", minimum=0.0)
     if smoothing:
         _inside(smoothing, smoothing_range, "smoothing", "smoothing_range")
@@ -90,22 +105,49 @@ def fit_explorer(x, y, truth, indeterminacy, falsity, n_u=16, smoothing=1e-6, or
 
     def fit_for(n_u, value):
         n_w = max(4, round(n_u * aspect))
-        return fit_surface(*data, n_ctrl=(n_u, n_w), order=order, smoothing=value, progress=False)
+        return fit_surface(
+            *data, n_ctrl=(n_u, n_w), order=order, smoothing=value, progress=False
+        )
 
-    first = {"key": (n_u, smoothing), "fit": fit_for(n_u, smoothing)}  # the data and order checked by the fit
+    first = {
+        "key": (n_u, smoothing),
+        "fit": fit_for(n_u, smoothing),
+    }  # the data and order checked by the fit
 
     message, status = _message_widget(), _status_widget()
     view = MembershipView(height=520)
     lo, hi = _log_bounds(*smoothing_range)
     controls = {
-        "n_u": widgets.IntSlider(value=n_u, min=n_range[0], max=n_range[1], description="net n_u",
-                                 continuous_update=False),
-        "smoothing": widgets.FloatLogSlider(value=smoothing or smoothing_range[0], base=10, min=lo, max=hi,
-                                            description="smoothing", continuous_update=False),
+        "n_u": widgets.IntSlider(
+            value=n_u,
+            min=n_range[0],
+            max=n_range[1],
+            description="net n_u",
+            continuous_update=False,
+        ),
+        "smoothing": widgets.FloatLogSlider(
+            value=smoothing or smoothing_range[0],
+            base=10,
+            min=lo,
+            max=hi,
+            description="smoothing",
+            continuous_update=False,
+        ),
         "zero": widgets.Checkbox(value=smoothing == 0.0, description="smoothing = 0"),
     }
-    box = _box([widgets.HBox([controls["n_u"], controls["smoothing"], controls["zero"]]), status, message,
-                view.figure], "nblib-fit", controls, message, png=view.static_png, view=view)
+    box = _box(
+        [
+            widgets.HBox([controls["n_u"], controls["smoothing"], controls["zero"]]),
+            status,
+            message,
+            view.figure,
+        ],
+        "nblib-fit",
+        controls,
+        message,
+        png=view.static_png,
+        view=view,
+    )
 
     def compute(n_u, smoothing, zero):
         key = (n_u, 0.0 if zero else smoothing)
@@ -120,8 +162,8 @@ def fit_explorer(x, y, truth, indeterminacy, falsity, n_u=16, smoothing=1e-6, or
         view.title = f"fitted surfaces, net {s.net.shape[0]} x {s.net.shape[1]}"  # the numbers: status line
         status.value = html.escape(text)
 
-    ctl = _Controller(controls, compute, render, message, on_accept=lambda s: setattr(box, "state", s))
+    ctl = _Controller(
+        controls, compute, render, message, on_accept=lambda s: setattr(box, "state", s)
+    )
     ctl.start()
     return box
-
-

@@ -1,4 +1,5 @@
 """Any notebook: interact + picture: see :mod:`nblib.widgets`."""
+
 from __future__ import annotations
 
 import ipywidgets as widgets
@@ -41,8 +42,10 @@ def interact_with_picture(function, **controls):
     ['image/png', 'text/plain']
     """
     if not callable(function):
-        raise TypeError(f"function = {_describe(function)} ({type(function).__name__}); expected a callable "
-                        f"that draws a matplotlib figure")
+        raise TypeError(
+            f"function = {_describe(function)} ({type(function).__name__}); expected a callable "
+            f"that draws a matplotlib figure"
+        )
     live = widgets.interactive(function, **controls)
 
     def png():
@@ -58,7 +61,9 @@ def interact_with_picture(function, **controls):
             data = out.data.get("image/png") if hasattr(out, "data") else None
             if data is not None:
                 return data if isinstance(data, bytes) else base64.b64decode(data)
-        new = [n for n in plt.get_fignums() if n not in before] or plt.get_fignums()[-1:]
+        new = [n for n in plt.get_fignums() if n not in before] or plt.get_fignums()[
+            -1:
+        ]
         if not new:
             raise ValueError("the function drew no matplotlib figure")
         fig = plt.figure(new[-1])
@@ -72,5 +77,3 @@ def interact_with_picture(function, **controls):
     box.add_class("nblib-interact")
     box.interactive = live
     return box
-
-

@@ -1,4 +1,5 @@
 """09: the surface explorer: see :mod:`nblib.widgets`."""
+
 from __future__ import annotations
 
 import html
@@ -33,7 +34,11 @@ def _membership_view(fields=MEMBERSHIP_NAMES, marks=True, **options):
     if marks:
         for f in fields:
             extra.append(Layer("lines", f, f"{f} rim", style.HIGHLIGHT, width=6))
-            extra.append(Layer("points", f, f"{f} marked", style.HIGHLIGHT, marker="cross", size=9))
+            extra.append(
+                Layer(
+                    "points", f, f"{f} marked", style.HIGHLIGHT, marker="cross", size=9
+                )
+            )
     return MembershipView(fields, extra=extra, **options)
 
 
@@ -47,14 +52,25 @@ def _draw_marks(view, state, grid, u, w, on=True):
     for f in view.fields:
         if on:
             view.set_layer(f"{f} rim", *rim_lines(grid.x, grid.y, grid[f], rows, cols))
-            view.set_layer(f"{f} marked", [net.x[i, j]], [net.y[i, j]], [net.field(f)[i, j]])
+            view.set_layer(
+                f"{f} marked", [net.x[i, j]], [net.y[i, j]], [net.field(f)[i, j]]
+            )
         else:
             view.set_layer(f"{f} rim", [], [], [])
             view.set_layer(f"{f} marked", [], [], [])
 
 
-def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPLE_ORDERS["order_w"],
-                     knots="clamped", membership="truth", point=(1, 3), elevation=25, azimuth=-60, n=33):
+def surface_explorer(
+    net=None,
+    order_u=EXAMPLE_ORDERS["order_u"],
+    order_w=EXAMPLE_ORDERS["order_w"],
+    knots="clamped",
+    membership="truth",
+    point=(1, 3),
+    elevation=25,
+    azimuth=-60,
+    n=33,
+):
     """Interactive explorer of the neutrosophic B-spline surface (notebook 09).
 
     The surface is a live 3-D view (:class:`nblib.widgets.views.MembershipView`):
@@ -119,7 +135,10 @@ def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPL
     ValueError: point = (1,) has 1 entry; expected a pair of two values
     """
     point = _point(point)
-    elevation, azimuth = _checks.real(elevation, "elevation"), _checks.real(azimuth, "azimuth")
+    elevation, azimuth = (
+        _checks.real(elevation, "elevation"),
+        _checks.real(azimuth, "azimuth"),
+    )
     n = _count(n, "n")
     first = explorer_state(net, order_u, order_w, knots, membership, *point)
     start_net = first.net
@@ -127,29 +146,81 @@ def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPL
     message, status = _message_widget(), _status_widget()
     view = _membership_view(elevation=elevation, azimuth=azimuth, height=540)
     controls = {
-        "membership": widgets.Dropdown(options=EXPLORER_MEMBERSHIPS, value=membership, description="show"),
-        "i": widgets.IntSlider(value=point[0], min=0, max=n_rows - 1, description="point i",
-                               continuous_update=False),
-        "j": widgets.IntSlider(value=point[1], min=0, max=n_cols - 1, description="point j",
-                               continuous_update=False),
-        "order_u": widgets.IntSlider(value=first.surface.order_u, min=1, max=n_rows, description="order_u",
-                                     continuous_update=False),
-        "order_w": widgets.IntSlider(value=first.surface.order_w, min=1, max=n_cols, description="order_w",
-                                     continuous_update=False),
-        "knots": widgets.ToggleButtons(options=KNOT_KINDS, value=knots, description="knots"),
+        "membership": widgets.Dropdown(
+            options=EXPLORER_MEMBERSHIPS, value=membership, description="show"
+        ),
+        "i": widgets.IntSlider(
+            value=point[0],
+            min=0,
+            max=n_rows - 1,
+            description="point i",
+            continuous_update=False,
+        ),
+        "j": widgets.IntSlider(
+            value=point[1],
+            min=0,
+            max=n_cols - 1,
+            description="point j",
+            continuous_update=False,
+        ),
+        "order_u": widgets.IntSlider(
+            value=first.surface.order_u,
+            min=1,
+            max=n_rows,
+            description="order_u",
+            continuous_update=False,
+        ),
+        "order_w": widgets.IntSlider(
+            value=first.surface.order_w,
+            min=1,
+            max=n_cols,
+            description="order_w",
+            continuous_update=False,
+        ),
+        "knots": widgets.ToggleButtons(
+            options=KNOT_KINDS, value=knots, description="knots"
+        ),
         "highlight": widgets.Checkbox(value=True, description="highlight influence"),
         "net": widgets.Checkbox(value=True, description="control net"),
     }
     controls["knots"].style.button_width = "80px"
-    for name, label in (("truth", "T (truth)"), ("indeterminacy", "I (indet.)"), ("falsity", "F (falsity)")):
-        controls[name] = widgets.Text(value="", description=label, continuous_update=False,
-                                      layout=widgets.Layout(width="200px"))
-    reset = widgets.Button(description="reset net", tooltip="back to the net the explorer started with")
+    for name, label in (
+        ("truth", "T (truth)"),
+        ("indeterminacy", "I (indet.)"),
+        ("falsity", "F (falsity)"),
+    ):
+        controls[name] = widgets.Text(
+            value="",
+            description=label,
+            continuous_update=False,
+            layout=widgets.Layout(width="200px"),
+        )
+    reset = widgets.Button(
+        description="reset net", tooltip="back to the net the explorer started with"
+    )
     c = controls
-    left = widgets.VBox([c["membership"], c["i"], c["j"], c["truth"], c["indeterminacy"], c["falsity"], reset])
-    right = widgets.VBox([c["order_u"], c["order_w"], c["knots"], c["highlight"], c["net"]])
-    box = _box([widgets.HBox([left, right]), status, message, view.figure], "nblib-explorer",
-               {**controls, "reset": reset}, message, png=view.static_png, view=view)
+    left = widgets.VBox(
+        [
+            c["membership"],
+            c["i"],
+            c["j"],
+            c["truth"],
+            c["indeterminacy"],
+            c["falsity"],
+            reset,
+        ]
+    )
+    right = widgets.VBox(
+        [c["order_u"], c["order_w"], c["knots"], c["highlight"], c["net"]]
+    )
+    box = _box(
+        [widgets.HBox([left, right]), status, message, view.figure],
+        "nblib-explorer",
+        {**controls, "reset": reset},
+        message,
+        png=view.static_png,
+        view=view,
+    )
     current = {"net": start_net, "drawn": None}
 
     def compute(**values):
@@ -157,15 +228,27 @@ def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPL
         if changed in MEMBERSHIP_NAMES:
             i, j = ctl.state.point
             base = edit_membership(base, changed, i, j, values[changed])
-        return explorer_state(base, values["order_u"], values["order_w"], values["knots"],
-                              values["membership"], values["i"], values["j"])
+        return explorer_state(
+            base,
+            values["order_u"],
+            values["order_w"],
+            values["knots"],
+            values["membership"],
+            values["i"],
+            values["j"],
+        )
 
     def render(state):
         v = ctl.values()
         drawn, s = current["drawn"], state.surface
         with view.batch():
-            if (drawn is None or drawn.net != state.net or drawn.knot_kind != state.knot_kind
-                    or (drawn.surface.order_u, drawn.surface.order_w) != (s.order_u, s.order_w)):
+            if (
+                drawn is None
+                or drawn.net != state.net
+                or drawn.knot_kind != state.knot_kind
+                or (drawn.surface.order_u, drawn.surface.order_w)
+                != (s.order_u, s.order_w)
+            ):
                 u, w = param_grid(state.surface, n)
                 grid = state.surface.evaluate(u, w)
                 view.set_surface(state.surface, grid=grid)
@@ -174,8 +257,10 @@ def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPL
             _draw_marks(view, state, grid, u, w, on=v["highlight"])
             view.show_only(state.memberships)
             view.show_net(v["net"])
-            view.title = (f"{', '.join(state.memberships)}: order_u = {state.surface.order_u}, "
-                          f"order_w = {state.surface.order_w}, {state.knot_kind} knots")
+            view.title = (
+                f"{', '.join(state.memberships)}: order_u = {state.surface.order_u}, "
+                f"order_w = {state.surface.order_w}, {state.knot_kind} knots"
+            )
         status.value = html.escape(state.text)
         current["drawn"] = state
 
@@ -183,7 +268,9 @@ def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPL
         current["net"] = state.net
         box.state = state
         i, j = state.point
-        ctl.set_quietly({f: f"{float(state.net.field(f)[i, j]):g}" for f in MEMBERSHIP_NAMES})
+        ctl.set_quietly(
+            {f: f"{float(state.net.field(f)[i, j]):g}" for f in MEMBERSHIP_NAMES}
+        )
 
     ctl = _Controller(controls, compute, render, message, on_accept=accepted)
 
@@ -192,8 +279,8 @@ def surface_explorer(net=None, order_u=EXAMPLE_ORDERS["order_u"], order_w=EXAMPL
         ctl.update()
 
     reset.on_click(on_reset)
-    view.on_net_toggle(lambda on: ctl.set_quietly({"net": on}) or ctl.good.update(net=on))
+    view.on_net_toggle(
+        lambda on: ctl.set_quietly({"net": on}) or ctl.good.update(net=on)
+    )
     ctl.start()
     return box
-
-

@@ -1,4 +1,5 @@
 """01: triples: see :mod:`nblib.widgets`."""
+
 from __future__ import annotations
 
 import html
@@ -51,14 +52,28 @@ def triple_checker(truth=0.5, indeterminacy=0.3, falsity=0.2, step=0.05):
     ...
     ValueError: step = 0.0; expected a finite number > 0
     """
-    for name, value in (("truth", truth), ("indeterminacy", indeterminacy), ("falsity", falsity)):
+    for name, value in (
+        ("truth", truth),
+        ("indeterminacy", indeterminacy),
+        ("falsity", falsity),
+    ):
         check_membership(value, name)
     step = _checks.real(_checks.positive(step, "step"), "step", maximum=1.0)
     controls = {
-        name: widgets.FloatSlider(value=float(value), min=0.0, max=1.0, step=step, description=label,
-                                  continuous_update=False, readout_format=".2f")
-        for name, value, label in (("truth", truth, "T (truth)"), ("indeterminacy", indeterminacy, "I (indet.)"),
-                                   ("falsity", falsity, "F (falsity)"))
+        name: widgets.FloatSlider(
+            value=float(value),
+            min=0.0,
+            max=1.0,
+            step=step,
+            description=label,
+            continuous_update=False,
+            readout_format=".2f",
+        )
+        for name, value, label in (
+            ("truth", truth, "T (truth)"),
+            ("indeterminacy", indeterminacy, "I (indet.)"),
+            ("falsity", falsity, "F (falsity)"),
+        )
     }
     for w in controls.values():
         w.style.description_width = "80px"
@@ -69,10 +84,20 @@ def triple_checker(truth=0.5, indeterminacy=0.3, falsity=0.2, step=0.05):
         view.show(report)
         status.value = html.escape(report.text)
 
-    box = _box([*controls.values(), status, message, view.figure], "nblib-triple", controls, message,
-               png=view.static_png, view=view)
-    ctl = _Controller(controls, triple_report, render, message, on_accept=lambda r: setattr(box, "state", r))
+    box = _box(
+        [*controls.values(), status, message, view.figure],
+        "nblib-triple",
+        controls,
+        message,
+        png=view.static_png,
+        view=view,
+    )
+    ctl = _Controller(
+        controls,
+        triple_report,
+        render,
+        message,
+        on_accept=lambda r: setattr(box, "state", r),
+    )
     ctl.start()
     return box
-
-

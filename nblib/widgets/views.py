@@ -67,6 +67,7 @@ Examples
 >>> view.static_png()[:4]
 b'\\x89PNG'
 """
+
 from __future__ import annotations
 
 import base64
@@ -80,8 +81,18 @@ from .. import style
 from ..neutrosophic import MEMBERSHIP_NAMES
 from ..plot._png import figure_png
 
-__all__ = ["Layer", "MembershipView", "CurveView", "TripleView", "LiveBox", "camera_angles", "camera_eye", "PLOTLY_MARKERS",
-           "net_lines", "rim_lines"]
+__all__ = [
+    "Layer",
+    "MembershipView",
+    "CurveView",
+    "TripleView",
+    "LiveBox",
+    "camera_angles",
+    "camera_eye",
+    "PLOTLY_MARKERS",
+    "net_lines",
+    "rim_lines",
+]
 
 PLOTLY_MARKERS = {"truth": "circle", "indeterminacy": "square", "falsity": "diamond"}
 """3-D marker per membership (plotly has no 3-D triangle: falsity is a diamond)."""
@@ -89,7 +100,14 @@ VIEW_CONFIG = {"displaylogo": False, "plotGlPixelRatio": 1}
 """plotly config of the views: WebGL at the screen's CSS resolution (plotly's default renders 2x2 pixels
 per pixel, four times the work per frame of a drag; under software WebGL that is what limits the frame rate)."""
 _TOOLBAR_T = 36  # pixels plotly's toolbar (modebar) takes at the top right of a figure
-_LEGEND = dict(orientation="h", x=0.0, xanchor="left", y=0.0, yanchor="top", bgcolor="rgba(255,255,255,0.7)")
+_LEGEND = dict(
+    orientation="h",
+    x=0.0,
+    xanchor="left",
+    y=0.0,
+    yanchor="top",
+    bgcolor="rgba(255,255,255,0.7)",
+)
 """Legends of the 3-D views: one row under the scene, outside it.  Inside the scene (top left, as before) a
 rotated view drew its z-axis label under the legend."""
 _LEGEND_B = 56  # bottom margin that holds that legend (two rows when the entries do not fit one)
@@ -97,7 +115,9 @@ _LEGEND_B = 56  # bottom margin that holds that legend (two rows when the entrie
 
 def _title(text):
     """A 3-D view's title: left-aligned, so a long one does not run under the toolbar on the right."""
-    return dict(text=text, font=dict(size=14), x=0.01, xanchor="left", y=0.985, yanchor="top")
+    return dict(
+        text=text, font=dict(size=14), x=0.01, xanchor="left", y=0.985, yanchor="top"
+    )
 
 
 _DASH = {"-": "solid", "--": "dash", "-.": "dashdot", ":": "dot"}
@@ -129,8 +149,11 @@ def camera_eye(elevation=25.0, azimuth=-60.0, distance=2.1):
     (2.0, 0.0, 0.0)
     """
     el, az = math.radians(elevation), math.radians(azimuth)
-    return {"x": distance * math.cos(el) * math.cos(az), "y": distance * math.cos(el) * math.sin(az),
-            "z": distance * math.sin(el)}
+    return {
+        "x": distance * math.cos(el) * math.cos(az),
+        "y": distance * math.cos(el) * math.sin(az),
+        "z": distance * math.sin(el),
+    }
 
 
 def camera_angles(eye):
@@ -156,8 +179,12 @@ def net_lines(x, y, z):
     >>> Z[8:]                      # the three columns
     array([ 0.,  3., nan,  1.,  4., nan,  2.,  5., nan])
     """
-    pts = np.stack([np.asarray(x, float), np.asarray(y, float), np.asarray(z, float)], axis=-1)
-    lines = [pts[i] for i in range(pts.shape[0])] + [pts[:, j] for j in range(pts.shape[1])]
+    pts = np.stack(
+        [np.asarray(x, float), np.asarray(y, float), np.asarray(z, float)], axis=-1
+    )
+    lines = [pts[i] for i in range(pts.shape[0])] + [
+        pts[:, j] for j in range(pts.shape[1])
+    ]
     gap = np.full((1, 3), np.nan)
     out = np.concatenate([np.concatenate([line, gap]) for line in lines])
     return out[:, 0], out[:, 1], out[:, 2]
@@ -167,7 +194,12 @@ def rim_lines(x, y, z, rows, cols):
     """The outline of the grid patch ``rows x cols`` (index ranges, inclusive) as one NaN-broken polyline."""
     a0, a1 = rows
     b0, b1 = cols
-    idx = [(slice(a0, a1 + 1), b0), (a1, slice(b0, b1 + 1)), (slice(a0, a1 + 1), b1), (a0, slice(b0, b1 + 1))]
+    idx = [
+        (slice(a0, a1 + 1), b0),
+        (a1, slice(b0, b1 + 1)),
+        (slice(a0, a1 + 1), b1),
+        (a0, slice(b0, b1 + 1)),
+    ]
     gap = np.full((1, 3), np.nan)
     parts = [np.concatenate([np.column_stack([x[k], y[k], z[k]]), gap]) for k in idx]
     out = np.concatenate(parts)
@@ -182,12 +214,16 @@ def _css_color(color):
     """
     from matplotlib.colors import to_hex
 
-    if isinstance(color, str) and color.strip().lower().startswith(("rgb(", "rgba(", "hsl(")):
+    if isinstance(color, str) and color.strip().lower().startswith(
+        ("rgb(", "rgba(", "hsl(")
+    ):
         return color
     try:
         return to_hex(color)
     except ValueError:
-        raise ValueError(f"Layer color = {color!r} is not a colour (use '#rrggbb' or a matplotlib colour)") from None
+        raise ValueError(
+            f"Layer color = {color!r} is not a colour (use '#rrggbb' or a matplotlib colour)"
+        ) from None
 
 
 @dataclass
@@ -227,26 +263,65 @@ class Layer:
     def trace(self):
         import plotly.graph_objects as go
 
-        common = dict(name=self.label or self.group, legendgroup="net" if self.net else self.group,
-                      showlegend=self.legend,
-                      hoverinfo="skip" if self.net and self.kind == "lines" else None)
+        common = dict(
+            name=self.label or self.group,
+            legendgroup="net" if self.net else self.group,
+            showlegend=self.legend,
+            hoverinfo="skip" if self.net and self.kind == "lines" else None,
+        )
         if self.kind == "surface":
             if self.cmap:
                 lo, hi = self.clim or (None, None)
-                return go.Surface(x=self.x, y=self.y, z=self.z, surfacecolor=self.z, colorscale=self.cmap,
-                                  cmin=lo, cmax=hi, showscale=True, opacity=self.opacity,
-                                  colorbar=dict(title=dict(text=self.label), len=0.7), **common)
+                return go.Surface(
+                    x=self.x,
+                    y=self.y,
+                    z=self.z,
+                    surfacecolor=self.z,
+                    colorscale=self.cmap,
+                    cmin=lo,
+                    cmax=hi,
+                    showscale=True,
+                    opacity=self.opacity,
+                    colorbar=dict(title=dict(text=self.label), len=0.7),
+                    **common,
+                )
             c = self.color
-            return go.Surface(x=self.x, y=self.y, z=self.z, surfacecolor=np.zeros_like(self.z),
-                              colorscale=[[0, c], [1, c]], cmin=0, cmax=1, showscale=False,
-                              opacity=self.opacity, lighting=dict(ambient=0.75, diffuse=0.5, specular=0.05),
-                              **common)
+            return go.Surface(
+                x=self.x,
+                y=self.y,
+                z=self.z,
+                surfacecolor=np.zeros_like(self.z),
+                colorscale=[[0, c], [1, c]],
+                cmin=0,
+                cmax=1,
+                showscale=False,
+                opacity=self.opacity,
+                lighting=dict(ambient=0.75, diffuse=0.5, specular=0.05),
+                **common,
+            )
         if self.kind == "points":
-            return go.Scatter3d(x=self.x, y=self.y, z=self.z, mode="markers",
-                                marker=dict(color=self.color, size=self.size, symbol=self.marker,
-                                            line=dict(color="#ffffff", width=1)), **common)
-        return go.Scatter3d(x=self.x, y=self.y, z=self.z, mode="lines", connectgaps=False,
-                            line=dict(color=self.color, width=self.width, dash=self.dash), **common)
+            return go.Scatter3d(
+                x=self.x,
+                y=self.y,
+                z=self.z,
+                mode="markers",
+                marker=dict(
+                    color=self.color,
+                    size=self.size,
+                    symbol=self.marker,
+                    line=dict(color="#ffffff", width=1),
+                ),
+                **common,
+            )
+        return go.Scatter3d(
+            x=self.x,
+            y=self.y,
+            z=self.z,
+            mode="lines",
+            connectgaps=False,
+            line=dict(color=self.color, width=self.width, dash=self.dash),
+            **common,
+        )
 
 
 class MembershipView:
@@ -279,41 +354,94 @@ class MembershipView:
         One per trace, in trace order.
     """
 
-    def __init__(self, fields=MEMBERSHIP_NAMES, title="", zlabel="membership degree", zrange=(0.0, 1.0),
-                 elevation=25.0, azimuth=-60.0, height=520, extra=(), net=True):
+    def __init__(
+        self,
+        fields=MEMBERSHIP_NAMES,
+        title="",
+        zlabel="membership degree",
+        zrange=(0.0, 1.0),
+        elevation=25.0,
+        azimuth=-60.0,
+        height=520,
+        extra=(),
+        net=True,
+    ):
         self.fields = tuple(fields)
         self.layers = []
         for f in self.fields:
             c = style.COLORS.get(f, "#444444")
-            self.layers.append(Layer("surface", f, style.LABELS.get(f, f), c, legend=True,
-                                     opacity=0.78 if len(self.fields) > 1 else 0.9))
+            self.layers.append(
+                Layer(
+                    "surface",
+                    f,
+                    style.LABELS.get(f, f),
+                    c,
+                    legend=True,
+                    opacity=0.78 if len(self.fields) > 1 else 0.9,
+                )
+            )
         if net:
             for f in self.fields:
-                self.layers.append(Layer("lines", f, f"{f} net", _NET_GREY, net=True, width=2))
-                self.layers.append(Layer("points", f, f"{f} control points", style.COLORS.get(f, "#444444"),
-                                         net=True, marker=PLOTLY_MARKERS.get(f, "circle"), size=5))
+                self.layers.append(
+                    Layer("lines", f, f"{f} net", _NET_GREY, net=True, width=2)
+                )
+                self.layers.append(
+                    Layer(
+                        "points",
+                        f,
+                        f"{f} control points",
+                        style.COLORS.get(f, "#444444"),
+                        net=True,
+                        marker=PLOTLY_MARKERS.get(f, "circle"),
+                        size=5,
+                    )
+                )
             # one legend entry for every net (plotly legend group "net"): a one-point line, which
             # draws nothing (set_surface puts it on a control point, so autoranging is unchanged)
-            self.layers.append(Layer("lines", "net", "control net", _NET_GREY, net=True, legend=True,
-                                     x=np.zeros(1), y=np.zeros(1), z=np.zeros(1)))
+            self.layers.append(
+                Layer(
+                    "lines",
+                    "net",
+                    "control net",
+                    _NET_GREY,
+                    net=True,
+                    legend=True,
+                    x=np.zeros(1),
+                    y=np.zeros(1),
+                    z=np.zeros(1),
+                )
+            )
         self.layers.extend(extra)
         self._groups = {layer.group: True for layer in self.layers}
         self._net = True
         self._net_callbacks = []
         self.zlabel, self.zrange = zlabel, zrange
         self._title = title
-        scene = dict(xaxis=dict(title=dict(text="x")), yaxis=dict(title=dict(text="y")),
-                     zaxis=dict(title=dict(text=zlabel), range=list(zrange) if zrange else None),
-                     aspectmode="manual", aspectratio=dict(x=1, y=1, z=0.75),
-                     camera=dict(eye=camera_eye(elevation, azimuth)), uirevision="keep",
-                     # no hover picking: under software WebGL it costs ~1 s per frame of a drag
-                     # (60 fps without it; benchmarks/interaction.py)
-                     hovermode=False)
+        scene = dict(
+            xaxis=dict(title=dict(text="x")),
+            yaxis=dict(title=dict(text="y")),
+            zaxis=dict(title=dict(text=zlabel), range=list(zrange) if zrange else None),
+            aspectmode="manual",
+            aspectratio=dict(x=1, y=1, z=0.75),
+            camera=dict(eye=camera_eye(elevation, azimuth)),
+            uirevision="keep",
+            # no hover picking: under software WebGL it costs ~1 s per frame of a drag
+            # (60 fps without it; benchmarks/interaction.py)
+            hovermode=False,
+        )
         self.figure = _figure_widget(
             data=[layer.trace() for layer in self.layers],
-            layout=dict(template="plotly_white", height=height, margin=dict(l=0, r=0, t=50, b=_LEGEND_B),
-                        hovermode=False, title=_title(title), scene=scene, uirevision="keep",
-                        legend=dict(_LEGEND, itemclick="toggle", groupclick="togglegroup")))
+            layout=dict(
+                template="plotly_white",
+                height=height,
+                margin=dict(l=0, r=0, t=50, b=_LEGEND_B),
+                hovermode=False,
+                title=_title(title),
+                scene=scene,
+                uirevision="keep",
+                legend=dict(_LEGEND, itemclick="toggle", groupclick="togglegroup"),
+            ),
+        )
         self.figure._config = dict(VIEW_CONFIG)
         self.figure.add_class("nblib-plot")
         self.figure.add_class("nblib-view3d")
@@ -326,7 +454,9 @@ class MembershipView:
     def layer(self, label):
         """The layer called ``label`` (its ``label``, or ``"<group> surface"`` / ``"<group> net"``)."""
         for layer in self.layers:
-            if layer.label == label or (layer.kind == "surface" and label == f"{layer.group} surface"):
+            if layer.label == label or (
+                layer.kind == "surface" and label == f"{layer.group} surface"
+            ):
                 return layer
         raise KeyError(f"no layer {label!r} in this view")
 
@@ -336,8 +466,10 @@ class MembershipView:
         # contiguous copies: plotly sends them as binary buffers (a strided view goes as a list, and the
         # browser's reply about it then trips plotly's Python side)
         new = [np.ascontiguousarray(a, dtype=float) for a in (x, y, z)]
-        if all(a.shape == b.shape and np.array_equal(a, b, equal_nan=True)
-               for a, b in zip(new, (layer.x, layer.y, layer.z))):
+        if all(
+            a.shape == b.shape and np.array_equal(a, b, equal_nan=True)
+            for a, b in zip(new, (layer.x, layer.y, layer.z))
+        ):
             return  # nothing to send
         layer.x, layer.y, layer.z = new
         k = self.layers.index(layer)
@@ -346,7 +478,9 @@ class MembershipView:
             if layer.cmap:
                 trace.update(x=layer.x, y=layer.y, z=layer.z, surfacecolor=layer.z)
             else:
-                trace.update(x=layer.x, y=layer.y, z=layer.z, surfacecolor=np.zeros_like(layer.z))
+                trace.update(
+                    x=layer.x, y=layer.y, z=layer.z, surfacecolor=np.zeros_like(layer.z)
+                )
         else:
             trace.update(x=layer.x, y=layer.y, z=layer.z)
 
@@ -368,11 +502,17 @@ class MembershipView:
                 self.set_layer(f"{f} surface", grid.x, grid.y, grid[f])
                 if any(layer.label == f"{f} net" for layer in self.layers):
                     self.set_layer(f"{f} net", *net_lines(net.x, net.y, net.field(f)))
-                    self.set_layer(f"{f} control points", np.ravel(net.x), np.ravel(net.y),
-                                   np.ravel(net.field(f)))
+                    self.set_layer(
+                        f"{f} control points",
+                        np.ravel(net.x),
+                        np.ravel(net.y),
+                        np.ravel(net.field(f)),
+                    )
             if self.fields and any(layer.group == "net" for layer in self.layers):
                 f = self.fields[0]
-                self.set_layer("control net", [net.x[0, 0]], [net.y[0, 0]], [net.field(f)[0, 0]])
+                self.set_layer(
+                    "control net", [net.x[0, 0]], [net.y[0, 0]], [net.field(f)[0, 0]]
+                )
 
     @property
     def title(self):
@@ -387,8 +527,12 @@ class MembershipView:
     def _apply_visibility(self):
         with self.figure.batch_update():
             for layer, trace in zip(self.layers, self.figure.data):
-                on = self._groups.get(layer.group, True) and (self._net or not layer.net)
-                trace.visible = True if on else ("legendonly" if layer.legend else False)
+                on = self._groups.get(layer.group, True) and (
+                    self._net or not layer.net
+                )
+                trace.visible = (
+                    True if on else ("legendonly" if layer.legend else False)
+                )
 
     def show(self, group, visible=True):
         """Hide or show a membership (its surface, control points and polygon), or another group."""
@@ -423,7 +567,11 @@ class MembershipView:
         """The memberships currently shown (taking legend clicks in the browser into account)."""
         shown = []
         for layer, trace in zip(self.layers, self.figure.data):
-            if layer.kind == "surface" and layer.group in self.fields and trace.visible in (True, None):
+            if (
+                layer.kind == "surface"
+                and layer.group in self.fields
+                and trace.visible in (True, None)
+            ):
                 shown.append(layer.group)
         return tuple(shown)
 
@@ -436,7 +584,10 @@ class MembershipView:
         the camera back to Python after each drag).
         """
         cam = self.figure.layout.scene.camera
-        return {k: {a: getattr(getattr(cam, k), a) for a in "xyz"} for k in ("eye", "center", "up")}
+        return {
+            k: {a: getattr(getattr(cam, k), a) for a in "xyz"}
+            for k in ("eye", "center", "up")
+        }
 
     def angles(self):
         """``(elevation, azimuth)`` in degrees of the current camera."""
@@ -448,10 +599,21 @@ class MembershipView:
         from ..plot import plot_layers
 
         elevation, azimuth = self.angles()
-        shown = [layer for layer, trace in zip(self.layers, self.figure.data)
-                 if trace.visible in (True, None) and layer.group != "net"]
-        return plot_layers(shown, ax=ax, elevation=elevation, azimuth=azimuth, zlabel=self.zlabel,
-                           zrange=self.zrange, title=self._title, net_legend=self._net)
+        shown = [
+            layer
+            for layer, trace in zip(self.layers, self.figure.data)
+            if trace.visible in (True, None) and layer.group != "net"
+        ]
+        return plot_layers(
+            shown,
+            ax=ax,
+            elevation=elevation,
+            azimuth=azimuth,
+            zlabel=self.zlabel,
+            zrange=self.zrange,
+            title=self._title,
+            net_legend=self._net,
+        )
 
     def static_png(self, dpi=80):
         """The view as a PNG (bytes): the stored picture for code hosts, nbviewer, books and PDF."""
@@ -573,16 +735,18 @@ def _reopen(fig):
     fig._widget_data = deepcopy(fig._data)
     fig._widget_layout = deepcopy(fig._layout)
     fig._trace_edit_in_process = fig._layout_edit_in_process = False
-    fig._nblib_open_edit_id = fig._last_trace_edit_id  # what the new front-end model starts from
+    fig._nblib_open_edit_id = (
+        fig._last_trace_edit_id
+    )  # what the new front-end model starts from
     fig.open()
 
 
 class _LiveWatch:
     """The watchdog of a :class:`LiveBox` (see there); one tick per second on the kernel's IOLoop."""
 
-    IDLE_S = 10.0      # idle-kernel seconds a rendered view may take to answer the probe
-    UNSEEN_S = 30.0    # idle-kernel seconds a displayed view may take to report at all
-    QUIET_S = 1.0      # the kernel counts as idle this long after a cell finished
+    IDLE_S = 10.0  # idle-kernel seconds a rendered view may take to answer the probe
+    UNSEEN_S = 30.0  # idle-kernel seconds a displayed view may take to report at all
+    QUIET_S = 1.0  # the kernel counts as idle this long after a cell finished
 
     def __init__(self, box):
         self.box = box
@@ -616,14 +780,21 @@ class _LiveWatch:
         for fig, parent in self.figures():
             st = self.state.get(id(fig))
             if st is None:
-                st = self.state[id(fig)] = dict(fig=fig, parent=parent, rebuilt=0, status="waiting")
+                st = self.state[id(fig)] = dict(
+                    fig=fig, parent=parent, rebuilt=0, status="waiting"
+                )
                 fig.observe(self._report, names="_js2py_traceDeltas")
-            if st["status"] in ("waiting", "rebuilt"):  # (again) on its way to the browser
+            if st["status"] in (
+                "waiting",
+                "rebuilt",
+            ):  # (again) on its way to the browser
                 st.update(seen=False, probed=False, idle=0.0)
         self._schedule()
 
     def _schedule(self):
-        if not self.ticking and any(st["status"] in ("waiting", "rebuilt") for st in self.state.values()):
+        if not self.ticking and any(
+            st["status"] in ("waiting", "rebuilt") for st in self.state.values()
+        ):
             self.ticking = True
             self.kernel.io_loop.call_later(1.0, self._tick)
 
@@ -636,8 +807,9 @@ class _LiveWatch:
         edit = msg.get("trace_edit_id")
         # the latest update, or any update the kernel sent after the model opened: the browser applies
         # the kernel's messages (perhaps behind). A dead model only ever reports the number it opened with.
-        if edit == fig._last_trace_edit_id or (isinstance(edit, int)
-                                               and edit > getattr(fig, "_nblib_open_edit_id", 0)):
+        if edit == fig._last_trace_edit_id or (
+            isinstance(edit, int) and edit > getattr(fig, "_nblib_open_edit_id", 0)
+        ):
             st["status"] = "live"
         elif not st["probed"]:
             self._probe(st)
@@ -654,14 +826,19 @@ class _LiveWatch:
         import time
 
         self.ticking = False
-        idle = not _ACTIVITY["running"] and time.monotonic() - _ACTIVITY["last"] >= self.QUIET_S
+        idle = (
+            not _ACTIVITY["running"]
+            and time.monotonic() - _ACTIVITY["last"] >= self.QUIET_S
+        )
         for st in list(self.state.values()):
             if st["status"] not in ("waiting", "rebuilt") or not idle:
                 continue
             st["idle"] += 1.0
             if st["seen"] and not st["probed"]:
                 self._probe(st)
-            elif (st["seen"] and st["idle"] >= self.IDLE_S) or st["idle"] >= self.UNSEEN_S:
+            elif (st["seen"] and st["idle"] >= self.IDLE_S) or st[
+                "idle"
+            ] >= self.UNSEEN_S:
                 try:
                     self._dead(st)
                 except Exception:  # noqa: BLE001 -- never raise into the kernel's loop
@@ -694,12 +871,24 @@ class _LiveWatch:
             png = self.box._png() if self.box._png is not None else b""
         except Exception:  # noqa: BLE001
             png = b""
-        button = widgets.Button(description="retry the live view", icon="refresh",
-                                layout=widgets.Layout(width="auto"))
+        button = widgets.Button(
+            description="retry the live view",
+            icon="refresh",
+            layout=widgets.Layout(width="auto"),
+        )
         button.add_class("nblib-live-retry")
-        line = widgets.HBox([widgets.Label("The live view did not start in this browser; "
-                                           "the picture shows the current state."), button])
-        holder = widgets.VBox(([widgets.Image(value=png, format="png")] if png else []) + [line])
+        line = widgets.HBox(
+            [
+                widgets.Label(
+                    "The live view did not start in this browser; "
+                    "the picture shows the current state."
+                ),
+                button,
+            ]
+        )
+        holder = widgets.VBox(
+            ([widgets.Image(value=png, format="png")] if png else []) + [line]
+        )
         holder.add_class("nblib-live-fallback")
         st["placeholder"] = holder
         kids = list(parent.children)
@@ -726,8 +915,18 @@ _SHAPE_PATHS = {  # pixel paths around the anchor (plotly's pixel y grows upward
 
 def _handle(xref, yref, x, y, color, kind="circle", size=6):
     """A draggable control-point handle: a pixel-sized shape anchored at (x, y) in data units."""
-    shape = dict(xref=xref, yref=yref, xsizemode="pixel", ysizemode="pixel", xanchor=float(x), yanchor=float(y),
-                 fillcolor=color, line=dict(color="#ffffff", width=1), layer="above", editable=True)
+    shape = dict(
+        xref=xref,
+        yref=yref,
+        xsizemode="pixel",
+        ysizemode="pixel",
+        xanchor=float(x),
+        yanchor=float(y),
+        fillcolor=color,
+        line=dict(color="#ffffff", width=1),
+        layer="above",
+        editable=True,
+    )
     if kind == "circle" or _SHAPE_PATHS.get(kind) is None:
         shape.update(type="circle", x0=-size, x1=size, y0=-size, y1=size)
     else:
@@ -756,31 +955,109 @@ class CurveView:
 
         self.n_ctrl = int(n_ctrl)
         self.memberships = bool(memberships)
-        fig = make_subplots(rows=2, cols=2, specs=[[{"rowspan": 2}, {}], [None, {}]], column_widths=[0.5, 0.5],
-                            horizontal_spacing=0.08, vertical_spacing=0.12,
-                            subplot_titles=("the plane: drag a control point", "memberships along the curve",
-                                            "basis functions"))
+        fig = make_subplots(
+            rows=2,
+            cols=2,
+            specs=[[{"rowspan": 2}, {}], [None, {}]],
+            column_widths=[0.5, 0.5],
+            horizontal_spacing=0.08,
+            vertical_spacing=0.12,
+            subplot_titles=(
+                "the plane: drag a control point",
+                "memberships along the curve",
+                "basis functions",
+            ),
+        )
         grey = _plotly_color(style.NET_COLOR)
-        fig.add_trace(go.Scatter(x=[], y=[], mode="lines", line=dict(color=grey, width=1.5), name="control polygon"),
-                      1, 1)
-        fig.add_trace(go.Scatter(x=[], y=[], mode="lines", line=dict(color="#000000", width=3), name="curve"), 1, 1)
+        fig.add_trace(
+            go.Scatter(
+                x=[],
+                y=[],
+                mode="lines",
+                line=dict(color=grey, width=1.5),
+                name="control polygon",
+            ),
+            1,
+            1,
+        )
+        fig.add_trace(
+            go.Scatter(
+                x=[],
+                y=[],
+                mode="lines",
+                line=dict(color="#000000", width=3),
+                name="curve",
+            ),
+            1,
+            1,
+        )
         for f in MEMBERSHIP_NAMES:
-            fig.add_trace(go.Scatter(x=[], y=[], mode="lines", line=dict(color=grey, width=1), showlegend=False,
-                                     name=f"{f} control values", visible=self.memberships), 1, 2)
-            fig.add_trace(go.Scatter(x=[], y=[], mode="lines", name=style.LABELS[f], visible=self.memberships,
-                                     line=dict(color=style.COLORS[f], width=2.5,
-                                               dash=_DASH.get(style.LINESTYLES[f], "solid"))), 1, 2)
+            fig.add_trace(
+                go.Scatter(
+                    x=[],
+                    y=[],
+                    mode="lines",
+                    line=dict(color=grey, width=1),
+                    showlegend=False,
+                    name=f"{f} control values",
+                    visible=self.memberships,
+                ),
+                1,
+                2,
+            )
+            fig.add_trace(
+                go.Scatter(
+                    x=[],
+                    y=[],
+                    mode="lines",
+                    name=style.LABELS[f],
+                    visible=self.memberships,
+                    line=dict(
+                        color=style.COLORS[f],
+                        width=2.5,
+                        dash=_DASH.get(style.LINESTYLES[f], "solid"),
+                    ),
+                ),
+                1,
+                2,
+            )
         for i in range(self.n_ctrl):
-            fig.add_trace(go.Scatter(x=[], y=[], mode="lines", line=dict(color="#999999", width=1.2),
-                                     showlegend=False, name=f"N_{i}"), 2, 2)
+            fig.add_trace(
+                go.Scatter(
+                    x=[],
+                    y=[],
+                    mode="lines",
+                    line=dict(color="#999999", width=1.2),
+                    showlegend=False,
+                    name=f"N_{i}",
+                ),
+                2,
+                2,
+            )
         # the basis function of the point moved last, drawn thick by a trace of its own (restyling a
         # trace's line and data together makes plotly's browser side send back arrays Python cannot read)
-        fig.add_trace(go.Scatter(x=[], y=[], mode="lines", line=dict(color="#000000", width=3), showlegend=False,
-                                 name="N of the moved point"), 2, 2)
+        fig.add_trace(
+            go.Scatter(
+                x=[],
+                y=[],
+                mode="lines",
+                line=dict(color="#000000", width=3),
+                showlegend=False,
+                name="N of the moved point",
+            ),
+            2,
+            2,
+        )
         # top margin: the panel titles sit below plotly's toolbar (at t=40 it covered the right-hand titles)
-        fig.update_layout(template="plotly_white", height=height, hovermode=False, dragmode=False,
-                          margin=dict(l=40, r=10, t=_TOOLBAR_T + 30, b=30), uirevision="keep",
-                          legend=dict(orientation="h", x=0.55, y=-0.06))
+        fig.update_layout(
+            template="plotly_white",
+            height=height,
+            hovermode=False,
+            dragmode=False,
+            margin=dict(l=40, r=10, t=_TOOLBAR_T + 30, b=30),
+            uirevision="keep",
+            legend=dict(orientation="h", x=0.55, y=-0.06),
+        )
         fig.update_yaxes(scaleanchor="x", scaleratio=1, row=1, col=1)
         fig.update_yaxes(range=[-0.05, 1.05], title_text="membership", row=1, col=2)
         fig.update_yaxes(range=[-0.05, 1.05], row=2, col=2)
@@ -798,25 +1075,48 @@ class CurveView:
     # shape k: 0..n-1 plane points, then n per membership (truth, indeterminacy, falsity)
     def handle_index(self, kind, i):
         """Index in ``layout.shapes`` of the handle of point ``i`` (``kind``: ``"point"`` or a membership)."""
-        return i if kind == "point" else self.n_ctrl * (1 + MEMBERSHIP_NAMES.index(kind)) + i
+        return (
+            i
+            if kind == "point"
+            else self.n_ctrl * (1 + MEMBERSHIP_NAMES.index(kind)) + i
+        )
 
     def _handles(self, state):
         poly = state.polygon
-        shapes = [_handle("x", "y", poly.x[i], poly.y[i], "#333333") for i in range(self.n_ctrl)]
+        shapes = [
+            _handle("x", "y", poly.x[i], poly.y[i], "#333333")
+            for i in range(self.n_ctrl)
+        ]
         if self.memberships:
             for f in MEMBERSHIP_NAMES:
-                shapes += [_handle("x2", "y2", state.greville[i], poly.field(f)[i], style.COLORS[f], kind=f)
-                           for i in range(self.n_ctrl)]
+                shapes += [
+                    _handle(
+                        "x2",
+                        "y2",
+                        state.greville[i],
+                        poly.field(f)[i],
+                        style.COLORS[f],
+                        kind=f,
+                    )
+                    for i in range(self.n_ctrl)
+                ]
         return shapes
 
     def draw(self, state, selected=None):
         """Show ``state`` (a :class:`nblib.explore.CurveState`): traces and handles, in one update."""
         self.state = state
         self.selected = selected if selected is not None else self.selected
-        def arr(a):
-            return np.ascontiguousarray(a, dtype=float)  # binary buffers, not lists (see set_layer)
 
-        poly, v, t = state.polygon, {k: arr(a) for k, a in state.values.items()}, arr(state.t)
+        def arr(a):
+            return np.ascontiguousarray(
+                a, dtype=float
+            )  # binary buffers, not lists (see set_layer)
+
+        poly, v, t = (
+            state.polygon,
+            {k: arr(a) for k, a in state.values.items()},
+            arr(state.t),
+        )
         data = self.figure.data
         self._busy = True
         try:
@@ -831,7 +1131,10 @@ class CurveView:
                 if self.selected is not None:
                     data[8 + self.n_ctrl].update(x=t, y=arr(state.N[:, self.selected]))
                 self.figure.layout.shapes = self._handles(state)
-                self.figure.layout.xaxis2.range = self.figure.layout.xaxis3.range = [float(t[0]), float(t[-1])]
+                self.figure.layout.xaxis2.range = self.figure.layout.xaxis3.range = [
+                    float(t[0]),
+                    float(t[-1]),
+                ]
                 # no figure title: state.text is the editor's status line (it was shown twice)
         finally:
             self._busy = False
@@ -849,7 +1152,11 @@ class CurveView:
             if x is None or y is None:
                 continue
             if abs(x - want["xanchor"]) > 1e-12 or abs(y - want["yanchor"]) > 1e-12:
-                kind = "point" if k < self.n_ctrl else MEMBERSHIP_NAMES[k // self.n_ctrl - 1]
+                kind = (
+                    "point"
+                    if k < self.n_ctrl
+                    else MEMBERSHIP_NAMES[k // self.n_ctrl - 1]
+                )
                 i = k % self.n_ctrl
                 for cb in self._callbacks:
                     cb(kind, i, float(x), float(y))
@@ -862,7 +1169,9 @@ class CurveView:
         from ..plot import plot_curve_state
 
         fig = Figure(figsize=(11, 4.8))
-        plot_curve_state(self.state, fig=fig, selected=self.selected, memberships=self.memberships)
+        plot_curve_state(
+            self.state, fig=fig, selected=self.selected, memberships=self.memberships
+        )
         return figure_png(fig, dpi=dpi)
 
 
@@ -877,7 +1186,11 @@ class TripleView:
     cube; :meth:`show` moves the triple (one update, camera kept).
     """
 
-    KIND_COLORS = {"fuzzy": "#EE7733", "intuitionistic fuzzy": "#AA3377", "neutrosophic": "#000000"}
+    KIND_COLORS = {
+        "fuzzy": "#EE7733",
+        "intuitionistic fuzzy": "#AA3377",
+        "neutrosophic": "#000000",
+    }
 
     def __init__(self, height=480, elevation=18.0, azimuth=-130.0):
         import plotly.graph_objects as go
@@ -891,24 +1204,75 @@ class TripleView:
                         axis.extend([*vals, None])
         k = self.KIND_COLORS
         traces = [
-            go.Scatter3d(x=ex, y=ey, z=ez, mode="lines", line=dict(color="#999999", width=2),
-                         name="neutrosophic: the whole cube"),
-            go.Mesh3d(x=[1, 0, 0], y=[0, 1, 0], z=[0, 0, 1], i=[0], j=[1], k=[2], color=k["intuitionistic fuzzy"],
-                      opacity=0.3, name="intuitionistic: I = 1 - T - F", showlegend=True),
-            go.Scatter3d(x=[1, 0], y=[0, 0], z=[0, 1], mode="lines", line=dict(color=k["fuzzy"], width=8),
-                         name="fuzzy: T + F = 1, I = 0"),
-            go.Scatter3d(x=[0, 0], y=[0, 0], z=[0, 0], mode="lines", line=dict(color="#000000", width=2, dash="dot"),
-                         showlegend=False, name="drop line"),
-            go.Scatter3d(x=[0], y=[0], z=[0], mode="markers", name="the triple",
-                         marker=dict(size=8, color="#000000", line=dict(color="#ffffff", width=1))),
+            go.Scatter3d(
+                x=ex,
+                y=ey,
+                z=ez,
+                mode="lines",
+                line=dict(color="#999999", width=2),
+                name="neutrosophic: the whole cube",
+            ),
+            go.Mesh3d(
+                x=[1, 0, 0],
+                y=[0, 1, 0],
+                z=[0, 0, 1],
+                i=[0],
+                j=[1],
+                k=[2],
+                color=k["intuitionistic fuzzy"],
+                opacity=0.3,
+                name="intuitionistic: I = 1 - T - F",
+                showlegend=True,
+            ),
+            go.Scatter3d(
+                x=[1, 0],
+                y=[0, 0],
+                z=[0, 1],
+                mode="lines",
+                line=dict(color=k["fuzzy"], width=8),
+                name="fuzzy: T + F = 1, I = 0",
+            ),
+            go.Scatter3d(
+                x=[0, 0],
+                y=[0, 0],
+                z=[0, 0],
+                mode="lines",
+                line=dict(color="#000000", width=2, dash="dot"),
+                showlegend=False,
+                name="drop line",
+            ),
+            go.Scatter3d(
+                x=[0],
+                y=[0],
+                z=[0],
+                mode="markers",
+                name="the triple",
+                marker=dict(
+                    size=8, color="#000000", line=dict(color="#ffffff", width=1)
+                ),
+            ),
         ]
-        scene = dict(xaxis=dict(title=dict(text="truth T"), range=[0, 1]),
-                     yaxis=dict(title=dict(text="indeterminacy I"), range=[0, 1]),
-                     zaxis=dict(title=dict(text="falsity F"), range=[0, 1]), aspectmode="cube",
-                     camera=dict(eye=camera_eye(elevation, azimuth, 2.0)), uirevision="keep", hovermode=False)
-        self.figure = _figure_widget(data=traces, layout=dict(
-            template="plotly_white", height=height, margin=dict(l=0, r=0, t=50, b=_LEGEND_B), hovermode=False,
-            scene=scene, uirevision="keep", legend=dict(_LEGEND)))
+        scene = dict(
+            xaxis=dict(title=dict(text="truth T"), range=[0, 1]),
+            yaxis=dict(title=dict(text="indeterminacy I"), range=[0, 1]),
+            zaxis=dict(title=dict(text="falsity F"), range=[0, 1]),
+            aspectmode="cube",
+            camera=dict(eye=camera_eye(elevation, azimuth, 2.0)),
+            uirevision="keep",
+            hovermode=False,
+        )
+        self.figure = _figure_widget(
+            data=traces,
+            layout=dict(
+                template="plotly_white",
+                height=height,
+                margin=dict(l=0, r=0, t=50, b=_LEGEND_B),
+                hovermode=False,
+                scene=scene,
+                uirevision="keep",
+                legend=dict(_LEGEND),
+            ),
+        )
         self.figure._config = dict(VIEW_CONFIG)
         self.figure.add_class("nblib-plot")
         self.figure.add_class("nblib-view3d")
@@ -922,12 +1286,17 @@ class TripleView:
         with self.figure.batch_update():
             self.figure.data[3].update(x=[t, t], y=[i, i], z=[0.0, f])
             self.figure.data[4].update(x=[t], y=[i], z=[f], marker=dict(color=color))
-            self.figure.layout.title = _title(f"({t:g}, {i:g}, {f:g}): " + ", ".join(report.kinds))
+            self.figure.layout.title = _title(
+                f"({t:g}, {i:g}, {f:g}): " + ", ".join(report.kinds)
+            )
 
     @property
     def camera(self):
         cam = self.figure.layout.scene.camera
-        return {k: {a: getattr(getattr(cam, k), a) for a in "xyz"} for k in ("eye", "center", "up")}
+        return {
+            k: {a: getattr(getattr(cam, k), a) for a in "xyz"}
+            for k in ("eye", "center", "up")
+        }
 
     def static_png(self, dpi=72):
         """The cube as a PNG (matplotlib, :func:`nblib.plot.plot_triple_cube`, seen from the current camera)."""
@@ -937,5 +1306,10 @@ class TripleView:
 
         elevation, azimuth = camera_angles(self.camera["eye"])
         fig = Figure(figsize=(5.2, 4.6))
-        plot_triple_cube(self.report, ax=fig.add_subplot(projection="3d"), elev=elevation, azim=azimuth)
+        plot_triple_cube(
+            self.report,
+            ax=fig.add_subplot(projection="3d"),
+            elev=elevation,
+            azim=azimuth,
+        )
         return figure_png(fig, dpi=dpi)

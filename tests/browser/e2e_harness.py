@@ -24,6 +24,7 @@ Environment (all optional):
 ``NBLIB_E2E_ARTIFACTS`` screenshots, logs, timings (default e2e-artifacts/);
 ``NBLIB_E2E_TIMEOUT_MS`` per-step timeout (default 120000).
 """
+
 from __future__ import annotations
 
 import json
@@ -72,21 +73,30 @@ def browser_required() -> bool:
 def unavailable(reason: str):
     """Skip with the reason, or fail when CI requires the browser tests to run."""
     if browser_required():
-        pytest.fail(f"{reason} (NBLIB_REQUIRE_BROWSER=1, so this is a failure)", pytrace=False)
+        pytest.fail(
+            f"{reason} (NBLIB_REQUIRE_BROWSER=1, so this is a failure)", pytrace=False
+        )
     pytest.skip(reason)
 
 
 def check_tools():
     """Chromium binary, Playwright and psutil present, or skip/fail with how to get them."""
     if not (os.path.isfile(CHROMIUM) and os.access(CHROMIUM, os.X_OK)):
-        unavailable(f"no Chromium at {CHROMIUM}: {INSTALL_HINT}  (or set NBLIB_CHROMIUM)")
-    for module, package in [("playwright.sync_api", "playwright"), ("psutil", "psutil")]:
+        unavailable(
+            f"no Chromium at {CHROMIUM}: {INSTALL_HINT}  (or set NBLIB_CHROMIUM)"
+        )
+    for module, package in [
+        ("playwright.sync_api", "playwright"),
+        ("psutil", "psutil"),
+    ]:
         try:
             __import__(module)
         except ImportError:
-            unavailable(f"Python package {package!r} missing: "
-                        f"pip install -r requirements-test.txt (never `playwright install`; "
-                        f"the test drives Debian's chromium: {INSTALL_HINT})")
+            unavailable(
+                f"Python package {package!r} missing: "
+                f"pip install -r requirements-test.txt (never `playwright install`; "
+                f"the test drives Debian's chromium: {INSTALL_HINT})"
+            )
 
 
 # --------------------------------------------------------------------------- processes
@@ -149,7 +159,10 @@ class ProcessLedger:
         left = {p.pid: what for p, what in self.alive()}
         for p in self._descendants():
             try:
-                if self._key(p) not in self.baseline and p.status() != self.psutil.STATUS_ZOMBIE:
+                if (
+                    self._key(p) not in self.baseline
+                    and p.status() != self.psutil.STATUS_ZOMBIE
+                ):
                     left.setdefault(p.pid, " ".join(p.cmdline()[:3])[:120])
             except self.psutil.Error:
                 pass
@@ -181,10 +194,14 @@ def isolated_env(base: Path) -> dict:
     env = dict(os.environ)
     for var in ("JUPYTER_PATH", "JUPYTER_CONFIG_PATH", "MPLBACKEND", "JUPYTER_TOKEN"):
         env.pop(var, None)
-    for var, sub in [("JUPYTER_CONFIG_DIR", "config"), ("JUPYTER_DATA_DIR", "data"),
-                     ("JUPYTER_RUNTIME_DIR", "runtime"), ("IPYTHONDIR", "ipython"),
-                     ("JUPYTERLAB_SETTINGS_DIR", "lab-settings"),
-                     ("JUPYTERLAB_WORKSPACES_DIR", "lab-workspaces")]:
+    for var, sub in [
+        ("JUPYTER_CONFIG_DIR", "config"),
+        ("JUPYTER_DATA_DIR", "data"),
+        ("JUPYTER_RUNTIME_DIR", "runtime"),
+        ("IPYTHONDIR", "ipython"),
+        ("JUPYTERLAB_SETTINGS_DIR", "lab-settings"),
+        ("JUPYTERLAB_WORKSPACES_DIR", "lab-workspaces"),
+    ]:
         (base / sub).mkdir(parents=True, exist_ok=True)
         env[var] = str(base / sub)
     env["JUPYTER_PLATFORM_DIRS"] = "1"
@@ -192,7 +209,8 @@ def isolated_env(base: Path) -> dict:
     notif = base / "lab-settings" / "@jupyterlab" / "apputils-extension"
     notif.mkdir(parents=True, exist_ok=True)
     (notif / "notification.jupyterlab-settings").write_text(
-        json.dumps({"fetchNews": "false", "checkForUpdates": False}))
+        json.dumps({"fetchNews": "false", "checkForUpdates": False})
+    )
     return env
 
 
@@ -201,15 +219,20 @@ class LabServer:
 
     def __init__(self, base: Path, ledger: ProcessLedger, log: Path):
         self.root = base / "root"
-        shutil.copytree(NOTEBOOKS, self.root,
-                        ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"))
+        shutil.copytree(
+            NOTEBOOKS,
+            self.root,
+            ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"),
+        )
         env = isolated_env(base)
         self.port, self.token = free_port(), secrets.token_hex(24)
         self.base = f"http://127.0.0.1:{self.port}"
         lab = Path(sys.executable).with_name("jupyter-lab")
         cmd = [str(lab)] if lab.exists() else [sys.executable, "-m", "jupyterlab"]
         argv = cmd + [
-            "--no-browser", "--ip=127.0.0.1", f"--port={self.port}",
+            "--no-browser",
+            "--ip=127.0.0.1",
+            f"--port={self.port}",
             "--ServerApp.port_retries=0",  # fail rather than move to another port
             f"--IdentityProvider.token={self.token}",
             f"--ServerApp.root_dir={self.root}",
@@ -223,8 +246,14 @@ class LabServer:
         self.ledger, self.log_path = ledger, log
         self._log = open(log, "wb")
         t0 = time.monotonic()
-        self.proc = subprocess.Popen(argv, env=env, cwd=self.root, stdin=subprocess.DEVNULL,
-                                     stdout=self._log, stderr=subprocess.STDOUT)
+        self.proc = subprocess.Popen(
+            argv,
+            env=env,
+            cwd=self.root,
+            stdin=subprocess.DEVNULL,
+            stdout=self._log,
+            stderr=subprocess.STDOUT,
+        )
         ledger.snapshot([self.proc.pid])
         self._wait_ready(120)
         self.startup_s = time.monotonic() - t0
@@ -233,19 +262,26 @@ class LabServer:
         deadline = time.monotonic() + timeout_s
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:
-                raise RuntimeError(f"jupyter-lab exited with {self.proc.returncode}:\n{self.log_text()}")
+                raise RuntimeError(
+                    f"jupyter-lab exited with {self.proc.returncode}:\n{self.log_text()}"
+                )
             try:
                 if self.api("GET", "/api/status") is not None:
                     return
             except OSError:
                 pass
             time.sleep(0.25)
-        raise RuntimeError(f"jupyter-lab not ready after {timeout_s}s:\n{self.log_text()}")
+        raise RuntimeError(
+            f"jupyter-lab not ready after {timeout_s}s:\n{self.log_text()}"
+        )
 
     def api(self, method: str, path: str):
         """Jupyter REST API with token auth (no XSRF cookie needed)."""
-        req = urllib.request.Request(f"{self.base}{path}", method=method,
-                                     headers={"Authorization": f"token {self.token}"})
+        req = urllib.request.Request(
+            f"{self.base}{path}",
+            method=method,
+            headers={"Authorization": f"token {self.token}"},
+        )
         with urllib.request.urlopen(req, timeout=15) as r:
             body = r.read()
         return json.loads(body) if body else {}
@@ -289,10 +325,16 @@ def decode_kernel_frame(payload):
             m = json.loads(payload)
             return m.get("channel"), m
         n = int.from_bytes(payload[:8], "little")
-        offs = [int.from_bytes(payload[8 * (i + 1): 8 * (i + 2)], "little") for i in range(n)]
-        parts = [payload[offs[i]: offs[i + 1]] for i in range(n - 1)]
-        msg = {"header": json.loads(parts[1]), "parent_header": json.loads(parts[2]),
-               "content": json.loads(parts[4])}
+        offs = [
+            int.from_bytes(payload[8 * (i + 1) : 8 * (i + 2)], "little")
+            for i in range(n)
+        ]
+        parts = [payload[offs[i] : offs[i + 1]] for i in range(n - 1)]
+        msg = {
+            "header": json.loads(parts[1]),
+            "parent_header": json.loads(parts[2]),
+            "content": json.loads(parts[4]),
+        }
         return parts[0].decode(), msg
     except (ValueError, IndexError, UnicodeDecodeError, TypeError):
         return None
@@ -326,7 +368,11 @@ class PageMonitor:
             return
         url = (msg.location or {}).get("url", "")
         text = msg.text
-        if (url and not LOCAL_URL.match(url)) or "net::ERR_FAILED" in text and "127.0.0.1" not in text:
+        if (
+            (url and not LOCAL_URL.match(url))
+            or "net::ERR_FAILED" in text
+            and "127.0.0.1" not in text
+        ):
             self.external.append(text)  # a resource from outside, aborted by our route
         else:
             self.console_errors.append(text)
@@ -354,7 +400,9 @@ class PageMonitor:
             if self.state == "idle":
                 self.pending.discard(msg["parent_header"].get("msg_id"))
         elif kind == "error":
-            self.kernel_errors.append(f"{content.get('ename')}: {content.get('evalue')}")
+            self.kernel_errors.append(
+                f"{content.get('ename')}: {content.get('evalue')}"
+            )
         elif kind == "stream" and content.get("name") == "stderr":
             self.kernel_stderr.append(content.get("text", ""))
 
@@ -364,15 +412,17 @@ class PageMonitor:
 
     def problems(self) -> list[str]:
         tracebacks = [t for t in self.kernel_stderr if "Traceback" in t]
-        return ([f"console error: {m}" for m in self.console_errors]
-                + [f"page error: {m}" for m in self.page_errors]
-                + [f"kernel error: {m}" for m in self.kernel_errors]
-                + [f"kernel stderr traceback: {m}" for m in tracebacks])
+        return (
+            [f"console error: {m}" for m in self.console_errors]
+            + [f"page error: {m}" for m in self.page_errors]
+            + [f"kernel error: {m}" for m in self.kernel_errors]
+            + [f"kernel stderr traceback: {m}" for m in tracebacks]
+        )
 
     def new_problems(self) -> list[str]:
         """Problems not reported before (so one failure is not repeated at every later check)."""
         probs = self.problems()
-        new, self._reported = probs[self._reported:], len(probs)
+        new, self._reported = probs[self._reported :], len(probs)
         return new
 
 
@@ -433,7 +483,9 @@ def open_and_run_all(page, server, nb: str, mon) -> tuple[float, list]:
         break
     assert opened == "idle", f"{nb}: JupyterLab did not open it: {opened}"
     open_s = round(time.monotonic() - t0, 2)
-    page.evaluate("() => window.jupyterapp.commands.execute('notebook:clear-all-cell-outputs')")
+    page.evaluate(
+        "() => window.jupyterapp.commands.execute('notebook:clear-all-cell-outputs')"
+    )
     before = mon.new_problems()
     page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
     return open_s, before
@@ -444,7 +496,11 @@ class Harness:
 
     def __init__(self, tmp_factory):
         self._tmp_factory = tmp_factory
-        self.notebooks, self.artifacts, self.timeout_ms = NOTEBOOKS, ARTIFACTS, TIMEOUT_MS
+        self.notebooks, self.artifacts, self.timeout_ms = (
+            NOTEBOOKS,
+            ARTIFACTS,
+            TIMEOUT_MS,
+        )
         self.ledger = None
         self.server = None
         self._pw = None
@@ -460,15 +516,17 @@ class Harness:
             pytest.fail(f"no notebooks folder at {NOTEBOOKS}")
         ARTIFACTS.mkdir(parents=True, exist_ok=True)
         self.ledger = ProcessLedger()
-        self.server = LabServer(self._tmp_factory.mktemp("lab"), self.ledger,
-                                ARTIFACTS / "jupyterlab.log")
+        self.server = LabServer(
+            self._tmp_factory.mktemp("lab"), self.ledger, ARTIFACTS / "jupyterlab.log"
+        )
         self.timings["server"] = {"startup_s": round(self.server.startup_s, 2)}
         from playwright.sync_api import sync_playwright
 
         t0 = time.monotonic()
         self._pw = sync_playwright().start()
-        self.browser = self._pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS,
-                                                headless=True)
+        self.browser = self._pw.chromium.launch(
+            executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True
+        )
         self.ledger.snapshot()
         self.timings["browser"] = {"launch_s": round(time.monotonic() - t0, 2)}
 
@@ -479,7 +537,9 @@ class Harness:
         ctx.set_default_timeout(TIMEOUT_MS)
 
         def route(r):
-            if LOCAL_URL.match(r.request.url) or r.request.url.startswith(("data:", "blob:")):
+            if LOCAL_URL.match(r.request.url) or r.request.url.startswith(
+                ("data:", "blob:")
+            ):
                 r.continue_()
             else:
                 mon.blocked.append(r.request.url)
@@ -522,7 +582,7 @@ class Harness:
         self.ledger.snapshot()  # children started after the last look (none expected)
         killed = self.ledger.reap()
         if errors:
-            warnings.warn("; ".join(errors))
+            warnings.warn("; ".join(errors), stacklevel=2)
         return killed
 
 
@@ -533,14 +593,17 @@ def e2e(tmp_path_factory):
     killed = h.stop()
     if h.ledger is not None:
         ARTIFACTS.mkdir(parents=True, exist_ok=True)
-        h.timings["teardown"] = {"sigkilled": killed, "processes_started": len(h.ledger.seen)}
+        h.timings["teardown"] = {
+            "sigkilled": killed,
+            "processes_started": len(h.ledger.seen),
+        }
         (ARTIFACTS / "timings.json").write_text(json.dumps(h.timings, indent=2))
         # final check: nothing the browser tests started is still running, whether it is
         # still our child or was orphaned (kernels live in their own sessions)
         left = h.ledger.survivors()
         assert not left, f"processes left running after the browser tests: {left}"
         if killed:
-            warnings.warn(f"browser tests had to SIGKILL: {killed}")
+            warnings.warn(f"browser tests had to SIGKILL: {killed}", stacklevel=2)
 
 
 # --------------------------------------------------------------------------- background load
@@ -554,18 +617,35 @@ LOAD_NOTEBOOKS = ("09-*.ipynb", "07-*.ipynb", "13-*.ipynb")
 class BackgroundLoad:
     """``pairs`` background Lab+Chromium pairs running notebooks in a loop; ``stop()`` ends them by PID."""
 
-    def __init__(self, pairs: int, seconds: float, log_dir: Path, notebooks=LOAD_NOTEBOOKS):
+    def __init__(
+        self, pairs: int, seconds: float, log_dir: Path, notebooks=LOAD_NOTEBOOKS
+    ):
         self.procs: list[subprocess.Popen] = []
         self.logs: list[Path] = []
         log_dir.mkdir(parents=True, exist_ok=True)
         for k in range(pairs):
             log = log_dir / f"load-{k}.log"
             nb = notebooks[k % len(notebooks)]
-            argv = [sys.executable, str(Path(__file__).resolve()), "--load-worker", nb,
-                    "--seconds", str(seconds), "--runs", "50"]
+            argv = [
+                sys.executable,
+                str(Path(__file__).resolve()),
+                "--load-worker",
+                nb,
+                "--seconds",
+                str(seconds),
+                "--runs",
+                "50",
+            ]
             out = open(log, "wb")
-            self.procs.append(subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=out,
-                                               stderr=subprocess.STDOUT, cwd=REPO))
+            self.procs.append(
+                subprocess.Popen(
+                    argv,
+                    stdin=subprocess.DEVNULL,
+                    stdout=out,
+                    stderr=subprocess.STDOUT,
+                    cwd=REPO,
+                )
+            )
             out.close()
             self.logs.append(log)
 
@@ -574,11 +654,19 @@ class BackgroundLoad:
         deadline = time.monotonic() + timeout_s
         while time.monotonic() < deadline:
             self.remember()
-            started = sum("run 1 started" in p.read_text(errors="replace") for p in self.logs if p.exists())
+            started = sum(
+                "run 1 started" in p.read_text(errors="replace")
+                for p in self.logs
+                if p.exists()
+            )
             if started == len(self.logs):
                 return started
             time.sleep(0.5)
-        return sum("run 1 started" in p.read_text(errors="replace") for p in self.logs if p.exists())
+        return sum(
+            "run 1 started" in p.read_text(errors="replace")
+            for p in self.logs
+            if p.exists()
+        )
 
     def remember(self):
         """Note every process under the pairs (servers, kernels, browsers) by (pid, create time)."""
@@ -657,7 +745,9 @@ def _load_worker(pattern: str, seconds: float, runs: int):
         from playwright.sync_api import sync_playwright
 
         pw = sync_playwright().start()
-        browser = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+        browser = pw.chromium.launch(
+            executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True
+        )
         ledger.snapshot([server.proc.pid])
         for k in range(1, runs + 1):
             if stop["now"] or time.monotonic() > t_end:
@@ -665,8 +755,15 @@ def _load_worker(pattern: str, seconds: float, runs: int):
             print(f"run {k} started {nb}", flush=True)
             ctx = browser.new_context(viewport={"width": 1400, "height": 1100})
             ctx.set_default_timeout(90_000)
-            ctx.route("**/*", lambda r: r.continue_() if LOCAL_URL.match(r.request.url)
-                      or r.request.url.startswith(("data:", "blob:")) else r.abort())
+            ctx.route(
+                "**/*",
+                lambda r: (
+                    r.continue_()
+                    if LOCAL_URL.match(r.request.url)
+                    or r.request.url.startswith(("data:", "blob:"))
+                    else r.abort()
+                ),
+            )
             page = ctx.new_page()
             mon = PageMonitor(page)
             t0 = time.monotonic()
@@ -674,13 +771,17 @@ def _load_worker(pattern: str, seconds: float, runs: int):
                 open_and_run_all(page, server, nb, mon)
                 page.wait_for_function(
                     f"() => {{ const s = ({NOTEBOOK_STATE_JS})(); return s && s.pending === 0 && s.kernel === 'idle'; }}",
-                    timeout=max(1000, int(1000 * min(120, t_end - time.monotonic()))))
+                    timeout=max(1000, int(1000 * min(120, t_end - time.monotonic()))),
+                )
                 page.wait_for_timeout(1500)
                 print(f"run {k} finished in {time.monotonic() - t0:.1f}s", flush=True)
             except KeyboardInterrupt:
                 raise
             except Exception as e:  # noqa: BLE001 -- a load generator keeps going
-                print(f"run {k} gave up after {time.monotonic() - t0:.1f}s: {str(e)[:200]}", flush=True)
+                print(
+                    f"run {k} gave up after {time.monotonic() - t0:.1f}s: {str(e)[:200]}",
+                    flush=True,
+                )
             finally:
                 ctx.close()
                 ledger.snapshot([server.proc.pid])
@@ -689,8 +790,11 @@ def _load_worker(pattern: str, seconds: float, runs: int):
         pass
     finally:
         signal.signal(signal.SIGTERM, signal.SIG_IGN)
-        for closer in (lambda: browser and browser.close(), lambda: pw and pw.stop(),
-                       lambda: server and server.stop()):
+        for closer in (
+            lambda: browser and browser.close(),
+            lambda: pw and pw.stop(),
+            lambda: server and server.stop(),
+        ):
             try:
                 closer()
             except Exception:  # noqa: BLE001
@@ -704,7 +808,9 @@ def _load_worker(pattern: str, seconds: float, runs: int):
 if __name__ == "__main__":
     import argparse
 
-    ap = argparse.ArgumentParser(description="a background Lab+Chromium pair running a notebook in a loop")
+    ap = argparse.ArgumentParser(
+        description="a background Lab+Chromium pair running a notebook in a loop"
+    )
     ap.add_argument("--load-worker", required=True, metavar="PATTERN")
     ap.add_argument("--seconds", type=float, default=180)
     ap.add_argument("--runs", type=int, default=50)

@@ -16,6 +16,7 @@ fails the test. Screenshots go to ``e2e-artifacts/13-real-data-the-salish-sea/``
 The server, the browser and the process bookkeeping are the harness's
 (``e2e_harness.py``, fixture ``e2e``).
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -24,7 +25,6 @@ import re
 import time
 
 import pytest
-
 from e2e_harness import NOTEBOOK_STATE_JS, e2e, open_and_run_all  # noqa: F401  (e2e: the fixture)
 
 pytestmark = pytest.mark.browser
@@ -59,8 +59,10 @@ class Coast:
             if v:
                 return v
             if time.monotonic() > deadline:
-                raise AssertionError(f"timed out after {self.timeout_s:.0f}s waiting for {what} "
-                                     f"(kernel {self.mon.state}, {len(self.mon.pending)} pending)")
+                raise AssertionError(
+                    f"timed out after {self.timeout_s:.0f}s waiting for {what} "
+                    f"(kernel {self.mon.state}, {len(self.mon.pending)} pending)"
+                )
             self.page.wait_for_timeout(50)
 
     def picture(self):
@@ -96,8 +98,12 @@ class Coast:
         sent = self.mon.sent
         field.fill(text)
         field.press("Enter")
-        self.wait(lambda: self.mon.sent > sent, f"the kernel to receive {key} = {text!r}")
-        self.wait(lambda: self.mon.idle, f"the kernel to go idle after {key} = {text!r}")
+        self.wait(
+            lambda: self.mon.sent > sent, f"the kernel to receive {key} = {text!r}"
+        )
+        self.wait(
+            lambda: self.mon.idle, f"the kernel to go idle after {key} = {text!r}"
+        )
 
     def shot(self, name):
         self.n += 1
@@ -113,7 +119,9 @@ class Coast:
             problems.append(f'"{bad.first.inner_text()[:200]}" shown')
         errs = self.box.locator('[data-mime-type="application/vnd.jupyter.stderr"]')
         if errs.count():
-            problems.append(f"error output inside the widget: {errs.first.inner_text()[:500]}")
+            problems.append(
+                f"error output inside the widget: {errs.first.inner_text()[:500]}"
+            )
         assert not problems, f"{NOTEBOOK} ({where}):\n" + "\n".join(problems)
 
 
@@ -128,7 +136,10 @@ def test_coast_widget_in_jupyterlab(e2e):
     try:
         _drive(page, mon, e2e, timings)
     except BaseException:
-        page.screenshot(path=str(e2e.artifacts / f"FAILED-{NOTEBOOK.removesuffix('.ipynb')}.png"), full_page=True)
+        page.screenshot(
+            path=str(e2e.artifacts / f"FAILED-{NOTEBOOK.removesuffix('.ipynb')}.png"),
+            full_page=True,
+        )
         raise
     finally:
         timings["total_s"] = round(time.monotonic() - t0, 2)
@@ -145,7 +156,11 @@ def _drive(page, mon, e2e, t):
         s = page.evaluate(NOTEBOOK_STATE_JS)
         if s and s["errors"]:
             return s
-        return s if s and s["pending"] == 0 and s["kernel"] == "idle" and mon.idle else None
+        return (
+            s
+            if s and s["pending"] == 0 and s["kernel"] == "idle" and mon.idle
+            else None
+        )
 
     s = coast.wait(ran, "all cells to run")
     t["run_all_s"] = round(time.monotonic() - t1, 2)
@@ -159,11 +174,16 @@ def _drive(page, mon, e2e, t):
     # 1. a valid change: depth scale 20 -> 400 redraws the maps
     t2 = time.monotonic()
     coast.type("depth-scale", "400")
-    coast.wait(lambda: coast.picture() not in (None, first), "the maps to change after depth scale = 400")
+    coast.wait(
+        lambda: coast.picture() not in (None, first),
+        "the maps to change after depth scale = 400",
+    )
     changed = coast.settle("after depth scale = 400")
     t["change_s"] = round(time.monotonic() - t2, 2)
     assert changed != first
-    assert coast.message() == "", f"message after an accepted change: {coast.message()!r}"
+    assert coast.message() == "", (
+        f"message after an accepted change: {coast.message()!r}"
+    )
     assert float(coast.field("depth-scale").input_value()) == 400.0
     coast.shot("depth-scale-400")
     coast.check_clean("after depth scale = 400")
@@ -171,13 +191,17 @@ def _drive(page, mon, e2e, t):
     # 2. an invalid value: reach 1.5 (grid steps; the rule needs 0 < reach <= 1) is refused; message shown,
     #    field and maps keep the last good state
     coast.type("reach", "1.5")
-    msg = coast.wait(lambda: (m := coast.message()) and re.search(r"reach = 1\.5", m) and m,
-                     "the refusal message for reach = 1.5")
+    msg = coast.wait(
+        lambda: (m := coast.message()) and re.search(r"reach = 1\.5", m) and m,
+        "the refusal message for reach = 1.5",
+    )
     t["refusal_message"] = msg
     after = coast.settle("after the refused reach")
     assert after == changed, "the maps changed although reach = 1.5 was refused"
-    coast.wait(lambda: coast.field("reach").input_value() == "0.5",
-               "the reach field to show its last good value 0.5 again")
+    coast.wait(
+        lambda: coast.field("reach").input_value() == "0.5",
+        "the reach field to show its last good value 0.5 again",
+    )
     assert float(coast.field("depth-scale").input_value()) == 400.0
     coast.shot("reach-refused")
     coast.check_clean("after the refused reach")

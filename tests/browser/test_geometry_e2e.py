@@ -29,6 +29,7 @@ each widget before and after every step go to ``e2e-artifacts/geometry/<notebook
 One Lab server and browser for the module (fixture ``e2e`` of ``e2e_harness.py``).
 Run with ``pytest -m browser tests/browser/test_geometry_e2e.py``.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -41,7 +42,6 @@ from math import comb
 import nbformat
 import numpy as np
 import pytest
-
 from e2e_harness import NOTEBOOK_STATE_JS, e2e, open_and_run_all  # noqa: F401  (e2e: the fixture; a conftest.py here would clash with tests/conftest.py)
 
 pytestmark = pytest.mark.browser
@@ -100,8 +100,10 @@ class Session:
                 return v
             if time.monotonic() > deadline:
                 self.check_clean(f"timed out waiting for {what}")
-                raise AssertionError(f"{self.nb}: timed out waiting for {what} "
-                                     f"(kernel {self.mon.state}, {len(self.mon.pending)} pending)")
+                raise AssertionError(
+                    f"{self.nb}: timed out waiting for {what} "
+                    f"(kernel {self.mon.state}, {len(self.mon.pending)} pending)"
+                )
             self.page.wait_for_timeout(50)  # lets Playwright deliver websocket events
 
     def settle(self, read, what: str):
@@ -119,7 +121,10 @@ class Session:
         return self.wait(quiet, f"a settled view ({what})")
 
     def handled(self, sent_before: int, what: str):
-        self.wait(lambda: self.mon.sent > sent_before, f"the kernel to receive {what} (nothing was sent)")
+        self.wait(
+            lambda: self.mon.sent > sent_before,
+            f"the kernel to receive {what} (nothing was sent)",
+        )
         self.wait(lambda: self.mon.idle, f"the kernel to go idle after {what}")
 
     # ---- checks and records
@@ -131,7 +136,9 @@ class Session:
         bad = self.page.get_by_text(re.compile("Error displaying widget"))
         if bad.count():
             problems.append(f'"{bad.first.inner_text()[:200]}" shown')
-        errs = self.page.locator('.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]')
+        errs = self.page.locator(
+            '.jp-OutputArea-output[data-mime-type="application/vnd.jupyter.stderr"]'
+        )
         for k in range(errs.count()):
             text = errs.nth(k).inner_text()
             if "Traceback" in text or "Error" in text:
@@ -154,12 +161,18 @@ class Session:
             s = page.evaluate(NOTEBOOK_STATE_JS)
             if s and s["errors"]:
                 return s
-            return s if s and s["pending"] == 0 and s["kernel"] == "idle" and self.mon.idle else None
+            return (
+                s
+                if s and s["pending"] == 0 and s["kernel"] == "idle" and self.mon.idle
+                else None
+            )
 
         s = self.wait(ran, "all cells to run")
         self.t["run_all_s"] = round(time.monotonic() - t1, 2)
         assert not s["errors"], f"{self.nb}: cell error output(s): {s['errors']}"
-        for expected in s["expected"]:  # shown on purpose by cells tagged raises-exception
+        for expected in s[
+            "expected"
+        ]:  # shown on purpose by cells tagged raises-exception
             if expected in self.mon.kernel_errors:
                 self.mon.kernel_errors.remove(expected)
 
@@ -176,7 +189,9 @@ class Session:
               nb.activeCellIndex = k;
               await nb.scrollToItem(k, 'start');
               return k;
-            }""", marker)
+            }""",
+            marker,
+        )
         assert found >= 0, f"{self.nb}: no code cell containing {marker!r}"
         loc = self.page.locator(selector).first
         loc.wait_for(state="attached")
@@ -186,15 +201,23 @@ class Session:
 
     def close(self, failed: bool):
         if failed:
-            self.page.screenshot(path=str(self.outdir / "FAILED-page.png"), full_page=True)
+            self.page.screenshot(
+                path=str(self.outdir / "FAILED-page.png"), full_page=True
+            )
         if self.mon.blocked:
             self.t["blocked_outside_requests"] = sorted(set(self.mon.blocked))[:20]
         self.e2e.close_page(self.page)
-        (self.e2e.artifacts / "timings.json").write_text(json.dumps(self.e2e.timings, indent=2))
+        (self.e2e.artifacts / "timings.json").write_text(
+            json.dumps(self.e2e.timings, indent=2)
+        )
 
 
 def _notebook(e2e, pattern: str) -> str:
-    found = sorted(p.name for p in e2e.server.root.glob(pattern) if not p.name.endswith("-checkpoint.ipynb"))
+    found = sorted(
+        p.name
+        for p in e2e.server.root.glob(pattern)
+        if not p.name.endswith("-checkpoint.ipynb")
+    )
     if not found:
         pytest.fail(f"no notebook matching notebooks/{pattern}", pytrace=False)
     return found[0]
@@ -202,7 +225,11 @@ def _notebook(e2e, pattern: str) -> str:
 
 def _session(e2e, pattern_or_name: str):
     e2e.start()  # a clear skip -- or a failure under NBLIB_REQUIRE_BROWSER=1 -- if tools are missing
-    nb = pattern_or_name if "*" not in pattern_or_name else _notebook(e2e, pattern_or_name)
+    nb = (
+        pattern_or_name
+        if "*" not in pattern_or_name
+        else _notebook(e2e, pattern_or_name)
+    )
     e2e.server.delete_sessions()  # Lab reuses a path's kernel: start from none
     return Session(e2e, nb)
 
@@ -223,14 +250,29 @@ def _curve_notebook(e2e) -> str:
     """Notebook 05 if it shows the curve editor; else a scratch notebook showing the library's editor."""
     e2e.start()
     nb05 = _notebook(e2e, "05-*.ipynb")
-    source = "\n".join(c.source for c in nbformat.read(e2e.server.root / nb05, 4).cells if c.cell_type == "code")
+    source = "\n".join(
+        c.source
+        for c in nbformat.read(e2e.server.root / nb05, 4).cells
+        if c.cell_type == "code"
+    )
     if "curve_editor" in source:
         return nb05
-    warnings.warn(f"notebooks/{nb05} shows no curve_editor yet: the browser test drove "
-                  f"nblib.widgets.curve_editor() in a scratch notebook instead")
+    warnings.warn(
+        f"notebooks/{nb05} shows no curve_editor yet: the browser test drove "
+        f"nblib.widgets.curve_editor() in a scratch notebook instead",
+        stacklevel=2,
+    )
     scratch = nbformat.v4.new_notebook()
-    scratch.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
-    scratch.cells = [nbformat.v4.new_code_cell("from nblib.widgets import curve_editor\ncurve_editor(order=3)")]
+    scratch.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3",
+        "language": "python",
+    }
+    scratch.cells = [
+        nbformat.v4.new_code_cell(
+            "from nblib.widgets import curve_editor\ncurve_editor(order=3)"
+        )
+    ]
     nbformat.write(scratch, e2e.server.root / SCRATCH_05)
     return SCRATCH_05
 
@@ -269,11 +311,17 @@ def _drive_curve_editor(s: Session):
     # (a notebook may demonstrate a refusal from code right after the editor: its message may show)
     s.t["message_at_start"] = " ".join(message.inner_text().split())
     status0 = " ".join(status.inner_text().split())
-    assert re.search(r"\d+ control points, order \d+", status0), f"status line: {status0!r}"
+    assert re.search(r"\d+ control points, order \d+", status0), (
+        f"status line: {status0!r}"
+    )
     poly0, curve0 = v0["traces"]["control polygon"], v0["traces"]["curve"]
     n_ctrl = len(poly0["x"])
-    assert n_ctrl >= 3 and len(curve0["x"]) > 50, f"{s.nb}: polygon {n_ctrl} points, curve {len(curve0['x'])}"
-    assert len(v0["shapes"]) >= n_ctrl and all(sh[0] == "x" for sh in v0["shapes"][:n_ctrl])
+    assert n_ctrl >= 3 and len(curve0["x"]) > 50, (
+        f"{s.nb}: polygon {n_ctrl} points, curve {len(curve0['x'])}"
+    )
+    assert len(v0["shapes"]) >= n_ctrl and all(
+        sh[0] == "x" for sh in v0["shapes"][:n_ctrl]
+    )
 
     # 1. drag the middle control point in the plane, 40 px up and 12 px right
     i = n_ctrl // 2
@@ -284,84 +332,137 @@ def _drive_curve_editor(s: Session):
     sent, t0 = s.mon.sent, time.monotonic()
     _drag(s.page, cx, cy, cx + 12, cy - 40)
     s.handled(sent, f"the drag of P_{i}")
-    s.wait(lambda: _view(s, gd)["traces"]["curve"] != curve0, f"the curve to move after dragging P_{i}")
+    s.wait(
+        lambda: _view(s, gd)["traces"]["curve"] != curve0,
+        f"the curve to move after dragging P_{i}",
+    )
     v1 = s.settle(lambda: _view(s, gd), f"after dragging P_{i}")
     s.t["drag_point_s"] = round(time.monotonic() - t0, 2)
     s.shot(box, f"dragged-P{i}")
     s.check_clean(f"after dragging P_{i}")
     _, new_x, new_y = v1["shapes"][i]
     old_x, old_y = poly0["x"][i], poly0["y"][i]
-    s.t["drag_point"] = f"P_{i} ({old_x:.4g}, {old_y:.4g}) -> ({new_x:.4g}, {new_y:.4g})"
-    assert new_y > old_y + 0.05 and new_x > old_x, f"{s.nb}: P_{i} did not follow the mouse: {s.t['drag_point']}"
+    s.t["drag_point"] = (
+        f"P_{i} ({old_x:.4g}, {old_y:.4g}) -> ({new_x:.4g}, {new_y:.4g})"
+    )
+    assert new_y > old_y + 0.05 and new_x > old_x, (
+        f"{s.nb}: P_{i} did not follow the mouse: {s.t['drag_point']}"
+    )
     poly1 = v1["traces"]["control polygon"]
     # the kernel redrew the polygon with the dropped point (only Python writes this trace)
-    assert abs(poly1["x"][i] - new_x) < 1e-9 and abs(poly1["y"][i] - new_y) < 1e-9, \
+    assert abs(poly1["x"][i] - new_x) < 1e-9 and abs(poly1["y"][i] - new_y) < 1e-9, (
         f"{s.nb}: polygon trace P_{i} = ({poly1['x'][i]}, {poly1['y'][i]}), handle at ({new_x}, {new_y})"
+    )
     for k in range(n_ctrl):
         if k != i:
-            assert (poly1["x"][k], poly1["y"][k]) == (poly0["x"][k], poly0["y"][k]), f"P_{k} moved too"
+            assert (poly1["x"][k], poly1["y"][k]) == (poly0["x"][k], poly0["y"][k]), (
+                f"P_{k} moved too"
+            )
     basis_i = v1["traces"][f"N_{i}"]
     moved = v1["traces"].get("N of the moved point")
     if moved is not None:
-        assert np.allclose(moved["y"], basis_i["y"]), f"{s.nb}: the thick basis function is not N_{i}"
+        assert np.allclose(moved["y"], basis_i["y"]), (
+            f"{s.nb}: the thick basis function is not N_{i}"
+        )
     # C(t) = sum_k N_k(t) P_k, so moving P_i moves the curve by N_i(t) (P_i new - P_i old), nothing else
     curve1 = v1["traces"]["curve"]
     n_i = np.asarray(basis_i["y"], float)
-    assert len(n_i) == len(curve1["x"]), "basis and curve are drawn on different parameter grids"
+    assert len(n_i) == len(curve1["x"]), (
+        "basis and curve are drawn on different parameter grids"
+    )
     for axis, delta in (("x", new_x - old_x), ("y", new_y - old_y)):
         got = np.asarray(curve1[axis], float) - np.asarray(curve0[axis], float)
         assert np.allclose(got, n_i * delta, atol=1e-9), (
             f"{s.nb}: the curve's {axis} moved by {np.abs(got - n_i * delta).max():.3g} more than "
-            f"N_{i}(t) * {delta:.4g}")
-    assert not message.inner_text().strip(), f"message after an accepted drag: {message.inner_text()!r}"
-    assert " ".join(status.inner_text().split()) == status0, "status line changed although order/knots did not"
+            f"N_{i}(t) * {delta:.4g}"
+        )
+    assert not message.inner_text().strip(), (
+        f"message after an accepted drag: {message.inner_text()!r}"
+    )
+    assert " ".join(status.inner_text().split()) == status0, (
+        "status line changed although order/knots did not"
+    )
 
     # 2. drag a truth handle above 1: refused, the handle jumps back, the curve keeps its state
     truth_k = 1
-    j = n_ctrl * 1 + truth_k  # shapes: n plane points, then n truth, n indeterminacy, n falsity handles
+    j = (
+        n_ctrl * 1 + truth_k
+    )  # shapes: n plane points, then n truth, n indeterminacy, n falsity handles
     if len(v1["shapes"]) < 2 * n_ctrl:
-        pytest.fail(f"{s.nb}: the editor shows no membership handles ({len(v1['shapes'])} shapes)")
+        pytest.fail(
+            f"{s.nb}: the editor shows no membership handles ({len(v1['shapes'])} shapes)"
+        )
     value = v1["shapes"][j][2]
     th = box.locator(f'.shapelayer path[data-index="{j}"]').first
     b = th.bounding_box()
     cx, cy = b["x"] + b["width"] / 2, b["y"] + b["height"] / 2
     # pixel of membership 1.3 on the handle's y axis (plotly's own axis mapping)
-    top = gd.evaluate("(gd) => { const ax = gd._fullLayout.yaxis2; const r = gd.getBoundingClientRect();"
-                      " return r.top + ax._offset + ax.l2p(1.3); }")
+    top = gd.evaluate(
+        "(gd) => { const ax = gd._fullLayout.yaxis2; const r = gd.getBoundingClientRect();"
+        " return r.top + ax._offset + ax.l2p(1.3); }"
+    )
     sent, t0 = s.mon.sent, time.monotonic()
     _drag(s.page, cx, cy, cx, top)
     s.handled(sent, f"the drag of truth[{truth_k}] above 1")
     pattern = rf"truth\[{truth_k}\] = [\d.]+ is outside \[0, 1\]"
-    shown = s.wait(lambda: (m := " ".join(message.inner_text().split())) and re.search(pattern, m) and m,
-                   f"a message matching {pattern!r}")
+    shown = s.wait(
+        lambda: (
+            (m := " ".join(message.inner_text().split()))
+            and re.search(pattern, m)
+            and m
+        ),
+        f"a message matching {pattern!r}",
+    )
     v2 = s.settle(lambda: _view(s, gd), "after the refused drag")
     s.t["refuse_s"] = round(time.monotonic() - t0, 2)
     s.t["refuse_message"] = shown
     s.shot(box, f"refused-truth{truth_k}")
     s.check_clean("after the refused drag")
-    assert abs(v2["shapes"][j][2] - value) < 1e-9, (f"{s.nb}: truth[{truth_k}] handle at {v2['shapes'][j][2]} "
-                                                    f"after the refusal, last good {value}")
-    assert v2["traces"] == v1["traces"], f"{s.nb}: the view changed although the drag was refused"
-    assert v2["shapes"] == v1["shapes"], f"{s.nb}: a handle moved although the drag was refused"
+    assert abs(v2["shapes"][j][2] - value) < 1e-9, (
+        f"{s.nb}: truth[{truth_k}] handle at {v2['shapes'][j][2]} "
+        f"after the refusal, last good {value}"
+    )
+    assert v2["traces"] == v1["traces"], (
+        f"{s.nb}: the view changed although the drag was refused"
+    )
+    assert v2["shapes"] == v1["shapes"], (
+        f"{s.nb}: a handle moved although the drag was refused"
+    )
 
     # 3. the order slider, one step by keyboard: the status line and the curve follow
-    handle = box.locator(".widget-slider:has(> .widget-label:text-is('order')) .noUi-handle[role=slider]").first
+    handle = box.locator(
+        ".widget-slider:has(> .widget-label:text-is('order')) .noUi-handle[role=slider]"
+    ).first
     order = round(float(handle.get_attribute("aria-valuenow")))
-    key, want = ("ArrowLeft", order - 1) if order == round(float(handle.get_attribute("aria-valuemax"))) \
+    key, want = (
+        ("ArrowLeft", order - 1)
+        if order == round(float(handle.get_attribute("aria-valuemax")))
         else ("ArrowRight", order + 1)
+    )
     sent, t0 = s.mon.sent, time.monotonic()
     handle.focus()
     handle.press(key)
     s.handled(sent, f"the order step ({key})")
-    s.wait(lambda: f"order {want} (degree {want - 1})" in status.inner_text(), f"the status to show order {want}")
-    v3 = s.settle(lambda: _view(s, gd, ("control polygon", "curve")), "after the order step")
+    s.wait(
+        lambda: f"order {want} (degree {want - 1})" in status.inner_text(),
+        f"the status to show order {want}",
+    )
+    v3 = s.settle(
+        lambda: _view(s, gd, ("control polygon", "curve")), "after the order step"
+    )
     s.t["order_s"] = round(time.monotonic() - t0, 2)
     s.t["order"] = f"{order} -> {want}: {' '.join(status.inner_text().split())}"
     s.shot(box, f"order-{want}")
     s.check_clean("after the order step")
-    assert v3["traces"]["curve"] != v2["traces"]["curve"], f"{s.nb}: the curve did not change with the order"
-    assert v3["traces"]["control polygon"] == v2["traces"]["control polygon"], "the order step moved the polygon"
-    assert not message.inner_text().strip(), f"message after an accepted order step: {message.inner_text()!r}"
+    assert v3["traces"]["curve"] != v2["traces"]["curve"], (
+        f"{s.nb}: the curve did not change with the order"
+    )
+    assert v3["traces"]["control polygon"] == v2["traces"]["control polygon"], (
+        "the order step moved the polygon"
+    )
+    assert not message.inner_text().strip(), (
+        f"message after an accepted order step: {message.inner_text()!r}"
+    )
 
 
 # --------------------------------------------------------------------------- 06: de Boor slider
@@ -373,29 +474,44 @@ def _drive_interact(s: Session, label: str, step: float):
     """One keyboard step on the ``interact`` slider ``label``: the figure in its output changes once."""
     if not s.t.get("ran"):
         s.open_and_run()
-    box = s.reveal("interact_with_picture(", f".widget-interact:has(.widget-slider:has(> .widget-label:text-is('{label}')))")
+    box = s.reveal(
+        "interact_with_picture(",
+        f".widget-interact:has(.widget-slider:has(> .widget-label:text-is('{label}')))",
+    )
     handle = box.locator(".noUi-handle[role=slider]").first
     before = s.settle(lambda: box.evaluate(_IMG_JS), "after run all")
     s.shot(box, "ready")
     s.check_clean("after run all")
     old = handle.evaluate(_SLIDER_JS)
-    key = "ArrowLeft" if handle.get_attribute("aria-valuenow") == handle.get_attribute("aria-valuemax") else "ArrowRight"
+    key = (
+        "ArrowLeft"
+        if handle.get_attribute("aria-valuenow")
+        == handle.get_attribute("aria-valuemax")
+        else "ArrowRight"
+    )
     sent, t0 = s.mon.sent, time.monotonic()
     handle.focus()
     handle.press(key)
-    s.wait(lambda: handle.evaluate(_SLIDER_JS) != old, f"the {label} slider to move on {key}")
+    s.wait(
+        lambda: handle.evaluate(_SLIDER_JS) != old,
+        f"the {label} slider to move on {key}",
+    )
     s.handled(sent, f"the {label} slider step ({key})")
     s.wait(lambda: box.evaluate(_IMG_JS) not in (None, before), "the figure to change")
     after = s.settle(lambda: box.evaluate(_IMG_JS), f"after the {label} step")
     s.t["step_s"] = round(time.monotonic() - t0, 2)
     new = handle.evaluate(_SLIDER_JS)
-    s.t["step"] = f"{label} {old} -> {new} ({key}); image {_digest(before)} -> {_digest(after)}"
+    s.t["step"] = (
+        f"{label} {old} -> {new} ({key}); image {_digest(before)} -> {_digest(after)}"
+    )
     s.shot(box, "stepped")
     s.check_clean(f"after the {label} step")
     assert after != before
     moved = abs(float(new.split(" @")[0]) - float(old.split(" @")[0]))
     assert abs(moved - step) < 1e-9, f"one step is {step}: {old} -> {new}"
-    assert box.locator(".widget-output img").count() == 1, "the interact output should hold one figure"
+    assert box.locator(".widget-output img").count() == 1, (
+        "the interact output should hold one figure"
+    )
 
 
 # --------------------------------------------------------------------------- 07: sweep + 3-D camera
@@ -420,33 +536,48 @@ def _drive_07(s: Session):
     if live:
         _drive_sweep(s)
     else:
-        warnings.warn(f"{s.nb} shows no plotly sweep (LiveBox) any more: drove its interact slider "
-                      f"(matplotlib picture); no 3-D camera to drag")
+        warnings.warn(
+            f"{s.nb} shows no plotly sweep (LiveBox) any more: drove its interact slider "
+            f"(matplotlib picture); no 3-D camera to drag",
+            stacklevel=2,
+        )
         _drive_interact(s, "u", 0.05)
 
 
 def _drive_sweep(s: Session):
-    box = s.reveal("LiveBox(", ".jp-OutputArea-output:has(> .widget-vbox .nblib-view3d)")
+    box = s.reveal(
+        "LiveBox(", ".jp-OutputArea-output:has(> .widget-vbox .nblib-view3d)"
+    )
     gd = box.locator(".nblib-view3d.js-plotly-plot").first
     handle = box.locator(".noUi-handle[role=slider]").first
     v0 = s.settle(lambda: _view(s, gd, ISO_LABELS), "after run all")
     s.shot(box, "ready")
     s.check_clean("after run all")
     missing = [k for k in ISO_LABELS if k not in v0["traces"]]
-    assert not missing, f"{s.nb}: the 3-D view has no trace(s) {missing}; has {sorted(v0['traces'])}"
+    assert not missing, (
+        f"{s.nb}: the 3-D view has no trace(s) {missing}; has {sorted(v0['traces'])}"
+    )
     assert v0["camera"], f"{s.nb}: the 3-D view has no layout.scene.camera"
     assert gd.locator("canvas").count() > 0, f"{s.nb}: no WebGL canvas in the 3-D view"
 
     def step(what):
         old, before = handle.evaluate(_SLIDER_JS), _view(s, gd)
-        key = "ArrowLeft" if handle.get_attribute("aria-valuenow") == handle.get_attribute("aria-valuemax") \
+        key = (
+            "ArrowLeft"
+            if handle.get_attribute("aria-valuenow")
+            == handle.get_attribute("aria-valuemax")
             else "ArrowRight"
+        )
         sent, t0 = s.mon.sent, time.monotonic()
         handle.focus()
         handle.press(key)
-        s.wait(lambda: handle.evaluate(_SLIDER_JS) != old, f"the u slider to move on {key}")
+        s.wait(
+            lambda: handle.evaluate(_SLIDER_JS) != old, f"the u slider to move on {key}"
+        )
         s.handled(sent, f"the u slider step ({key})")
-        s.wait(lambda: _iso(_view(s, gd)) != _iso(before), f"the isocurve to move ({what})")
+        s.wait(
+            lambda: _iso(_view(s, gd)) != _iso(before), f"the isocurve to move ({what})"
+        )
         after = s.settle(lambda: _view(s, gd), f"after {what}")
         s.t[f"{what}_s"] = round(time.monotonic() - t0, 2)
         new = handle.evaluate(_SLIDER_JS)
@@ -456,8 +587,9 @@ def _drive_sweep(s: Session):
         u = float(new.split(" @")[0])
         _check_isocurve(s, after, u)
         others = {k: v for k, v in after["traces"].items() if k not in ISO_LABELS}
-        assert others == {k: v for k, v in before["traces"].items() if k not in ISO_LABELS}, \
-            f"{s.nb}: traces other than the isocurve changed on a sweep step"
+        assert others == {
+            k: v for k, v in before["traces"].items() if k not in ISO_LABELS
+        }, f"{s.nb}: traces other than the isocurve changed on a sweep step"
         return before, after
 
     _, v1 = step("sweep")
@@ -467,7 +599,10 @@ def _drive_sweep(s: Session):
     cx, cy = b["x"] + b["width"] * 0.5, b["y"] + b["height"] * 0.55
     sent, t0 = s.mon.sent, time.monotonic()
     _drag(s.page, cx, cy, cx + 140, cy + 30)
-    s.wait(lambda: _view(s, gd)["camera"] != v1["camera"], "layout.scene.camera to change after the drag")
+    s.wait(
+        lambda: _view(s, gd)["camera"] != v1["camera"],
+        "layout.scene.camera to change after the drag",
+    )
     s.handled(sent, "the camera of the dragged view")
     v2 = s.settle(lambda: _view(s, gd), "after the camera drag")
     s.t["rotate_s"] = round(time.monotonic() - t0, 2)
@@ -481,8 +616,10 @@ def _drive_sweep(s: Session):
 
     # the next sweep step keeps the student's camera (uirevision)
     _, v3 = step("sweep-after-rotate")
-    assert json.loads(v3["camera"])["eye"] == eye2, (f"{s.nb}: the sweep reset the camera: "
-                                                    f"{eye2} -> {json.loads(v3['camera'])['eye']}")
+    assert json.loads(v3["camera"])["eye"] == eye2, (
+        f"{s.nb}: the sweep reset the camera: "
+        f"{eye2} -> {json.loads(v3['camera'])['eye']}"
+    )
 
     # a quick drag released outside the 3-D canvas: plotly itself stores the camera only on a mouse-up
     # on the canvas, so the camera on screen was not kept and the next sweep step snapped the view back
@@ -492,18 +629,28 @@ def _drive_sweep(s: Session):
     s.page.mouse.move(cx, cy)
     s.page.mouse.down()
     s.page.mouse.move(cx - 90, cy - 25, steps=3)
-    s.page.mouse.move(max(2, b["x"] - 30), cy - 25, steps=2)  # out of the view, to the left
+    s.page.mouse.move(
+        max(2, b["x"] - 30), cy - 25, steps=2
+    )  # out of the view, to the left
     s.page.mouse.up()
-    s.wait(lambda: not _close(_seen_eye(gd), eye2, 1e-3), "the quick drag to turn the view")
+    s.wait(
+        lambda: not _close(_seen_eye(gd), eye2, 1e-3), "the quick drag to turn the view"
+    )
     s.page.wait_for_timeout(600)
     seen = _seen_eye(gd)
     s.t["quick_drag"] = f"eye {eye2} -> seen {seen}"
-    s.wait(lambda: _close(json.loads(_view(s, gd)["camera"])["eye"], seen),
-           "the camera on screen to be stored in the layout after a drag released outside the view")
+    s.wait(
+        lambda: _close(json.loads(_view(s, gd)["camera"])["eye"], seen),
+        "the camera on screen to be stored in the layout after a drag released outside the view",
+    )
     _, v4 = step("sweep-after-quick-drag")
     after = _seen_eye(gd)
-    assert _close(after, seen), f"{s.nb}: the sweep snapped the view back after a quick drag: {seen} -> {after}"
-    assert _close(json.loads(v4["camera"])["eye"], seen), f"{s.nb}: layout camera {v4['camera']} != seen {seen}"
+    assert _close(after, seen), (
+        f"{s.nb}: the sweep snapped the view back after a quick drag: {seen} -> {after}"
+    )
+    assert _close(json.loads(v4["camera"])["eye"], seen), (
+        f"{s.nb}: layout camera {v4['camera']} != seen {seen}"
+    )
 
 
 _SEEN_EYE_JS = """(gd) => { const sc = gd._fullLayout && gd._fullLayout.scene && gd._fullLayout.scene._scene;
@@ -516,7 +663,11 @@ def _seen_eye(gd):
 
 
 def _close(a, b, tol=1e-6):
-    return a is not None and b is not None and all(abs(float(a[k]) - float(b[k])) <= tol for k in "xyz")
+    return (
+        a is not None
+        and b is not None
+        and all(abs(float(a[k]) - float(b[k])) <= tol for k in "xyz")
+    )
 
 
 def _check_isocurve(s: Session, view, u: float):
@@ -524,13 +675,19 @@ def _check_isocurve(s: Session, view, u: float):
     from nblib import paper_example  # the paper's net: data, not the code under test
 
     net = paper_example()
-    assert net.truth.shape == (4, 4), "the paper's net is 4 x 4 (order_u = 4: one Bezier span in u)"
+    assert net.truth.shape == (4, 4), (
+        "the paper's net is 4 x 4 (order_u = 4: one Bezier span in u)"
+    )
     weights = np.array([comb(3, i) * u**i * (1 - u) ** (3 - i) for i in range(4)])
-    want = {"x": weights @ np.asarray(net.x, float), "y": weights @ np.asarray(net.y, float),
-            "z": weights @ np.asarray(net.truth, float)}
+    want = {
+        "x": weights @ np.asarray(net.x, float),
+        "y": weights @ np.asarray(net.y, float),
+        "z": weights @ np.asarray(net.truth, float),
+    }
     for label in ("Q_j(u)", "isocurve polygon Q_j(u)"):
         got = view["traces"][label]
         for axis in "xyz":
             assert np.allclose(got[axis], want[axis], atol=1e-9), (
                 f"{s.nb}: {label} {axis} at u = {u}: shown {np.round(got[axis], 6).tolist()}, "
-                f"Bernstein {np.round(want[axis], 6).tolist()}")
+                f"Bernstein {np.round(want[axis], 6).tolist()}"
+            )

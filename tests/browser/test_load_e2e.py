@@ -20,13 +20,13 @@ waited for. ``timings.json`` (in the artifacts folder) records per view what
 happened (``rendered`` / ``fallback+retry``), the seconds, and how many notebook
 runs the background pairs finished meanwhile.
 """
+
 from __future__ import annotations
 
 import os
 import time
 
 import pytest
-
 from e2e_harness import NOTEBOOK_STATE_JS, BackgroundLoad, e2e, open_and_run_all  # noqa: F401
 
 pytestmark = pytest.mark.browser
@@ -57,16 +57,24 @@ def load(e2e):
     from e2e_harness import check_tools
 
     check_tools()  # a clear skip -- or a failure under NBLIB_REQUIRE_BROWSER=1 -- before any load starts
-    bg = BackgroundLoad(PAIRS, LOAD_S, e2e.artifacts / "load")  # they warm up while our server starts
+    bg = BackgroundLoad(
+        PAIRS, LOAD_S, e2e.artifacts / "load"
+    )  # they warm up while our server starts
     try:
         e2e.start()
         busy = bg.wait_busy(120)
-        e2e.timings["load"] = {"pairs": PAIRS, "busy": busy, "load_average": os.getloadavg()[0]}
+        e2e.timings["load"] = {
+            "pairs": PAIRS,
+            "busy": busy,
+            "load_average": os.getloadavg()[0],
+        }
         yield bg
     finally:
         e2e.timings.setdefault("load", {})["background_runs_finished"] = bg.runs()
         left = bg.stop()
-        assert not left, f"the background pairs left processes running (SIGKILLed by PID): {left}"
+        assert not left, (
+            f"the background pairs left processes running (SIGKILLed by PID): {left}"
+        )
 
 
 def _open(e2e, pattern):
@@ -78,9 +86,14 @@ def _open(e2e, pattern):
     t0 = time.monotonic()
     while True:
         state = page.evaluate(NOTEBOOK_STATE_JS)
-        if state and (state["errors"] or (state["pending"] == 0 and state["kernel"] == "idle" and mon.idle)):
+        if state and (
+            state["errors"]
+            or (state["pending"] == 0 and state["kernel"] == "idle" and mon.idle)
+        ):
             break
-        assert time.monotonic() - t0 < e2e.timeout_ms / 1000, f"{nb}: Run All did not finish: {state}"
+        assert time.monotonic() - t0 < e2e.timeout_ms / 1000, (
+            f"{nb}: Run All did not finish: {state}"
+        )
         page.wait_for_timeout(100)
     assert not state["errors"], f"{nb}: cell errors under load: {state['errors']}"
     t["run_all_s"] = round(time.monotonic() - t0, 2)
@@ -89,11 +102,14 @@ def _open(e2e, pattern):
 
 def _area(page, marker):
     """The output area of the first code cell whose source contains ``marker`` (scrolled into view)."""
-    k = page.evaluate("""async (marker) => {
+    k = page.evaluate(
+        """async (marker) => {
         const nb = window.jupyterapp.shell.currentWidget.content;
         const k = nb.widgets.findIndex(c => c.model.type === 'code' && c.model.sharedModel.getSource().includes(marker));
         if (k >= 0) { nb.activeCellIndex = k; await nb.scrollToItem(k, 'start'); }
-        return k; }""", marker)
+        return k; }""",
+        marker,
+    )
     assert k >= 0, f"no code cell containing {marker!r}"
     area = page.locator(".jp-Notebook .jp-Cell").nth(k).locator(".jp-OutputArea").first
     area.wait_for(state="attached")
@@ -123,15 +139,23 @@ def _live_or_fallback(page, area, t, what):
             t1 = time.monotonic()
             while time.monotonic() - t1 < BLANK_S:
                 v = area.evaluate(_VIEWS_JS)
-                if v["views"] and all(_filled(x) for x in v["views"]) and not v["fallback"]:
+                if (
+                    v["views"]
+                    and all(_filled(x) for x in v["views"])
+                    and not v["fallback"]
+                ):
                     t[f"{what}_retry_s"] = round(time.monotonic() - t1, 2)
                     return v
                 page.wait_for_timeout(250)
-            pytest.fail(f"{what}: the retry did not bring the live view back in {BLANK_S:.0f}s: {v}")
+            pytest.fail(
+                f"{what}: the retry did not bring the live view back in {BLANK_S:.0f}s: {v}"
+            )
         page.wait_for_timeout(250)
     t[what] = "blank"
-    pytest.fail(f"{what}: the live view stayed blank for {BLANK_S:.0f}s after Run All under load "
-                f"(no data, no fallback): {seen}")
+    pytest.fail(
+        f"{what}: the live view stayed blank for {BLANK_S:.0f}s after Run All under load "
+        f"(no data, no fallback): {seen}"
+    )
 
 
 def _changes(page, area, before, what, act):

@@ -36,6 +36,7 @@ The harness (server, browser, process bookkeeping) is in ``e2e_harness.py``; its
 module-scoped fixture ``e2e`` is imported below.
 Run only these tests with ``pytest -m browser``.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -45,7 +46,6 @@ import time
 from dataclasses import dataclass
 
 import pytest
-
 from e2e_harness import NOTEBOOK_STATE_JS, e2e, open_and_run_all  # noqa: F401  (e2e: the fixture; a conftest.py here would clash with tests/conftest.py)
 
 pytestmark = pytest.mark.browser
@@ -109,7 +109,9 @@ class Case:
     steps: tuple
     required: bool = True
     errors_only: bool = True
-    uses: str | None = None  # a not-required case runs only when the notebook's source mentions this
+    uses: str | None = (
+        None  # a not-required case runs only when the notebook's source mentions this
+    )
 
 
 TRUTH_FIELD = labelled("widget-text", "T (truth)", "input")
@@ -117,66 +119,154 @@ VIEW3D = ".nblib-view3d"
 ROTATE = Step("rotate", "drag3d", VIEW3D, expect="camera", optional=True)
 CASES = [
     # 06 -- nblib.widgets.surface_explorer
-    Case("09-*.ipynb", ".nblib-explorer", (
-        Step("slider", "key", slider("point i"), "ArrowRight"),
-        Step("membership", "fill", TRUTH_FIELD, "valid"),
-        Step("invalid", "fill", TRUTH_FIELD, INVALID, expect="refuse",
-             message=r"1\.5 is outside \[0, 1\]"),
-        Step("recover", "fill", TRUTH_FIELD, "valid"),
-        Step("switch", "select", labelled("widget-dropdown", "show", "select"), "falsity"),
-        Step("knots", "toggle", labelled("widget-toggle-buttons", "knots"), "uniform"),
-        Step("rotate", "drag3d", VIEW3D, expect="camera"),
-        Step("net", "legend", VIEW3D, "control net"),
-        Step("order", "key", slider("order_w"), "ArrowLeft"),
-        Step("rotate again", "drag3d", VIEW3D, expect="camera"),
-    )),
+    Case(
+        "09-*.ipynb",
+        ".nblib-explorer",
+        (
+            Step("slider", "key", slider("point i"), "ArrowRight"),
+            Step("membership", "fill", TRUTH_FIELD, "valid"),
+            Step(
+                "invalid",
+                "fill",
+                TRUTH_FIELD,
+                INVALID,
+                expect="refuse",
+                message=r"1\.5 is outside \[0, 1\]",
+            ),
+            Step("recover", "fill", TRUTH_FIELD, "valid"),
+            Step(
+                "switch",
+                "select",
+                labelled("widget-dropdown", "show", "select"),
+                "falsity",
+            ),
+            Step(
+                "knots", "toggle", labelled("widget-toggle-buttons", "knots"), "uniform"
+            ),
+            Step("rotate", "drag3d", VIEW3D, expect="camera"),
+            Step("net", "legend", VIEW3D, "control net"),
+            Step("order", "key", slider("order_w"), "ArrowLeft"),
+            Step("rotate again", "drag3d", VIEW3D, expect="camera"),
+        ),
+    ),
     # 03 -- nblib.widgets.basis_explorer (no memberships: knots and order instead)
-    Case("03-*.ipynb", ".nblib-basis", (
-        Step("slider", "key", slider("n_ctrl"), "ArrowRight"),
-        Step("switch", "toggle", labelled("widget-toggle-buttons", "knots"), "uniform"),
-        Step("custom", "toggle", labelled("widget-toggle-buttons", "knots"), "custom"),
-        Step("knot", "key", ".widget-slider:has(> .widget-label:text-matches('^t_')) "
-             ".noUi-handle[role=slider]", "ArrowLeft"),
-        Step("invalid", "key", slider("order"), "End", expect="refuse",
-             message=r"order = \d+ is larger than the number of control points"),
-        Step("recover", "key", slider("order"), "ArrowLeft"),
-    )),
+    Case(
+        "03-*.ipynb",
+        ".nblib-basis",
+        (
+            Step("slider", "key", slider("n_ctrl"), "ArrowRight"),
+            Step(
+                "switch",
+                "toggle",
+                labelled("widget-toggle-buttons", "knots"),
+                "uniform",
+            ),
+            Step(
+                "custom", "toggle", labelled("widget-toggle-buttons", "knots"), "custom"
+            ),
+            Step(
+                "knot",
+                "key",
+                ".widget-slider:has(> .widget-label:text-matches('^t_')) "
+                ".noUi-handle[role=slider]",
+                "ArrowLeft",
+            ),
+            Step(
+                "invalid",
+                "key",
+                slider("order"),
+                "End",
+                expect="refuse",
+                message=r"order = \d+ is larger than the number of control points",
+            ),
+            Step("recover", "key", slider("order"), "ArrowLeft"),
+        ),
+    ),
     # 01 -- nblib.widgets.triple_checker (memberships are sliders: 1.5 is clamped to 1)
-    Case("01-*.ipynb", ".nblib-triple", (
-        Step("slider", "key", slider("T (truth)"), "ArrowRight"),
-        Step("membership", "key", slider("F (falsity)"), "ArrowLeft"),
-        Step("clamped", "readout", labelled("widget-slider", "I (indet.)", ".widget-readout"), INVALID),
-        ROTATE,
-    )),
+    Case(
+        "01-*.ipynb",
+        ".nblib-triple",
+        (
+            Step("slider", "key", slider("T (truth)"), "ArrowRight"),
+            Step("membership", "key", slider("F (falsity)"), "ArrowLeft"),
+            Step(
+                "clamped",
+                "readout",
+                labelled("widget-slider", "I (indet.)", ".widget-readout"),
+                INVALID,
+            ),
+            ROTATE,
+        ),
+    ),
     # 12 -- nblib.widgets.fit_explorer (earlier: written in the notebook, summary in .nblib-message)
-    Case("12-*.ipynb", ".nblib-fit", (
-        Step("slider", "key", slider("net n_u"), "ArrowRight"),
-        Step("smoothing", "key", slider("smoothing"), "ArrowRight"),
-        Step("check", "check", ".widget-checkbox input[type=checkbox]"),
-        ROTATE,
-    ), required=False, errors_only=False),
+    Case(
+        "12-*.ipynb",
+        ".nblib-fit",
+        (
+            Step("slider", "key", slider("net n_u"), "ArrowRight"),
+            Step("smoothing", "key", slider("smoothing"), "ArrowRight"),
+            Step("check", "check", ".widget-checkbox input[type=checkbox]"),
+            ROTATE,
+        ),
+        required=False,
+        errors_only=False,
+    ),
     # 14 -- nblib.widgets.nurbs_explorer
-    Case("14-*.ipynb", ".nblib-nurbs", (
-        Step("slider", "key", slider("weight"), "ArrowRight"),
-        Step("switch", "select", labelled("widget-dropdown", "membership", "select"), "falsity"),
-        Step("point", "select", labelled("widget-dropdown", "point", "select")),
-        ROTATE,
-    ), required=False, errors_only=False),
+    Case(
+        "14-*.ipynb",
+        ".nblib-nurbs",
+        (
+            Step("slider", "key", slider("weight"), "ArrowRight"),
+            Step(
+                "switch",
+                "select",
+                labelled("widget-dropdown", "membership", "select"),
+                "falsity",
+            ),
+            Step("point", "select", labelled("widget-dropdown", "point", "select")),
+            ROTATE,
+        ),
+        required=False,
+        errors_only=False,
+    ),
     # 15 -- nblib.widgets.decision_explorer
-    Case("15-*.ipynb", ".nblib-decision", (
-        Step("slider", "key", slider("I"), "ArrowRight"),
-        Step("key", "toggle", labelled("widget-toggle-buttons", "rank by"), "accuracy"),
-        Step("point", "select", labelled("widget-dropdown", "point", "select")),
-        ROTATE,
-    ), required=False, errors_only=False),
+    Case(
+        "15-*.ipynb",
+        ".nblib-decision",
+        (
+            Step("slider", "key", slider("I"), "ArrowRight"),
+            Step(
+                "key",
+                "toggle",
+                labelled("widget-toggle-buttons", "rank by"),
+                "accuracy",
+            ),
+            Step("point", "select", labelled("widget-dropdown", "point", "select")),
+            ROTATE,
+        ),
+        required=False,
+        errors_only=False,
+    ),
     # 05 -- nblib.widgets.curve_editor (handles dragged with the mouse)
-    Case("05-*.ipynb", ".nblib-curve", (
-        Step("drag point", "dragshape", ".nblib-view2d", "point:2:0:-60"),
-        Step("too true", "dragshape", ".nblib-view2d", "truth:1:0:-400", expect="refuse",
-             message=r"truth\[1\] = [\d.]+ is outside \[0, 1\]"),
-        Step("drag value", "dragshape", ".nblib-view2d", "falsity:3:0:30"),
-        Step("order", "key", slider("order"), "ArrowRight"),
-    ), required=False, uses="curve_editor"),
+    Case(
+        "05-*.ipynb",
+        ".nblib-curve",
+        (
+            Step("drag point", "dragshape", ".nblib-view2d", "point:2:0:-60"),
+            Step(
+                "too true",
+                "dragshape",
+                ".nblib-view2d",
+                "truth:1:0:-400",
+                expect="refuse",
+                message=r"truth\[1\] = [\d.]+ is outside \[0, 1\]",
+            ),
+            Step("drag value", "dragshape", ".nblib-view2d", "falsity:3:0:30"),
+            Step("order", "key", slider("order"), "ArrowRight"),
+        ),
+        required=False,
+        uses="curve_editor",
+    ),
 ]
 
 
@@ -245,7 +335,13 @@ class Driver:
     """One open notebook: its widget box, the monitor, screenshots and timings."""
 
     def __init__(self, page, mon, case: Case, name: str, timings: dict, e2e):
-        self.page, self.mon, self.case, self.name, self.t = page, mon, case, name, timings
+        self.page, self.mon, self.case, self.name, self.t = (
+            page,
+            mon,
+            case,
+            name,
+            timings,
+        )
         self.timeout_s = e2e.timeout_ms / 1000
         self.box = page.locator(case.box).first
         self.outdir = e2e.artifacts / name.removesuffix(".ipynb")
@@ -266,7 +362,9 @@ class Driver:
         return hashlib.sha1(data.encode()).hexdigest() if data else None
 
     def message(self) -> str:
-        loc = self.page.locator(f"{self.case.box} .nblib-message, {self.case.box}.nblib-message")
+        loc = self.page.locator(
+            f"{self.case.box} .nblib-message, {self.case.box}.nblib-message"
+        )
         if loc.count() == 0:
             return ""
         return " ".join(loc.first.inner_text().split())
@@ -279,8 +377,10 @@ class Driver:
             if v:
                 return v
             if time.monotonic() > deadline:
-                raise AssertionError(f"{self.name}: timed out after {timeout_s:.0f}s waiting for {what} "
-                                     f"(kernel {self.mon.state}, {len(self.mon.pending)} pending)")
+                raise AssertionError(
+                    f"{self.name}: timed out after {timeout_s:.0f}s waiting for {what} "
+                    f"(kernel {self.mon.state}, {len(self.mon.pending)} pending)"
+                )
             self.page.wait_for_timeout(50)  # lets Playwright deliver websocket events
 
     def settle(self, what: str) -> str:
@@ -313,14 +413,18 @@ class Driver:
             problems.append(f'"{bad.first.inner_text()[:200]}" shown')
         errs = self.box.locator('[data-mime-type="application/vnd.jupyter.stderr"]')
         if errs.count():
-            problems.append(f"error output inside the widget: {errs.first.inner_text()[:500]}")
+            problems.append(
+                f"error output inside the widget: {errs.first.inner_text()[:500]}"
+            )
         assert not problems, f"{self.name} ({where}):\n" + "\n".join(problems)
 
     # ---- controls
     def control(self, step: Step):
         loc = self.box.locator(step.target)
-        assert loc.count() > 0, (f"{self.name}: step {step.name!r}: no control {step.target!r} in "
-                                 f"{self.case.box} (changed widget? update CASES)")
+        assert loc.count() > 0, (
+            f"{self.name}: step {step.name!r}: no control {step.target!r} in "
+            f"{self.case.box} (changed widget? update CASES)"
+        )
         loc = loc.first
         loc.scroll_into_view_if_needed()
         return loc
@@ -330,9 +434,13 @@ class Driver:
         loc = self.control(step)
         if step.kind in ("drag3d", "legend"):
             return None
-        if step.kind == "dragshape":  # where the handle is, in data units (pixels move with the page)
-            return loc.evaluate("(gd, k) => [gd.layout.shapes[k].xanchor, gd.layout.shapes[k].yanchor]",
-                                self._handle(step, index=True))
+        if (
+            step.kind == "dragshape"
+        ):  # where the handle is, in data units (pixels move with the page)
+            return loc.evaluate(
+                "(gd, k) => [gd.layout.shapes[k].xanchor, gd.layout.shapes[k].yanchor]",
+                self._handle(step, index=True),
+            )
         if step.kind == "key":
             return loc.evaluate(_SLIDER_JS)
         if step.kind == "fill":
@@ -356,43 +464,72 @@ class Driver:
         sent = self.mon.sent
         t0 = time.monotonic()
         detail = getattr(self, f"_do_{step.kind}")(step, typed)
-        self.wait(lambda: self.mon.sent > sent,
-                  f"the kernel to receive the {step.name} input ({detail}; nothing was sent)")
+        self.wait(
+            lambda: self.mon.sent > sent,
+            f"the kernel to receive the {step.name} input ({detail}; nothing was sent)",
+        )
         if step.expect == "change":
-            self.wait(lambda: self.fingerprint() not in (None, before),
-                      f"the figure to change after {step.name} ({detail})")
+            self.wait(
+                lambda: self.fingerprint() not in (None, before),
+                f"the figure to change after {step.name} ({detail})",
+            )
         elif step.expect == "camera":
-            self.wait(lambda: self.camera(step) != camera, f"the camera to change after {step.name} ({detail})")
+            self.wait(
+                lambda: self.camera(step) != camera,
+                f"the camera to change after {step.name} ({detail})",
+            )
         self.wait(lambda: self.mon.idle, f"the kernel to go idle after {step.name}")
         after = self.settle(f"after {step.name}")
         self.t[f"{step.name}_s"] = round(time.monotonic() - t0, 2)
         self.t[step.name] = detail
         msg = self.message()
         if step.expect == "refuse":
+
             def refused():
                 m = self.message()
                 return m if re.search(step.message, m) else None
 
-            msg = self.wait(refused, f"a message matching {step.message!r} after {step.name}")
+            msg = self.wait(
+                refused, f"a message matching {step.message!r} after {step.name}"
+            )
             after = self.settle(f"after the refused {step.name}")
             self.t[f"{step.name}_message"] = msg
-            assert after == before, (f"{self.name}: figure changed although {step.name} was refused "
-                                     f"({detail}; {_short(before)} -> {_short(after)}; {msg!r})")
+            assert after == before, (
+                f"{self.name}: figure changed although {step.name} was refused "
+                f"({detail}; {_short(before)} -> {_short(after)}; {msg!r})"
+            )
             back = self.snapshot(step)
-            assert back == shown, (f"{self.name}: the control was not set back after the refused "
-                                   f"{step.name}: shows {back!r}, last good {shown!r}")
+            assert back == shown, (
+                f"{self.name}: the control was not set back after the refused "
+                f"{step.name}: shows {back!r}, last good {shown!r}"
+            )
         elif step.expect == "camera":
-            assert after == before, f"{self.name}: the data changed when only the camera should ({detail})"
+            assert after == before, (
+                f"{self.name}: the data changed when only the camera should ({detail})"
+            )
             now = self.camera(step)
-            assert now != camera, f"{self.name}: camera unchanged after {step.name} ({detail})"
+            assert now != camera, (
+                f"{self.name}: camera unchanged after {step.name} ({detail})"
+            )
             synced = self.python_cameras()
-            self.t[f"{step.name}_camera"] = {"before": camera, "after": now, "python": synced}
-            assert any(all(abs(c.get(a, 0.0) - now[a]) < 1e-6 for a in "xyz") for c in synced), (
-                f"{self.name}: Python does not see the camera left by {step.name}: browser {now}, python {synced}")
+            self.t[f"{step.name}_camera"] = {
+                "before": camera,
+                "after": now,
+                "python": synced,
+            }
+            assert any(
+                all(abs(c.get(a, 0.0) - now[a]) < 1e-6 for a in "xyz") for c in synced
+            ), (
+                f"{self.name}: Python does not see the camera left by {step.name}: browser {now}, python {synced}"
+            )
         else:
-            assert after != before, f"{self.name}: figure unchanged after {step.name} ({detail})"
+            assert after != before, (
+                f"{self.name}: figure unchanged after {step.name} ({detail})"
+            )
             if self.case.errors_only:
-                assert not msg, f"{self.name}: message after the accepted {step.name} ({detail}): {msg!r}"
+                assert not msg, (
+                    f"{self.name}: message after the accepted {step.name} ({detail}): {msg!r}"
+                )
         self.shot(step.name)
         self.check_clean(step.name)
         return before, after, detail
@@ -417,7 +554,12 @@ class Driver:
         return "dragged 120 px right, 32 px up"
 
     def _do_legend(self, step: Step, typed):
-        item = self.control(step).locator(".legend .traces").filter(has_text=step.value).first
+        item = (
+            self.control(step)
+            .locator(".legend .traces")
+            .filter(has_text=step.value)
+            .first
+        )
         item.click()
         return f"legend entry {step.value!r} clicked"
 
@@ -444,7 +586,9 @@ class Driver:
     def _do_key(self, step: Step, typed):
         handle = self.control(step)
         old = handle.evaluate(_SLIDER_JS)
-        now, low, high = (handle.get_attribute(f"aria-value{a}") for a in ("now", "min", "max"))
+        now, low, high = (
+            handle.get_attribute(f"aria-value{a}") for a in ("now", "min", "max")
+        )
         key = step.value or "ArrowRight"
         if key == "ArrowRight" and now == high:
             key = "ArrowLeft"
@@ -455,8 +599,12 @@ class Driver:
         handle.press(key)
         # aria-valuenow has one decimal only (noUiSlider): compare the readout as well. A refused
         # value may be set back by the kernel before we look: then "sent to the kernel" counts.
-        moved = self.wait(lambda: (v := handle.evaluate(_SLIDER_JS)) != old and v or self.mon.sent > sent,
-                          f"slider {step.target!r} to move on {key}")
+        moved = self.wait(
+            lambda: (
+                (v := handle.evaluate(_SLIDER_JS)) != old and v or self.mon.sent > sent
+            ),
+            f"slider {step.target!r} to move on {key}",
+        )
         return f"slider {old} -> {moved if isinstance(moved, str) else handle.evaluate(_SLIDER_JS)} ({key})"
 
     def _do_fill(self, step: Step, typed):
@@ -470,7 +618,11 @@ class Driver:
                     taken.append(float(v))
                 except ValueError:
                     pass
-            text = next(c for c in ("0.25", "0.75", "0.5") if all(abs(float(c) - v) > 0.1 for v in taken))
+            text = next(
+                c
+                for c in ("0.25", "0.75", "0.5")
+                if all(abs(float(c) - v) > 0.1 for v in taken)
+            )
         typed.append(text)
         field.fill(text)
         field.press("Enter")
@@ -482,15 +634,21 @@ class Driver:
         readout.click()
         readout.fill(step.value)
         readout.press("Enter")
-        self.page.wait_for_function("([r, old]) => r.textContent.trim() !== old",
-                                    arg=[readout.element_handle(), old])
+        self.page.wait_for_function(
+            "([r, old]) => r.textContent.trim() !== old",
+            arg=[readout.element_handle(), old],
+        )
         return f"readout {old!r} -> typed {step.value!r} -> shows {readout.inner_text().strip()!r}"
 
     def _do_select(self, step: Step, typed):
         sel = self.control(step)
         labels = sel.evaluate("s => [...s.options].map(o => o.textContent)")
         cur = sel.evaluate("s => s.options[s.selectedIndex].textContent")
-        new = step.value if step.value and step.value != cur else next(o for o in labels if o != cur)
+        new = (
+            step.value
+            if step.value and step.value != cur
+            else next(o for o in labels if o != cur)
+        )
         sel.select_option(label=new)
         return f"dropdown {cur!r} -> {new!r}"
 
@@ -505,18 +663,27 @@ class Driver:
         buttons = group.locator("button")
         names = [buttons.nth(k).inner_text().strip() for k in range(buttons.count())]
         active = group.locator("button.mod-active").first.inner_text().strip()
-        new = step.value if step.value and step.value != active else next(n for n in names if n != active)
+        new = (
+            step.value
+            if step.value and step.value != active
+            else next(n for n in names if n != active)
+        )
         buttons.nth(names.index(new)).click()
         return f"toggle {active!r} -> {new!r}"
 
 
 # --------------------------------------------------------------------------- the test
 def _notebook_for(case: Case, folder):
-    found = sorted(p for p in folder.glob(case.pattern) if not p.name.endswith("-checkpoint.ipynb"))
+    found = sorted(
+        p for p in folder.glob(case.pattern) if not p.name.endswith("-checkpoint.ipynb")
+    )
     if not found:
         if case.required:
-            pytest.fail(f"no notebook matching {folder}/{case.pattern} (the widget box "
-                        f"{case.box} must be driven)", pytrace=False)
+            pytest.fail(
+                f"no notebook matching {folder}/{case.pattern} (the widget box "
+                f"{case.box} must be driven)",
+                pytrace=False,
+            )
         pytest.skip(f"notebooks/{case.pattern} not written (yet)")
     if case.uses and case.uses not in found[0].read_text(encoding="utf-8"):
         pytest.skip(f"{found[0].name} does not use {case.uses} (yet)")
@@ -534,8 +701,10 @@ def test_widget_in_jupyterlab(case, e2e):
     try:
         _drive(page, mon, case, nb, t, e2e)
     except BaseException:
-        page.screenshot(path=str(e2e.artifacts / f"FAILED-{nb.removesuffix('.ipynb')}.png"),
-                        full_page=True)
+        page.screenshot(
+            path=str(e2e.artifacts / f"FAILED-{nb.removesuffix('.ipynb')}.png"),
+            full_page=True,
+        )
         raise
     finally:
         t["total_s"] = round(time.monotonic() - t0, 2)
@@ -553,7 +722,11 @@ def _open_and_run(page, mon, drv: Driver, nb: str, t: dict, e2e):
         s = drv.state()
         if s and s["errors"]:
             return s  # a cell failed: stop waiting
-        return s if s and s["pending"] == 0 and s["kernel"] == "idle" and mon.idle else None
+        return (
+            s
+            if s and s["pending"] == 0 and s["kernel"] == "idle" and mon.idle
+            else None
+        )
 
     s = drv.wait(ran, "all cells to run")
     t["run_all_s"] = round(time.monotonic() - t1, 2)
@@ -577,5 +750,7 @@ def _drive(page, mon, case: Case, nb: str, t: dict, e2e):
         drv.run(step, typed)
         if step.kind == "readout" and step.value == INVALID:
             shown = drv.snapshot(step)
-            assert float(shown) <= 1.0, f"{nb}: {INVALID} typed into a [0, 1] slider shows {shown!r}"
+            assert float(shown) <= 1.0, (
+                f"{nb}: {INVALID} typed into a [0, 1] slider shows {shown!r}"
+            )
     drv.check_clean("end")
