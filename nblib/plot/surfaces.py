@@ -146,6 +146,23 @@ def _net_handles(fields):
     ]
 
 
+def _surface_legend(ax, fields, colors, show_net):
+    """One legend entry per surface (a thick line in its colour), then the net's entries."""
+    handles = [Line2D([], [], color=c, lw=6, alpha=0.7) for c in colors]
+    labels = [style.LABELS.get(f, f) for f in fields]
+    if show_net:
+        more, names = _net_handles(fields)
+        handles, labels = handles + more, labels + names
+    ax.legend(
+        handles,
+        labels,
+        loc="upper left",
+        fontsize="small",
+        handlelength=3,
+        handler_map={tuple: HandlerTuple(ndivide=None)},
+    )
+
+
 def _tidy_ticks(ax):
     """At most five ticks on x and y: the 3-D axes otherwise run labels together ("-15-10")."""
     ax.xaxis.set_major_locator(MaxNLocator(5, steps=[1, 2, 5, 10]))
@@ -218,19 +235,7 @@ def plot_surface(
     ax.set_zlabel(style.LABELS.get(field, field))
     _tidy_ticks(ax)
     if legend:
-        handles = [Line2D([], [], color=color, lw=6, alpha=0.7)]
-        labels = [style.LABELS.get(field, field)]
-        if show_net:
-            more, names = _net_handles([field])
-            handles, labels = handles + more, labels + names
-        ax.legend(
-            handles,
-            labels,
-            loc="upper left",
-            fontsize="small",
-            handlelength=3,
-            handler_map={tuple: HandlerTuple(ndivide=None)},
-        )
+        _surface_legend(ax, [field], [color], show_net)
     return ax
 
 
@@ -268,21 +273,7 @@ def plot_memberships(
         )
     ax.set_zlabel("membership degree")
     if legend:
-        handles = [
-            Line2D([], [], color=style.COLORS[f], lw=6, alpha=0.7) for f in fields
-        ]
-        labels = [style.LABELS[f] for f in fields]
-        if show_net:
-            more, names = _net_handles(fields)
-            handles, labels = handles + more, labels + names
-        ax.legend(
-            handles,
-            labels,
-            loc="upper left",
-            fontsize="small",
-            handlelength=3,
-            handler_map={tuple: HandlerTuple(ndivide=None)},
-        )
+        _surface_legend(ax, fields, [style.COLORS[f] for f in fields], show_net)
     return ax
 
 
