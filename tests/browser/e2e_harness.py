@@ -477,7 +477,14 @@ def open_and_run_all(page, server, nb: str, mon) -> tuple[float, list]:
         opened = page.wait_for_function(_OPENED_JS, arg=nb).json_value()
         # a loaded machine: Lab asks whether to keep waiting for its loading screen -- a student waits
         if opened != "idle" and "Keep Waiting" in str(opened):
-            page.locator(".jp-Dialog button", has_text="Keep Waiting").first.click()
+            from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
+
+            try:  # the dialog may close by itself before the click lands
+                page.locator(".jp-Dialog button", has_text="Keep Waiting").first.click(
+                    timeout=5000
+                )
+            except PlaywrightTimeoutError:
+                pass
             page.wait_for_timeout(500)
             continue
         break

@@ -512,6 +512,15 @@ class Driver:
                 f"{self.name}: camera unchanged after {step.name} ({detail})"
             )
             synced = self.python_cameras()
+            # on a loaded machine the front end commits the camera after the drag settles:
+            # wait (bounded) until the kernel holds the camera the student sees
+            deadline = time.monotonic() + 20
+            while time.monotonic() < deadline and not any(
+                all(abs(c.get(a, 0.0) - now[a]) < 1e-6 for a in "xyz") for c in synced
+            ):
+                self.page.wait_for_timeout(500)
+                now = self.camera(step)
+                synced = self.python_cameras()
             self.t[f"{step.name}_camera"] = {
                 "before": camera,
                 "after": now,
