@@ -706,9 +706,14 @@ class BackgroundLoad:
         """Notebook runs each pair has finished so far."""
         return [p.read_text(errors="replace").count(" finished") for p in self.logs]
 
-    def stop(self, grace_s: float = 40.0):
-        """SIGTERM each pair by PID (it stops its own server, kernels and browser), wait, then SIGKILL by
-        PID whatever it left running."""
+    def stop(self, grace_s: float = 40.0) -> tuple[list[int], list[int]]:
+        """SIGTERM each pair by PID (it stops its own server, kernels and browser) and wait; a pair that
+        is not done within ``grace_s`` (on a loaded machine its Chromium can take that long to close) is
+        SIGKILLed, and so is everything it started, by (PID, create time).
+
+        Returns ``(sigkilled, left)``: the PIDs that had to be SIGKILLed, and those still running
+        after that (a leak: none expected).
+        """
         import psutil
 
         self.remember()
@@ -720,15 +725,20 @@ class BackgroundLoad:
             try:
                 p.wait(max(0.1, deadline - time.monotonic()))
             except subprocess.TimeoutExpired:
+                self.remember()  # its children, before they are orphaned
                 p.kill()
                 p.wait(10)
-        left = self.survivors()
-        for pid in left:
+        killed = self.survivors()
+        victims = []
+        for pid in killed:
             try:
-                psutil.Process(pid).kill()
+                q = psutil.Process(pid)
+                q.kill()
+                victims.append(q)
             except psutil.Error:
                 pass
-        return left
+        psutil.wait_procs(victims, timeout=10)
+        return killed, self.survivors()
 
 
 def _load_worker(pattern: str, seconds: float, runs: int):

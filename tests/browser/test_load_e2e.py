@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import os
 import time
+import warnings
 
 import pytest
 from e2e_harness import NOTEBOOK_STATE_JS, BackgroundLoad, e2e, open_and_run_all  # noqa: F401
@@ -71,10 +72,16 @@ def load(e2e):
         yield bg
     finally:
         e2e.timings.setdefault("load", {})["background_runs_finished"] = bg.runs()
-        left = bg.stop()
+        killed, left = bg.stop()
+        e2e.timings["load"]["background_sigkilled"] = killed
         assert not left, (
-            f"the background pairs left processes running (SIGKILLed by PID): {left}"
+            f"the background pairs left processes running even after SIGKILL: {left}"
         )
+        if killed:
+            warnings.warn(
+                f"background pairs did not stop within the grace time; SIGKILLed {killed}",
+                stacklevel=2,
+            )
 
 
 def _open(e2e, pattern):
