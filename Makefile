@@ -67,14 +67,14 @@ lab: venv-teach
 lab-instructor: venv-teach
 	$(VENV)/bin/jupyter lab --notebook-dir=notebooks $(ROOT_FLAG) $(LAB_ARGS)
 
+# everything: the doctests, tests/ (all of it, browser included) and every notebook under nbval
 test: venv-test
-	$(PY) -m pytest -n 2 --dist loadfile $(PYTEST_ARGS)
+	$(PY) -m pytest -n 2 --dist loadfile nblib tests notebooks $(PYTEST_ARGS)
 
-# the developer's loop: unit, property and hostile-input tests and the doctests; no notebook, no browser
-UNIT_ARGS := nblib tests --ignore=tests/browser --ignore=tests/test_notebooks.py \
-	--ignore=tests/test_course.py -m "not browser and not slow" -k "not agree_on_every_case"
+# the developer's loop = a plain `pytest` (pyproject's testpaths): core, plot, widgets and project
+# tests and the doctests; no notebook, no browser, no npm
 unit: venv-unit
-	$(PY) -m pytest -n 2 $(UNIT_ARGS) $(PYTEST_ARGS)
+	$(PY) -m pytest -n 2 $(PYTEST_ARGS)
 
 student: venv-teach
 	$(PY) tools/nbtool.py student --out student

@@ -30,8 +30,8 @@ tests as a separate cell.  The notebook runs once, in one kernel, with
 
 Run it on one notebook and see the table of verdicts::
 
-    .venv/bin/python tests/test_exercises.py notebooks/01-neutrosophic-sets.ipynb
-    .venv/bin/python -m pytest tests/test_exercises.py -q -k 01
+    .venv/bin/python tests/notebooks/test_exercises.py notebooks/01-neutrosophic-sets.ipynb
+    .venv/bin/python -m pytest tests/notebooks/test_exercises.py -q -k 01
 
 The first part of this file tests ``nblib.selfcheck`` itself against hostile
 predicates and values.
@@ -54,7 +54,7 @@ import pytest
 from nblib import selfcheck
 from nblib.selfcheck import NotYet, check, exact, expect, fingerprint
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 HIDDEN_RE = re.compile(r"### BEGIN HIDDEN TESTS\n(.*?)### END HIDDEN TESTS", re.S)
 LINE_RE = re.compile(r"^(.*?): (right|not yet)(?: \((.*)\))?$")
 # chapters whose exercises have not been given mutation cases yet (issue 19): remove a number when done

@@ -24,7 +24,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 CHAPTER = "01-neutrosophic-sets"
 WRONG = "01-ex1-answer"  # the answer the one-wrong submission gets wrong
 WRONG_CHECK = "01-ex1-check"

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1] / "nblib"
+ROOT = Path(__file__).resolve().parents[2] / "nblib"
 GUI = ("matplotlib", "mpl_toolkits", "ipywidgets", "plotly", "anywidget", "IPython")
 # old module paths kept as thin re-exports of the layer they now live in
 SHIMS = {"nblib.fitplot": "nblib.plot.fit", "nblib.views": "nblib.widgets.views"}

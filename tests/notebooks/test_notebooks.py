@@ -19,7 +19,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _load_nbtool():
@@ -143,7 +143,7 @@ def test_student_copy_has_answer_cells_and_no_solutions(path, student_dir):
 
 
 def _replayed_by_the_mutation_harness(path):
-    """Chapters whose exercises carry mutation cases: tests/test_exercises.py already runs their student
+    """Chapters whose exercises carry mutation cases: tests/notebooks/test_exercises.py already runs their student
     copy top to bottom (blank answers included), so running it a second time here would only cost time."""
     from test_exercises import PENDING
 
