@@ -61,24 +61,36 @@ from __future__ import annotations
 
 import dataclasses
 import types
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any, TypeVar, cast, overload
 
 import numpy as np
+from numpy.typing import ArrayLike, DTypeLike, NDArray
+
+if TYPE_CHECKING:  # tells the type checker that @frozen makes dataclasses (PEP 681)
+    from typing_extensions import dataclass_transform
+else:
+
+    def dataclass_transform(**kwargs):
+        return lambda decorator: decorator
+
+
+_T = TypeVar("_T", bound=type)
 
 __all__ = ["Frozen", "frozen", "freeze", "readonly", "adopt", "is_frozen_array"]
 
 
-def is_frozen_array(value):
+def is_frozen_array(value: object) -> bool:
     """Whether ``value`` is a numeric array frozen by :func:`readonly` (memory in a ``bytes`` object)."""
     if not isinstance(value, np.ndarray) or value.flags.writeable:
         return False
-    base = value
+    base: object = value
     while isinstance(base, np.ndarray):
         base = base.base
     return isinstance(base, bytes)
 
 
-def readonly(value, dtype=None):
+def readonly(value: ArrayLike, dtype: DTypeLike | None = None) -> NDArray[Any]:
     """An immutable copy of an array: ``flags.writeable = True`` raises.
 
     Numeric arrays live in a ``bytes`` buffer (one copy; an array already
@@ -108,7 +120,7 @@ def readonly(value, dtype=None):
     return out
 
 
-def adopt(array):
+def adopt(array: NDArray[Any]) -> NDArray[Any]:
     """A read-only view of an array the library has just made and holds nowhere else, without a copy.
 
     The no-copy entry of this mechanism, for large fresh outputs (evaluation
@@ -135,7 +147,7 @@ def adopt(array):
     return view
 
 
-def freeze(value):
+def freeze(value: Any) -> Any:
     """``value`` made immutable: arrays by :func:`readonly`, mappings as read-only proxies, lists and tuples as
     tuples of frozen values."""
     if isinstance(value, np.ndarray):
@@ -147,14 +159,14 @@ def freeze(value):
     return value
 
 
-def _thaw(value):
+def _thaw(value: Any) -> Any:
     """What the constructor takes again (pickle cannot store a mapping proxy)."""
     if isinstance(value, types.MappingProxyType):
         return dict(value)
     return value
 
 
-def _rebuild(cls, kwargs):
+def _rebuild(cls: Callable[..., Any], kwargs: dict[str, Any]) -> Any:
     return cls(**kwargs)
 
 
@@ -163,46 +175,53 @@ class Frozen:
 
     __slots__ = ()
 
-    def __post_init__(self):
-        for f in dataclasses.fields(self):
+    def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):  # type: ignore[arg-type]
             object.__setattr__(self, f.name, freeze(getattr(self, f.name)))
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[Any, ...]:
         kwargs = {
             f.name: _thaw(getattr(self, f.name))
-            for f in dataclasses.fields(self)
+            for f in dataclasses.fields(self)  # type: ignore[arg-type]
             if f.init
         }
         return (_rebuild, (type(self), kwargs))
 
 
-def _refuse_set(self, name, value):
+def _refuse_set(self: object, name: str, value: object) -> None:
     raise dataclasses.FrozenInstanceError(
         f"{type(self).__name__} is immutable: cannot set {name!r}; build a new one instead"
     )
 
 
-def _refuse_delete(self, name):
+def _refuse_delete(self: object, name: str) -> None:
     raise dataclasses.FrozenInstanceError(
         f"{type(self).__name__} is immutable: cannot delete {name!r}"
     )
 
 
-def frozen(cls=None, /, **options):
+@overload
+def frozen(cls: _T, /) -> _T: ...
+@overload
+def frozen(cls: None = None, /, **options: Any) -> Callable[[_T], _T]: ...
+
+
+@dataclass_transform(frozen_default=True, eq_default=True)
+def frozen(cls: _T | None = None, /, **options: Any) -> _T | Callable[[_T], _T]:
     """Class decorator for a :class:`Frozen` subclass: ``dataclass(frozen=True, **options)``.
 
     Setting or deleting any attribute raises ``FrozenInstanceError`` naming
     the type and the attribute.
     """
 
-    def wrap(cls):
+    def wrap(cls: _T) -> _T:
         if not issubclass(cls, Frozen):
             raise TypeError(
                 f"@frozen needs a subclass of nblib._frozen.Frozen, got {cls.__name__}"
             )
-        cls = dataclasses.dataclass(frozen=True, **options)(cls)
-        cls.__setattr__ = _refuse_set
-        cls.__delattr__ = _refuse_delete
-        return cls
+        made: Any = dataclasses.dataclass(frozen=True, **options)(cls)
+        made.__setattr__ = _refuse_set
+        made.__delattr__ = _refuse_delete
+        return cast(_T, made)
 
     return wrap if cls is None else wrap(cls)
