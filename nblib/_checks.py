@@ -86,9 +86,11 @@ ValueError: radius = -1.0; expected a finite number > 0
 from __future__ import annotations
 
 import numbers
-from collections.abc import Mapping
+from collections.abc import Collection, Iterable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "NetIndexError",
@@ -120,11 +122,11 @@ class NetIndexError(IndexError, ValueError):
     """
 
 
-def _is_bool(value):
+def _is_bool(value: object) -> bool:
     return isinstance(value, (bool, np.bool_))
 
 
-def _describe(value):
+def _describe(value: object) -> str:
     text = repr(value)
     if len(text) > 80:
         text = text[:77] + "..."
@@ -132,7 +134,9 @@ def _describe(value):
 
 
 # -- scalars -------------------------------------------------------------
-def integer(value, name, minimum=None, maximum=None):
+def integer(
+    value: object, name: str, minimum: int | None = None, maximum: int | None = None
+) -> int:
     """``int(value)`` for an integral, non-bool value in ``[minimum, maximum]``."""
     if _is_bool(value):
         raise TypeError(f"{name} = {value!r} is a bool; expected an integer")
@@ -148,7 +152,7 @@ def integer(value, name, minimum=None, maximum=None):
     return value
 
 
-def index(value, name, size):
+def index(value: object, name: str, size: int) -> int:
     """``int(value)`` for an integer index with ``0 <= value < size``."""
     if _is_bool(value):
         raise TypeError(f"{name} = {value!r} is a bool, not an integer index")
@@ -164,7 +168,7 @@ def index(value, name, size):
     return value
 
 
-def _real_scalar(value, name):
+def _real_scalar(value: object, name: str) -> float:
     """float(value) for a real number; the type and overflow checks of :func:`real`."""
     if _is_bool(value):
         raise TypeError(f"{name} = {value!r} is not a real number (bool)")
@@ -179,7 +183,7 @@ def _real_scalar(value, name):
             f"{name} = {_describe(value)} is not a real number ({type(value).__name__})"
         )
     try:
-        out = float(value)
+        out = float(value)  # type: ignore[arg-type]
     except OverflowError:
         raise ValueError(
             f"{name} = {_describe(value)} is too large for a float"
@@ -191,7 +195,13 @@ def _real_scalar(value, name):
     return out
 
 
-def real(value, name, minimum=None, maximum=None, finite=True):
+def real(
+    value: object,
+    name: str,
+    minimum: float | None = None,
+    maximum: float | None = None,
+    finite: bool = True,
+) -> float:
     """``float(value)`` for a real (finite, if asked) number in ``[minimum, maximum]``."""
     out = _real_scalar(value, name)
     if finite and not np.isfinite(out):
@@ -205,7 +215,7 @@ def real(value, name, minimum=None, maximum=None, finite=True):
     return out
 
 
-def membership(value, name="membership"):
+def membership(value: object, name: str = "membership") -> float:
     """A membership degree: a finite real number in [0, 1], as a float."""
     out = _real_scalar(value, name)
     if not np.isfinite(out):
@@ -217,7 +227,9 @@ def membership(value, name="membership"):
     return out
 
 
-def choice(value, name, options, alternative=None):
+def choice(
+    value: Any, name: str, options: Collection[Any], alternative: str | None = None
+) -> Any:
     """``value`` if it is one of ``options``.
 
     ``alternative`` names what else the caller accepts (it is added to the
@@ -242,7 +254,7 @@ def choice(value, name, options, alternative=None):
     return value
 
 
-def text(value, name):
+def text(value: object, name: str) -> str:
     r"""``value`` as a ``str`` (UTF-8 ``bytes`` decoded) without a leading byte-order mark.
 
     At most ``MAX_TEXT`` characters are accepted.
@@ -272,7 +284,7 @@ def text(value, name):
     return value[1:] if value.startswith("\ufeff") else value
 
 
-def unique_keys(pairs):
+def unique_keys(pairs: Sequence[tuple[str, Any]]) -> dict[str, Any]:
     """``dict(pairs)`` unless a key repeats: the ``object_pairs_hook`` of ``json.loads`` for documents we read.
 
     Examples
@@ -290,7 +302,7 @@ def unique_keys(pairs):
     return dict(pairs)
 
 
-def mapping(value, name):
+def mapping(value: object, name: str) -> Mapping[Any, Any]:
     """``value`` if it is a mapping."""
     if not isinstance(value, Mapping):
         raise TypeError(
@@ -300,11 +312,17 @@ def mapping(value, name):
 
 
 # -- arrays ---------------------------------------------------------------
-def _where(name, idx):
+def _where(name: str, idx: Iterable[Any]) -> str:
     return f"{name}[{', '.join(str(int(v)) for v in idx)}]"
 
 
-def reals(values, name, ndim=1, shape=None, finite=True):
+def reals(
+    values: ArrayLike,
+    name: str,
+    ndim: int | None = 1,
+    shape: Sequence[int] | None = None,
+    finite: bool = True,
+) -> NDArray[np.float64]:
     """A new float64 array of real numbers with ``ndim`` dimensions (and ``shape``)."""
     kind = (
         "a 2-D array of real numbers" if ndim == 2 else "real numbers"
@@ -368,7 +386,12 @@ def reals(values, name, ndim=1, shape=None, finite=True):
     return out
 
 
-def memberships(values, name, ndim=2, shape=None):
+def memberships(
+    values: ArrayLike,
+    name: str,
+    ndim: int | None = 2,
+    shape: Sequence[int] | None = None,
+) -> NDArray[np.float64]:
     """A float64 array of membership degrees (finite, in [0, 1]); ``ndim=None``: any shape.
 
     A float64 array is checked in place (not copied); anything else is
@@ -402,7 +425,14 @@ def memberships(values, name, ndim=2, shape=None):
     return out
 
 
-def in_range(t, lo, hi, name, detail="", scalar=False):
+def in_range(
+    t: NDArray[np.float64],
+    lo: float,
+    hi: float,
+    name: str,
+    detail: str = "",
+    scalar: bool = False,
+) -> None:
     """Raise unless every entry of the float array ``t`` is in ``[lo, hi]`` (NaN is not).
 
     The message names the first bad entry ``name[a]``, or ``name`` when the
@@ -429,7 +459,14 @@ def in_range(t, lo, hi, name, detail="", scalar=False):
 
 
 # -- orders ----------------------------------------------------------------
-def order(value, n_ctrl, name="order", minimum=1, along=None, what="control points"):
+def order(
+    value: object,
+    n_ctrl: object,
+    name: str = "order",
+    minimum: int = 1,
+    along: str | None = None,
+    what: str = "control points",
+) -> tuple[int, int]:
     """``(int(order), int(n_ctrl))`` with ``minimum <= order <= n_ctrl``.
 
     With ``along`` (``"u"`` or ``"w"``) the message says the bound is the
@@ -461,7 +498,7 @@ def order(value, n_ctrl, name="order", minimum=1, along=None, what="control poin
     return value, n_ctrl
 
 
-def positive(value, name, finite=True):
+def positive(value: object, name: str, finite: bool = True) -> float:
     """``float(value)`` for a real number ``> 0``, finite unless ``finite=False`` (the one "must be positive" check).
 
     Examples
@@ -481,7 +518,9 @@ def positive(value, name, finite=True):
     return out
 
 
-def weights(values, name="weights", shape=None):
+def weights(
+    values: ArrayLike, name: str = "weights", shape: Sequence[int] | None = None
+) -> NDArray[np.float64]:
     """A new float64 array of rational weights: finite, ``> 0``, ratios a float can carry.
 
     Bools are refused like everywhere else; the first bad entry is named.

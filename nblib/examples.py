@@ -28,6 +28,8 @@ Every entry carries a provenance label: ``printed``, ``corrected`` or
 
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
 from . import _checks
@@ -71,7 +73,7 @@ _GRID_X = (-16.0, -6.0, 6.0, 16.0)
 _GRID_Y = (16.0, 6.0, -6.0, -16.0)
 
 
-def _printed_columns():
+def _printed_columns() -> ControlNet:
     """The printed tuples as three columns of (x, y, truth, falsity, indeterminacy)."""
     net = ControlNet.from_tuples(
         [[PRINTED_TUPLES[4 * j + i][1] for j in range(3)] for i in range(4)],
@@ -80,7 +82,9 @@ def _printed_columns():
     return net
 
 
-def paper_example(variant="printed-y"):
+def paper_example(
+    variant: Literal["printed-y", "printed-label"] = "printed-y",
+) -> ControlNet:
     """The 4 x 4 neutrosophic control net of the paper's section 4, reconstructed.
 
     Parameters
@@ -154,7 +158,7 @@ _VARIED_FALSITY = (
 )
 
 
-def varied_example():
+def varied_example() -> ControlNet:
     r"""A second 4 x 4 net whose sum T + I + F varies (from 1.0 to 1.7), for decisions.
 
     Every control point of :func:`paper_example` has ``T + I + F = 1.3``,

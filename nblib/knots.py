@@ -9,9 +9,11 @@ basis functions of a given **order** (``degree = order - 1``) has
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
+from typing import Any, Literal, cast
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks
 from ._kernels import range_fast
@@ -30,7 +32,7 @@ __all__ = [
 ]
 
 
-def validate_order(order, n_ctrl, name="order"):
+def validate_order(order: int, n_ctrl: int, name: str = "order") -> tuple[int, int]:
     """Check ``1 <= order <= n_ctrl`` and return ``(int(order), int(n_ctrl))``.
 
     Examples
@@ -45,7 +47,7 @@ def validate_order(order, n_ctrl, name="order"):
     return _checks.order(order, n_ctrl, name)
 
 
-def _validate_domain(domain):
+def _validate_domain(domain: Sequence[float]) -> tuple[float, float]:
     if (
         isinstance(domain, (str, bytes, set, frozenset))
         or not hasattr(domain, "__len__")
@@ -63,7 +65,9 @@ def _validate_domain(domain):
     return a, b
 
 
-def clamped_knots(n_ctrl, order, domain=(0.0, 1.0)):
+def clamped_knots(
+    n_ctrl: int, order: int, domain: Sequence[float] = (0.0, 1.0)
+) -> NDArray[np.float64]:
     """Open uniform (clamped) knot vector.
 
     ``order`` equal knots at each end of ``domain`` and ``n_ctrl - order``
@@ -103,7 +107,9 @@ def clamped_knots(n_ctrl, order, domain=(0.0, 1.0)):
     )  # spans a float can carry (no subnormal span)
 
 
-def uniform_knots(n_ctrl, order, domain=(0.0, 1.0)):
+def uniform_knots(
+    n_ctrl: int, order: int, domain: Sequence[float] = (0.0, 1.0)
+) -> NDArray[np.float64]:
     """Uniform (periodic, unclamped) knot vector whose parameter range is ``domain``.
 
     The ``n_ctrl + order`` knots are equally spaced and placed so that the
@@ -147,7 +153,9 @@ def uniform_knots(n_ctrl, order, domain=(0.0, 1.0)):
     return _knot_vector(knots, n_ctrl, order)
 
 
-def validate_knots(knots, n_ctrl, order, name="knots"):
+def validate_knots(
+    knots: ArrayLike, n_ctrl: int, order: int, name: str = "knots"
+) -> NDArray[np.float64]:
     """Validate a user knot vector and return it as a new float64 array.
 
     Checks, each with its own message: real finite entries, length
@@ -172,7 +180,7 @@ def validate_knots(knots, n_ctrl, order, name="knots"):
 
 
 # -- the knot rules (one home: every module validates knots through these) ----------
-def _knot_array(knots, name):
+def _knot_array(knots: Any, name: str) -> NDArray[np.float64]:
     if isinstance(knots, np.ndarray) and knots.dtype.kind in "iuf":
         if knots.ndim != 1:
             raise ValueError(f"{name} must be one-dimensional, got shape {knots.shape}")
@@ -201,7 +209,9 @@ def _knot_array(knots, name):
     )
 
 
-def _knot_vector(knots, n_ctrl, order_, name="knots"):
+def _knot_vector(
+    knots: ArrayLike, n_ctrl: int, order_: int, name: str = "knots"
+) -> NDArray[np.float64]:
     """A validated new float64 knot vector for ``n_ctrl`` functions of order ``order_``."""
     order_, n_ctrl = _checks.order(order_, n_ctrl)
     t = _knot_array(knots, name)
@@ -255,7 +265,9 @@ def _knot_vector(knots, n_ctrl, order_, name="knots"):
     return t
 
 
-def validate_knots_for_order(knots, order_, name="knots"):
+def validate_knots_for_order(
+    knots: ArrayLike, order_: int, name: str = "knots"
+) -> tuple[NDArray[np.float64], int]:
     """``(validated float64 knots, int order)`` for a basis whose size follows from ``len(knots)``.
 
     The checks of :func:`validate_knots` with ``n_ctrl = len(knots) - order``.
@@ -293,7 +305,7 @@ def validate_knots_for_order(knots, order_, name="knots"):
     return _knot_vector(knots, n_ctrl, order_, name), order_
 
 
-def parameter_range(knots, order):
+def parameter_range(knots: ArrayLike, order: int) -> tuple[float, float]:
     """The range ``(t_{order-1}, t_{n_ctrl})`` on which the basis sums to one.
 
     Examples
@@ -305,7 +317,7 @@ def parameter_range(knots, order):
     return range_fast(t, order)
 
 
-def greville(knots, order):
+def greville(knots: ArrayLike, order: int) -> NDArray[np.float64]:
     """Greville abscissae: the averages of ``order - 1`` consecutive inner knots.
 
     Placing control points at ``(greville(U), greville(W))`` makes x(u, w) and
@@ -326,13 +338,22 @@ def greville(knots, order):
     return windows[:n_ctrl].mean(axis=1) * scale
 
 
-KNOT_KINDS = ("clamped", "uniform")  # the one list of named knot-vector kinds
+KnotKind = Literal["clamped", "uniform"]  # the type of a name in KNOT_KINDS
+KNOT_KINDS: tuple[KnotKind, ...] = (
+    "clamped",
+    "uniform",
+)  # the one list of named knot-vector kinds
 _KIND_MAKERS = {"clamped": clamped_knots, "uniform": uniform_knots}
 
 
 def knots_of_kind(
-    kind, n_ctrl, order, domain=(0.0, 1.0), name="knots", alternative=None
-):
+    kind: KnotKind,
+    n_ctrl: int,
+    order: int,
+    domain: Sequence[float] = (0.0, 1.0),
+    name: str = "knots",
+    alternative: str | None = None,
+) -> NDArray[np.float64]:
     """The knot vector of a named kind, one of :data:`KNOT_KINDS`.
 
     ``alternative`` names what else the caller's argument may be, for the
@@ -352,7 +373,9 @@ def knots_of_kind(
     )
 
 
-def resolve_knots(knots, n_ctrl, order, name="knots"):
+def resolve_knots(
+    knots: KnotKind | ArrayLike | None, n_ctrl: int, order: int, name: str = "knots"
+) -> NDArray[np.float64]:
     """The knot vector a constructor's ``knots`` argument describes, as a new float64 array.
 
     ``None`` is ``"clamped"``; a string is a kind of :data:`KNOT_KINDS`
@@ -371,7 +394,7 @@ def resolve_knots(knots, n_ctrl, order, name="knots"):
     if knots is None:
         knots = "clamped"
     if isinstance(knots, str):
-        return knots_of_kind(
-            knots, n_ctrl, order, name=name, alternative="a knot vector"
+        return knots_of_kind(  # the name is checked there
+            cast(KnotKind, knots), n_ctrl, order, name=name, alternative="a knot vector"
         )
     return validate_knots(knots, n_ctrl, order, name=name)

@@ -18,9 +18,11 @@ import io
 import json
 import re
 import types
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks
 from ._checks import NetIndexError
@@ -46,7 +48,7 @@ FORMAT_VERSION = 1  # of the JSON document written by ControlNet.to_json
 _MAX_FIELD = 1000  # characters in one CSV cell or tuple slot
 
 
-def check_membership(value, name="membership"):
+def check_membership(value: object, name: str = "membership") -> float:
     """Return ``float(value)`` if it is a real number in [0, 1], else raise.
 
     Examples
@@ -61,7 +63,7 @@ def check_membership(value, name="membership"):
     return _checks.membership(value, name)
 
 
-def _membership_order(order, name="order"):
+def _membership_order(order: object, name: str = "order") -> tuple[str, ...]:
     """The three membership names in the stated order (letters or names)."""
     if order is None:
         raise TypeError(
@@ -102,7 +104,7 @@ def _membership_order(order, name="order"):
     return names
 
 
-def parse_membership_order(order):
+def parse_membership_order(order: str | Sequence[str]) -> tuple[str, ...]:
     """Normalise a stated tuple order to a tuple of membership names.
 
     Accepts a string of letters (``"TFI"``, ``"T,F,I"``) or an ordered
@@ -136,14 +138,14 @@ class NeutrosophicPoint(Frozen):
     indeterminacy: float
     falsity: float
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for name in ("x", "y"):
             object.__setattr__(self, name, _checks.real(getattr(self, name), name))
         for name in MEMBERSHIP_NAMES:
             object.__setattr__(self, name, check_membership(getattr(self, name), name))
         super().__post_init__()
 
-    def as_tuple(self, order="TIF"):
+    def as_tuple(self, order: str | Sequence[str] = "TIF") -> tuple[Any, ...]:
         """``((x, y), m1, m2, m3)`` with memberships in the stated order."""
         return ((self.x, self.y),) + tuple(
             getattr(self, n) for n in parse_membership_order(order)
@@ -155,7 +157,7 @@ _TUPLE_RE = re.compile(
 )
 
 
-def _parse_number(text, where):
+def _parse_number(text: str | None, where: str) -> float:
     if text is None:  # e.g. a CSV row with fewer cells than the header
         raise ValueError(f"{where}: the value is missing")
     if not text.strip():
@@ -214,14 +216,28 @@ class ControlNet(Frozen):
     ValueError: truth[1, 0] = 1.2 is outside [0, 1]; a membership degree must satisfy 0 <= value <= 1
     """
 
-    x: np.ndarray
-    y: np.ndarray
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
-    provenance: types.MappingProxyType | None = None
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    truth: NDArray[np.float64]
+    indeterminacy: NDArray[np.float64]
+    falsity: NDArray[np.float64]
+    provenance: types.MappingProxyType[str, NDArray[np.object_]] | None = None
 
-    def __post_init__(self):
+    if (
+        TYPE_CHECKING
+    ):  # what the constructor accepts (the fields hold the checked arrays)
+
+        def __init__(
+            self,
+            x: ArrayLike,
+            y: ArrayLike,
+            truth: ArrayLike,
+            indeterminacy: ArrayLike,
+            falsity: ArrayLike,
+            provenance: Mapping[str, ArrayLike] | None = None,
+        ) -> None: ...
+
+    def __post_init__(self) -> None:
         data = {"x": _checks.reals(self.x, "x", ndim=2, finite=False)}
         shape = data["x"].shape
         if 0 in shape:
@@ -251,7 +267,9 @@ class ControlNet(Frozen):
         super().__post_init__()  # read-only arrays in immutable memory, provenance a read-only mapping
 
     @staticmethod
-    def _check_provenance(provenance, shape):
+    def _check_provenance(
+        provenance: object, shape: tuple[int, ...]
+    ) -> dict[str, NDArray[np.object_]] | None:
         if provenance is None:
             return None
         out = {}
@@ -286,24 +304,24 @@ class ControlNet(Frozen):
         return out
 
     @property
-    def shape(self):
+    def shape(self) -> tuple[int, int]:
         """``(n+1, m+1)``: points along u, points along w."""
         return self.x.shape
 
-    def field(self, name):
+    def field(self, name: str) -> NDArray[np.float64]:
         """One of the five arrays by name (``"x"``, ``"y"``, ``"truth"``, ...)."""
         return getattr(self, _checks.choice(name, "field", FIELDS))
 
-    def as_dict(self):
+    def as_dict(self) -> dict[str, NDArray[np.float64]]:
         """The five arrays (read-only views) keyed by field name."""
         return {f: getattr(self, f) for f in FIELDS}
 
-    def point(self, i, j):
+    def point(self, i: int, j: int) -> NeutrosophicPoint:
         """The control point ``P_ij`` as a :class:`NeutrosophicPoint`."""
         i, j = self._index(i, j)
         return NeutrosophicPoint(*(float(getattr(self, f)[i, j]) for f in FIELDS))
 
-    def _index(self, i, j):
+    def _index(self, i: int, j: int) -> tuple[int, int]:
         """``(int(i), int(j))`` of a control point; bools and floats are a TypeError naming i or j."""
         n, m = self.shape
         i = _checks.integer(i, "i")
@@ -314,12 +332,14 @@ class ControlNet(Frozen):
             )
         return i, j
 
-    def points(self):
+    def points(self) -> list[NeutrosophicPoint]:
         """All control points, row by row (i major), as NeutrosophicPoint objects."""
         n, m = self.shape
         return [self.point(i, j) for i in range(n) for j in range(m)]
 
-    def replace(self, field, i, j, value, label="user"):
+    def replace(
+        self, field: str, i: int, j: int, value: float, label: str = "user"
+    ) -> ControlNet:
         """A new net with one entry changed; this net is left unchanged.
 
         Invalid values raise the same errors as the constructor.
@@ -332,7 +352,7 @@ class ControlNet(Frozen):
             value = _checks.real(value, f"{field}[{i}, {j}]")
         if self.provenance is not None:
             _checks.choice(label, "label", PROVENANCE_KINDS)
-        data = {f: np.array(getattr(self, f)) for f in FIELDS}
+        data: dict[str, Any] = {f: np.array(getattr(self, f)) for f in FIELDS}
         data[field][i, j] = value
         prov = None
         if self.provenance is not None:
@@ -340,7 +360,7 @@ class ControlNet(Frozen):
             prov[field][i, j] = label
         return ControlNet(**data, provenance=prov)
 
-    def __eq__(self, other):
+    def __eq__(self, other: object) -> bool:
         if not isinstance(other, ControlNet):
             return NotImplemented
         same = all(
@@ -358,12 +378,16 @@ class ControlNet(Frozen):
 
     __hash__ = None  # type: ignore[assignment]
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"ControlNet(shape={self.shape}, provenance={'yes' if self.provenance else 'no'})"
 
     # -- constructors ----------------------------------------------------
     @classmethod
-    def from_points(cls, points, shape):
+    def from_points(
+        cls,
+        points: Iterable[NeutrosophicPoint | Mapping[str, float]],
+        shape: Sequence[int],
+    ) -> ControlNet:
         """Build a net from ``(n+1)*(m+1)`` points listed row by row (i major).
 
         Each point is a :class:`NeutrosophicPoint` or a mapping with the keys
@@ -393,7 +417,7 @@ class ControlNet(Frozen):
             raise ValueError(
                 f"got {len(points)} points for a net of shape {shape}; expected {n * m}"
             )
-        cols = {f: np.empty((n, m)) for f in FIELDS}
+        cols: dict[str, Any] = {f: np.empty((n, m)) for f in FIELDS}
         for k, p in enumerate(points):
             i, j = divmod(k, m)
             if not isinstance(p, NeutrosophicPoint):
@@ -413,7 +437,9 @@ class ControlNet(Frozen):
         return cls(**cols)
 
     @classmethod
-    def from_tuples(cls, rows, *, order):
+    def from_tuples(
+        cls, rows: Sequence[Sequence[Any]], *, order: str | Sequence[str]
+    ) -> ControlNet:
         """Build a net from the paper's tuples ``<(x, y); a, b, c>``.
 
         Parameters
@@ -443,7 +469,7 @@ class ControlNet(Frozen):
             if isinstance(row, (str, bytes)) or not hasattr(row, "__len__"):
                 raise TypeError(f"rows[{i}] = {row!r:.60} is not a sequence of tuples")
         m = len(rows[0])
-        cols = {f: np.empty((len(rows), m)) for f in FIELDS}
+        cols: dict[str, Any] = {f: np.empty((len(rows), m)) for f in FIELDS}
         for i, row in enumerate(rows):
             if len(row) != m:
                 raise ValueError(
@@ -490,7 +516,7 @@ class ControlNet(Frozen):
         return cls(**cols)
 
     # -- JSON and CSV -----------------------------------------------------
-    def to_json(self, indent=1):
+    def to_json(self, indent: int | None = 1) -> str:
         """JSON text; floats are written by repr, so reading it back is bit-exact.
 
         Examples
@@ -512,7 +538,7 @@ class ControlNet(Frozen):
         return json.dumps(doc, indent=indent, allow_nan=False)
 
     @classmethod
-    def from_json(cls, text):
+    def from_json(cls, text: str | bytes) -> ControlNet:
         """Read :meth:`to_json` output; no value is coerced (ints are fine, strings are not).
 
         A UTF-8 byte-order mark is accepted; duplicated keys, an unknown
@@ -560,7 +586,7 @@ class ControlNet(Frozen):
             )
         return net
 
-    def to_csv(self):
+    def to_csv(self) -> str:
         """CSV text, one row per point: ``i, j, x, y, truth, indeterminacy, falsity``.
 
         Provenance, if present, adds one ``<field>_source`` column per field.
@@ -582,7 +608,7 @@ class ControlNet(Frozen):
         return buf.getvalue()
 
     @classmethod
-    def from_csv(cls, text):
+    def from_csv(cls, text: str | bytes) -> ControlNet:
         """Read :meth:`to_csv` output; every (i, j) must appear exactly once."""
         text = _checks.text(text, "text")
         reader = csv.DictReader(io.StringIO(text, newline=""))
@@ -638,7 +664,7 @@ class ControlNet(Frozen):
             raise ValueError(
                 f"CSV must list every (i, j) of a {n} x {m} grid exactly once"
             )
-        cols = {f: np.empty((n, m)) for f in FIELDS}
+        cols: dict[str, Any] = {f: np.empty((n, m)) for f in FIELDS}
         prov = {f: np.empty((n, m), dtype=object) for f in FIELDS} if has_prov else None
         for k, ((i, j), row) in enumerate(zip(idx, rows), start=2):
             for f in FIELDS:

@@ -47,7 +47,7 @@ class TripleReport(Frozen):
     fuzzy: bool
 
     @property
-    def kinds(self):
+    def kinds(self) -> tuple[str, ...]:
         """The kinds of set, most special first, e.g. ``('intuitionistic fuzzy', 'neutrosophic')``."""
         names = []
         if self.fuzzy:
@@ -59,7 +59,7 @@ class TripleReport(Frozen):
         return tuple(names)
 
     @property
-    def text(self):
+    def text(self) -> str:
         """The verdict in one or two sentences."""
         t, i, f = self.truth, self.indeterminacy, self.falsity
         lines = [
@@ -83,11 +83,11 @@ class TripleReport(Frozen):
                 )
         return " ".join(lines)
 
-    def __str__(self):
+    def __str__(self) -> str:
         return self.text
 
 
-def triple_report(truth, indeterminacy, falsity):
+def triple_report(truth: float, indeterminacy: float, falsity: float) -> TripleReport:
     """Classify a membership triple: neutrosophic, intuitionistic fuzzy, fuzzy.
 
     Parameters
