@@ -624,6 +624,13 @@ def _basis_times_fields(Mv, first_w, stack):
     return B2.reshape(n_fields, n_u, n_cols)
 
 
+# One dense product per field when one field's output has at most this many values
+# and the basis at most _DENSE_MAX_WIDTH * order columns (16x16 cubic net, G = 200:
+# 1.62 ms against 2.03 ms for the block loop, 0.86x against 1.07x scipy design_matrix).
+_DENSE_MAX_OUTPUTS = 1 << 16
+_DENSE_MAX_WIDTH = 4
+
+
 def _rows_times_band(Nv, first, B, rational=False):
     """``N @ B[f]`` for every field ``f`` with ``N`` given by its band ``(Nv, first)``.
 
@@ -632,35 +639,65 @@ def _rows_times_band(Nv, first, B, rational=False):
     with ``rational`` the last field of ``B`` is the denominator and the
     others are divided by it (one array fewer).  Unsorted rows are processed
     in sorted order and each block is written to its rows.
+
+    Small outputs of narrow nets take one dense product per field (the block
+    loop would cost more than the zeros it skips).  Otherwise each field's
+    output is written completely before the next one (fields outer, blocks
+    inner): five fresh outputs written block by block in turn fault their
+    pages in at the same time, which measured slower (16x16 cubic net,
+    G = 2000: 39 ms block-outer against 30 ms field-outer median CPU, 0.83x
+    against 0.64x scipy design_matrix; the same values bit for bit).
     """
     n_fields, n_ctrl, n_cols = B.shape
     n_rows, order = Nv.shape
     n_out = n_fields - 1 if rational else n_fields
-    out = [np.empty((n_rows, n_cols)) for _ in range(n_out)]
-    if n_rows == 0 or n_cols == 0:
+    if (
+        (n_rows * n_cols <= _DENSE_MAX_OUTPUTS and n_ctrl <= _DENSE_MAX_WIDTH * order)
+        or n_rows == 0
+        or n_cols == 0
+    ):
+        N = _scatter_band(Nv, first, n_ctrl)
+        out = [N @ B[f] for f in range(n_fields)]
+        if rational:
+            den = out.pop()
+            for block in out:
+                np.divide(block, den, out=block)
         return out
     rows = None
     if np.any(first[1:] < first[:-1]):
         rows = np.argsort(first, kind="stable")
         Nv, first = Nv[rows], first[rows]
     size = max(_MAX_BLOCK_ROWS, _MAX_BLOCK_BYTES // (8 * n_cols))
-    scratch = np.empty((min(size, n_rows), n_cols)) if rows is not None else None
-    den = np.empty((min(size, n_rows), n_cols)) if rational else None
-    for a0, a1, lo, hi, scatter in _span_blocks(first, order, size, n_cols):
-        Nb = (
+    blocks = [
+        (
+            a0,
+            a1,
+            lo,
+            hi,
             _scatter_band(Nv[a0:a1], first[a0:a1], hi - lo, lo)
             if scatter
-            else Nv[a0:a1]
+            else Nv[a0:a1],
         )
-        Bb = B[:, lo:hi, :]
-        d = np.matmul(Nb, Bb[-1], out=den[: a1 - a0]) if rational else None
-        for f in range(n_out):
-            block = out[f][a0:a1] if rows is None else scratch[: a1 - a0]
-            np.matmul(Nb, Bb[f], out=block)
+        for a0, a1, lo, hi, scatter in _span_blocks(first, order, size, n_cols)
+    ]
+    scratch = np.empty((min(size, n_rows), n_cols)) if rows is not None else None
+    den = None
+    if rational:  # the denominator once, in sorted row order
+        den = np.empty((n_rows, n_cols))
+        for a0, a1, lo, hi, Nb in blocks:
+            np.matmul(Nb, B[-1, lo:hi, :], out=den[a0:a1])
+    out = []
+    for f in range(n_out):
+        result = np.empty((n_rows, n_cols))
+        Bf = B[f]
+        for a0, a1, lo, hi, Nb in blocks:
+            block = result[a0:a1] if rows is None else scratch[: a1 - a0]
+            np.matmul(Nb, Bf[lo:hi, :], out=block)
             if rational:
-                np.divide(block, d, out=block)
+                np.divide(block, den[a0:a1], out=block)
             if rows is not None:
-                out[f][rows[a0:a1]] = block
+                result[rows[a0:a1]] = block
+        out.append(result)
     return out
 
 
