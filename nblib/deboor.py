@@ -25,18 +25,21 @@ parameters.
 from __future__ import annotations
 
 import numbers
+from collections.abc import Iterator, Sequence
 from fractions import Fraction
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks
 from ._frozen import Frozen, frozen
-from .knots import validate_knots_for_order
+from .knots import KnotsLike, validate_knots_for_order
 
 __all__ = ["de_boor", "DeBoorScheme", "is_exact"]
 
 
-def is_exact(values):
+def is_exact(values: object) -> bool:
     """True when every entry is an ``int`` or a ``fractions.Fraction`` (no float, no bool).
 
     Such input is computed in exact rational arithmetic by :func:`de_boor`
@@ -56,7 +59,7 @@ def is_exact(values):
     )
 
 
-def _exact_array(values):
+def _exact_array(values: object) -> NDArray[np.object_]:
     """An object array of Fractions (exact arithmetic with numpy broadcasting)."""
     arr = np.asarray(values, dtype=object)
     out = np.empty(arr.shape, dtype=object)
@@ -65,7 +68,7 @@ def _exact_array(values):
     return out
 
 
-def _check_exact_knots(knots, name="knots"):
+def _check_exact_knots(knots: Sequence[Any], name: str = "knots") -> None:
     """Exact knots (Fractions) must be non-decreasing exactly, not only after rounding to floats.
 
     The float check of :func:`nblib.validate_knots` cannot see ``a > b`` when
@@ -103,38 +106,38 @@ class DeBoorScheme(Frozen):
         build level ``r``, one per row; ``alphas[0]`` is empty.
     """
 
-    t: object
+    t: float | Fraction
     span: int
-    levels: tuple
-    alphas: tuple
+    levels: tuple[NDArray[Any], ...]
+    alphas: tuple[NDArray[Any], ...]
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         # tuples of arrays: frozen entry by entry (a copy or an unpickled scheme brings fresh arrays)
         object.__setattr__(self, "levels", list(self.levels))
         object.__setattr__(self, "alphas", list(self.alphas))
         super().__post_init__()
 
     @property
-    def point(self):
+    def point(self) -> Any:
         """The curve point ``C(t)``: the only row of the last level."""
         return self.levels[-1][0]
 
     @property
-    def first_index(self):
+    def first_index(self) -> int:
         """Index ``s - p`` of the first control point on the span."""
         return self.span - (len(self.levels) - 1)
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self.levels)
 
-    def __getitem__(self, r):
+    def __getitem__(self, r: int) -> NDArray[Any]:
         return self.levels[r]
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[NDArray[Any]]:
         return iter(self.levels)
 
 
-def _find_span(t, knots, order):
+def _find_span(t: Any, knots: Sequence[Any], order: int) -> int:
     """Largest ``s`` with ``knots[s] <= t < knots[s+1]``, the last non-empty span closed."""
     n_ctrl = len(knots) - order
     lo, hi = knots[order - 1], knots[n_ctrl]
@@ -153,7 +156,9 @@ def _find_span(t, knots, order):
     return s
 
 
-def de_boor(knots, order, control, t):
+def de_boor(
+    knots: KnotsLike, order: int, control: ArrayLike, t: float | Fraction
+) -> DeBoorScheme:
     r"""De Boor's algorithm at one parameter: all levels of the corner-cutting triangle.
 
     Parameters
@@ -258,4 +263,4 @@ def de_boor(knots, order, control, t):
             np.array(rows, dtype=ctrl.dtype).reshape((len(rows),) + ctrl.shape[1:])
         )
         alphas.append(np.array(ratios, dtype=object if exact else np.float64))
-    return DeBoorScheme(t=t, span=s, levels=levels, alphas=alphas)
+    return DeBoorScheme(t=t, span=s, levels=tuple(levels), alphas=tuple(alphas))

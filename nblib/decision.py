@@ -48,13 +48,19 @@ References
 from __future__ import annotations
 
 import numbers
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any, Literal, overload
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks
 from ._frozen import Frozen, frozen
 from .neutrosophic import MEMBERSHIP_NAMES
 from .surface import SurfaceGrid
+
+if TYPE_CHECKING:
+    from .surface import NBSplineSurface
 
 __all__ = [
     "RANKING_KEYS",
@@ -73,7 +79,9 @@ RANKING_KEYS = ("score", "accuracy")
 _ROUNDING = 1e-12  # evaluated memberships may overshoot [0, 1] by rounding only
 
 
-def _triple(truth, indeterminacy, falsity):
+def _triple(
+    truth: ArrayLike, indeterminacy: ArrayLike, falsity: ArrayLike
+) -> tuple[NDArray[np.float64], ...]:
     arrays = [
         _checks.memberships(v, n, ndim=None)
         for v, n in zip((truth, indeterminacy, falsity), MEMBERSHIP_NAMES)
@@ -87,11 +95,19 @@ def _triple(truth, indeterminacy, falsity):
         ) from None
 
 
-def _out(arr):
+def _out(arr: NDArray[np.float64]) -> float | NDArray[np.float64]:
     return float(arr) if arr.ndim == 0 else arr
 
 
-def score(truth, indeterminacy, falsity):
+@overload
+def score(truth: float, indeterminacy: float, falsity: float) -> float: ...
+@overload
+def score(
+    truth: ArrayLike, indeterminacy: ArrayLike, falsity: ArrayLike
+) -> float | NDArray[np.float64]: ...
+def score(
+    truth: ArrayLike, indeterminacy: ArrayLike, falsity: ArrayLike
+) -> float | NDArray[np.float64]:
     r"""Score of single-valued neutrosophic numbers, :math:`(2 + T - I - F)/3`.
 
     The mean of truth, determinacy ``1 - I`` and non-falsity ``1 - F``
@@ -133,7 +149,15 @@ def score(truth, indeterminacy, falsity):
     return _out((2.0 + t - i - f) / 3.0)
 
 
-def accuracy(truth, indeterminacy, falsity):
+@overload
+def accuracy(truth: float, indeterminacy: float, falsity: float) -> float: ...
+@overload
+def accuracy(
+    truth: ArrayLike, indeterminacy: ArrayLike, falsity: ArrayLike
+) -> float | NDArray[np.float64]: ...
+def accuracy(
+    truth: ArrayLike, indeterminacy: ArrayLike, falsity: ArrayLike
+) -> float | NDArray[np.float64]:
     r"""Accuracy of single-valued neutrosophic numbers, :math:`T - F`, in [-1, 1].
 
     The accuracy function of Peng et al. (2016) (the neutrosophic form of
@@ -165,7 +189,15 @@ def accuracy(truth, indeterminacy, falsity):
     return _out(t - f)
 
 
-def certainty(truth, indeterminacy, falsity):
+@overload
+def certainty(truth: float, indeterminacy: float, falsity: float) -> float: ...
+@overload
+def certainty(
+    truth: ArrayLike, indeterminacy: ArrayLike, falsity: ArrayLike
+) -> float | NDArray[np.float64]: ...
+def certainty(
+    truth: ArrayLike, indeterminacy: ArrayLike, falsity: ArrayLike
+) -> float | NDArray[np.float64]:
     r"""Certainty of single-valued neutrosophic numbers, :math:`T` (Peng et al. 2016).
 
     The last tie-breaker of the lexicographic ranking (score, accuracy,
@@ -180,7 +212,7 @@ def certainty(truth, indeterminacy, falsity):
     return _out(t.copy())
 
 
-def _memberships_of(grid):
+def _memberships_of(grid: SurfaceGrid) -> dict[str, NDArray[np.float64]]:
     """Evaluated memberships, with rounding overshoot of [0, 1] (at most 1e-12) clipped."""
     out = {}
     for name in MEMBERSHIP_NAMES:
@@ -199,11 +231,11 @@ class ScoreGrid(SurfaceGrid, Frozen):
 
     _NAMES = SurfaceGrid._NAMES + ("score", "accuracy")
 
-    score: np.ndarray
-    accuracy: np.ndarray
+    score: NDArray[np.float64]
+    accuracy: NDArray[np.float64]
 
 
-def score_surface(surface, u, w):
+def score_surface(surface: NBSplineSurface, u: ArrayLike, w: ArrayLike) -> ScoreGrid:
     """Evaluate a (rational) neutrosophic surface and its score and accuracy surfaces.
 
     Parameters
@@ -235,8 +267,8 @@ def score_surface(surface, u, w):
         x=grid.x,
         y=grid.y,
         **m,
-        score=score(m["truth"], m["indeterminacy"], m["falsity"]),
-        accuracy=accuracy(m["truth"], m["indeterminacy"], m["falsity"]),
+        score=np.asarray(score(m["truth"], m["indeterminacy"], m["falsity"])),
+        accuracy=np.asarray(accuracy(m["truth"], m["indeterminacy"], m["falsity"])),
     )
 
 
@@ -248,9 +280,9 @@ class Region(Frozen):
     """
 
     rank: int
-    index: tuple
-    u_range: tuple
-    w_range: tuple
+    index: tuple[int, int]
+    u_range: tuple[float, float]
+    w_range: tuple[float, float]
     score: float
     accuracy: float
     truth: float
@@ -272,35 +304,35 @@ class RegionRanking(Frozen):
         The first ranking key (``"score"`` or ``"accuracy"``).
     """
 
-    regions: tuple
-    shape: tuple
-    key: str
+    regions: tuple[Region, ...]
+    shape: tuple[int, int]
+    key: Literal["score", "accuracy"]
 
     @property
-    def best(self):
+    def best(self) -> Region:
         """The top-ranked region (strongest evidence by :attr:`key`)."""
         return self.regions[0]
 
     @property
-    def most_indeterminate(self):
+    def most_indeterminate(self) -> Region:
         """The region with the largest mean indeterminacy."""
         return max(self.regions, key=lambda r: (r.indeterminacy, -r.rank))
 
-    def as_array(self, field="rank"):
+    def as_array(self, field: str = "rank") -> NDArray[np.float64]:
         """A ``shape`` array of one attribute (``"rank"``, ``"score"``, ...), indexed ``[a, b]``."""
         out = np.empty(self.shape)
         for r in self.regions:
             out[r.index] = getattr(r, field)
         return out
 
-    def order(self):
+    def order(self) -> list[tuple[int, int]]:
         """The region indices ``(a, b)``, best first."""
         return [r.index for r in self.regions]
 
-    def table(self, limit=None):
+    def table(self, limit: int | None = None) -> str:
         """A plain-text table of the ranking (``limit`` rows)."""
 
-        def span(lo, hi):
+        def span(lo: float, hi: float) -> str:
             return f"[{lo:.4g}, {hi:.4g}]"
 
         rows = [
@@ -315,7 +347,7 @@ class RegionRanking(Frozen):
         return "\n".join(rows)
 
 
-def _check_surface(surface):
+def _check_surface(surface: object) -> None:
     from .surface import NBSplineSurface
 
     if not isinstance(surface, NBSplineSurface):
@@ -324,14 +356,19 @@ def _check_surface(surface):
         )
 
 
-def _check_count(value, name):
+def _check_count(value: object, name: str) -> int:
     return _checks.integer(value, name, minimum=1)
 
 
 _MAX_SAMPLED = 25_000_000  # surface values rank_regions may evaluate (about 1 GB for the five fields)
 
 
-def rank_regions(surface, n_regions=(4, 4), key="score", samples=6):
+def rank_regions(
+    surface: NBSplineSurface,
+    n_regions: int | Sequence[int] = (4, 4),
+    key: Literal["score", "accuracy"] = "score",
+    samples: int = 6,
+) -> RegionRanking:
     """Split the parameter domain into rectangles and rank them by mean score.
 
     Each rectangle's means of truth, indeterminacy, falsity, score and
@@ -369,21 +406,22 @@ def rank_regions(surface, n_regions=(4, 4), key="score", samples=6):
     """
     _check_surface(surface)
     _checks.choice(key, "key", RANKING_KEYS)
+    pair: Any = n_regions  # an integer n means (n, n)
     if isinstance(n_regions, numbers.Integral) and not isinstance(
         n_regions, (bool, np.bool_)
     ):
-        n_regions = (n_regions, n_regions)
+        pair = (n_regions, n_regions)
     if (
-        isinstance(n_regions, (str, bytes, set, frozenset, dict))
-        or not hasattr(n_regions, "__len__")
-        or len(n_regions) != 2
+        isinstance(pair, (str, bytes, set, frozenset, dict))
+        or not hasattr(pair, "__len__")
+        or len(pair) != 2
     ):
         raise TypeError(
-            f"n_regions = {n_regions!r}; expected an integer or a pair of integers"
+            f"n_regions = {pair!r}; expected an integer or a pair of integers"
         )
     n_u, n_w = (
-        _check_count(n_regions[0], "n_regions[0]"),
-        _check_count(n_regions[1], "n_regions[1]"),
+        _check_count(pair[0], "n_regions[0]"),
+        _check_count(pair[1], "n_regions[1]"),
     )
     samples = _check_count(samples, "samples")
     if n_u * samples * n_w * samples > _MAX_SAMPLED:
@@ -392,10 +430,11 @@ def rank_regions(surface, n_regions=(4, 4), key="score", samples=6):
             f"{n_u * samples * n_w * samples:,} surface points; at most {_MAX_SAMPLED:,} are allowed"
         )
     nodes, gw = np.polynomial.legendre.leggauss(samples)
-    edges_u = np.linspace(*surface.range_u, n_u + 1)
-    edges_w = np.linspace(*surface.range_w, n_w + 1)
+    (u_lo, u_hi), (w_lo, w_hi) = surface.range_u, surface.range_w
+    edges_u = np.linspace(u_lo, u_hi, n_u + 1)
+    edges_w = np.linspace(w_lo, w_hi, n_w + 1)
 
-    def points(edges):
+    def points(edges: NDArray[np.float64]) -> NDArray[np.float64]:
         lo, hi = edges[:-1, None], edges[1:, None]
         return (lo + (hi - lo) * (nodes[None, :] + 1) / 2).ravel()
 
@@ -409,7 +448,7 @@ def rank_regions(surface, n_regions=(4, 4), key="score", samples=6):
         blocks = arr.reshape(n_u, samples, n_w, samples)
         means[name] = np.einsum("aibj,ij->ab", blocks, weight)
     t, i, f = (np.clip(means[n], 0.0, 1.0) for n in MEMBERSHIP_NAMES)
-    sc, ac = score(t, i, f), accuracy(t, i, f)
+    sc, ac = np.asarray(score(t, i, f)), np.asarray(accuracy(t, i, f))  # 2-D arrays
     other = ac if key == "score" else sc
     first = sc if key == "score" else ac
     cells = [(a, b) for a in range(n_u) for b in range(n_w)]

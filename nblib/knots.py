@@ -10,10 +10,11 @@ basis functions of a given **order** (``degree = order - 1``) has
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import Any, Literal, cast
+from fractions import Fraction
+from typing import Any, Literal
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
 from . import _checks
 from ._kernels import range_fast
@@ -154,7 +155,7 @@ def uniform_knots(
 
 
 def validate_knots(
-    knots: ArrayLike, n_ctrl: int, order: int, name: str = "knots"
+    knots: KnotsLike, n_ctrl: int, order: int, name: str = "knots"
 ) -> NDArray[np.float64]:
     """Validate a user knot vector and return it as a new float64 array.
 
@@ -210,7 +211,7 @@ def _knot_array(knots: Any, name: str) -> NDArray[np.float64]:
 
 
 def _knot_vector(
-    knots: ArrayLike, n_ctrl: int, order_: int, name: str = "knots"
+    knots: KnotsLike, n_ctrl: int, order_: int, name: str = "knots"
 ) -> NDArray[np.float64]:
     """A validated new float64 knot vector for ``n_ctrl`` functions of order ``order_``."""
     order_, n_ctrl = _checks.order(order_, n_ctrl)
@@ -266,7 +267,7 @@ def _knot_vector(
 
 
 def validate_knots_for_order(
-    knots: ArrayLike, order_: int, name: str = "knots"
+    knots: KnotsLike, order_: int, name: str = "knots"
 ) -> tuple[NDArray[np.float64], int]:
     """``(validated float64 knots, int order)`` for a basis whose size follows from ``len(knots)``.
 
@@ -305,7 +306,7 @@ def validate_knots_for_order(
     return _knot_vector(knots, n_ctrl, order_, name), order_
 
 
-def parameter_range(knots: ArrayLike, order: int) -> tuple[float, float]:
+def parameter_range(knots: KnotsLike, order: int) -> tuple[float, float]:
     """The range ``(t_{order-1}, t_{n_ctrl})`` on which the basis sums to one.
 
     Examples
@@ -317,7 +318,7 @@ def parameter_range(knots: ArrayLike, order: int) -> tuple[float, float]:
     return range_fast(t, order)
 
 
-def greville(knots: ArrayLike, order: int) -> NDArray[np.float64]:
+def greville(knots: KnotsLike, order: int) -> NDArray[np.float64]:
     """Greville abscissae: the averages of ``order - 1`` consecutive inner knots.
 
     Placing control points at ``(greville(U), greville(W))`` makes x(u, w) and
@@ -339,6 +340,8 @@ def greville(knots: ArrayLike, order: int) -> NDArray[np.float64]:
 
 
 KnotKind = Literal["clamped", "uniform"]  # the type of a name in KNOT_KINDS
+KnotsLike = Sequence[float | Fraction] | NDArray[Any]
+"""The type of a knot vector given by a caller: numbers (ints, floats, Fractions) or an array."""
 KNOT_KINDS: tuple[KnotKind, ...] = (
     "clamped",
     "uniform",
@@ -374,7 +377,7 @@ def knots_of_kind(
 
 
 def resolve_knots(
-    knots: KnotKind | ArrayLike | None, n_ctrl: int, order: int, name: str = "knots"
+    knots: KnotKind | KnotsLike | None, n_ctrl: int, order: int, name: str = "knots"
 ) -> NDArray[np.float64]:
     """The knot vector a constructor's ``knots`` argument describes, as a new float64 array.
 
@@ -394,7 +397,7 @@ def resolve_knots(
     if knots is None:
         knots = "clamped"
     if isinstance(knots, str):
-        return knots_of_kind(  # the name is checked there
-            cast(KnotKind, knots), n_ctrl, order, name=name, alternative="a knot vector"
+        return knots_of_kind(
+            knots, n_ctrl, order, name=name, alternative="a knot vector"
         )
     return validate_knots(knots, n_ctrl, order, name=name)

@@ -31,13 +31,20 @@ This module adds what the notebooks need on top of
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks
 from ._frozen import Frozen, frozen
 from .knots import clamped_knots, greville
 from .neutrosophic import MEMBERSHIP_NAMES, ControlNet
-from .surface import NBSplineSurface, tensor_product
+from .surface import NBSplineSurface, SurfaceGrid, tensor_product
+
+if TYPE_CHECKING:
+    import sympy
 
 __all__ = [
     "QUARTER_CIRCLE_WEIGHTS",
@@ -59,7 +66,9 @@ _ARC_DEFAULTS = {
 }
 
 
-def _arc_memberships(values, n_w):
+def _arc_memberships(
+    values: Mapping[str, ArrayLike | None], n_w: int
+) -> dict[str, Any]:  # truth, indeterminacy, falsity: arrays (3, n_w)
     """Memberships for a 3 x n_w arc net: ``None`` -> defaults; a 3-vector -> repeated along w."""
     out = {}
     for name in MEMBERSHIP_NAMES:
@@ -80,7 +89,12 @@ def _arc_memberships(values, n_w):
     return out
 
 
-def quarter_circle_net(radius=1.0, truth=None, indeterminacy=None, falsity=None):
+def quarter_circle_net(
+    radius: float = 1.0,
+    truth: ArrayLike | None = None,
+    indeterminacy: ArrayLike | None = None,
+    falsity: ArrayLike | None = None,
+) -> tuple[ControlNet, NDArray[np.float64]]:
     """Control net and weights of an exact quarter circle of ``radius`` (3 x 1).
 
     The control points are ``(r, 0)``, ``(r, r)``, ``(0, r)`` -- the corner of
@@ -119,7 +133,9 @@ def quarter_circle_net(radius=1.0, truth=None, indeterminacy=None, falsity=None)
     return net, np.array(QUARTER_CIRCLE_WEIGHTS).reshape(3, 1)
 
 
-def quarter_circle(radius=1.0, **memberships):
+def quarter_circle(
+    radius: float = 1.0, **memberships: ArrayLike | None
+) -> NBSplineSurface:
     """The quarter circle as a rational :class:`~nblib.NBSplineSurface` (orders 3 and 1).
 
     Examples
@@ -135,7 +151,9 @@ def quarter_circle(radius=1.0, **memberships):
     return NBSplineSurface(net, order_u=3, order_w=1, weights=weights)
 
 
-def rational_field(surface, values, u, w):
+def rational_field(
+    surface: NBSplineSurface, values: ArrayLike, u: ArrayLike, w: ArrayLike
+) -> NDArray[np.float64]:
     """An extra control array through the surface's rational combination, on the grid ``u x w``.
 
     ``sum R_ij(u, w) values[i, j]`` with the surface's basis and weights --
@@ -180,18 +198,25 @@ class CylinderPatch(Frozen):
     """
 
     surface: NBSplineSurface
-    z: np.ndarray
+    z: NDArray[np.float64]
     radius: float
     height: float
 
-    def evaluate(self, u, w):
+    def evaluate(
+        self, u: ArrayLike, w: ArrayLike
+    ) -> tuple[SurfaceGrid, NDArray[np.float64]]:
         """``(grid, z)``: the :class:`~nblib.SurfaceGrid` and the heights on ``u x w``."""
         return self.surface.evaluate(u, w), rational_field(self.surface, self.z, u, w)
 
 
 def cylinder_patch(
-    radius=1.0, height=1.0, n_w=3, truth=None, indeterminacy=None, falsity=None
-):
+    radius: float = 1.0,
+    height: float = 1.0,
+    n_w: int = 3,
+    truth: ArrayLike | None = None,
+    indeterminacy: ArrayLike | None = None,
+    falsity: ArrayLike | None = None,
+) -> CylinderPatch:
     """A quarter of a cylinder as a neutrosophic NURBS patch (3 x ``n_w`` net).
 
     Around the arc (u) the net is the quarter circle of
@@ -246,7 +271,7 @@ def cylinder_patch(
     return CylinderPatch(surface=surface, z=z, radius=r, height=h)
 
 
-def _exact_weight(value, where):
+def _exact_weight(value: object, where: str) -> sympy.Expr:
     import sympy
 
     from .symbolic import to_rational
@@ -262,7 +287,15 @@ def _exact_weight(value, where):
     return v
 
 
-def rational_basis(knots_u, order_u, knots_w, order_w, weights, u, w):
+def rational_basis(
+    knots_u: Sequence[Any],
+    order_u: int,
+    knots_w: Sequence[Any],
+    order_w: int,
+    weights: ArrayLike,
+    u: sympy.Symbol,
+    w: sympy.Symbol,
+) -> dict[tuple[tuple[Any, Any], tuple[Any, Any]], sympy.Matrix]:
     r"""The rational basis ``R_ij(u, w)`` exactly, patch by patch (sympy).
 
     .. math:: R_{ij} = \frac{w_{ij} N_{i,k}(u) M_{j,l}(w)}{\sum_{r,s} w_{rs} N_{r,k}(u) M_{s,l}(w)}
