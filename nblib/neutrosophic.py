@@ -19,7 +19,7 @@ import json
 import re
 import types
 from collections.abc import Iterable, Mapping, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -38,6 +38,8 @@ __all__ = [
     "NetIndexError",
 ]
 
+MembershipName = Literal["truth", "indeterminacy", "falsity"]
+FieldName = Literal["x", "y", "truth", "indeterminacy", "falsity"]
 MEMBERSHIP_NAMES = ("truth", "indeterminacy", "falsity")
 """The three memberships, in the order of Definition 1 (the one tuple of their names)."""
 FIELDS = ("x", "y") + MEMBERSHIP_NAMES
@@ -308,7 +310,7 @@ class ControlNet(Frozen):
         """``(n+1, m+1)``: points along u, points along w."""
         return self.x.shape
 
-    def field(self, name: str) -> NDArray[np.float64]:
+    def field(self, name: FieldName) -> NDArray[np.float64]:
         """One of the five arrays by name (``"x"``, ``"y"``, ``"truth"``, ...)."""
         return getattr(self, _checks.choice(name, "field", FIELDS))
 

@@ -18,17 +18,25 @@ a float is read by its shortest decimal repr, so ``0.5 -> 1/2`` and
 from __future__ import annotations
 
 import numbers
+from collections.abc import Callable, Sequence
 from fractions import Fraction
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import sympy
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks
 from ._frozen import Frozen, frozen
 from .basis import as_params, find_spans
 from .knots import validate_knots_for_order
-from .neutrosophic import FIELDS
+from .neutrosophic import FIELDS, FieldName
 from .surface import tensor_product
+
+if TYPE_CHECKING:
+    from .surface import NBSplineSurface
+
+Interval = tuple[Any, Any]  # (start, end) of a knot span, exact sympy Rationals
 
 __all__ = [
     "to_rational",
@@ -44,7 +52,7 @@ __all__ = [
 ]
 
 
-def to_rational(value, name="value"):
+def to_rational(value: object, name: str = "value") -> sympy.Rational:
     """Exact sympy Rational for an int, Fraction, sympy Rational or float.
 
     Checked by the library's validation layer (:func:`nblib._checks.real`):
@@ -82,7 +90,7 @@ def to_rational(value, name="value"):
     return sympy.Rational(repr(_checks.real(value, name)))
 
 
-def _check_symbol(symbol, name="symbol"):
+def _check_symbol(symbol: object, name: str = "symbol") -> sympy.Symbol:
     """A sympy Symbol (a string or a number is a TypeError naming ``symbol``)."""
     if not isinstance(symbol, sympy.Symbol):
         raise TypeError(
@@ -92,7 +100,7 @@ def _check_symbol(symbol, name="symbol"):
     return symbol
 
 
-def exact_knots(knots, order):
+def exact_knots(knots: Sequence[Any], order: int) -> tuple[sympy.Rational, ...]:
     """Validate a knot vector and return it as a tuple of exact Rationals.
 
     Examples
@@ -130,11 +138,11 @@ class BasisPiece(Frozen):
     """
 
     span: int
-    interval: tuple
-    polynomials: tuple
+    interval: Interval
+    polynomials: tuple[sympy.Poly, ...]
 
 
-def _fraction(value):
+def _fraction(value: sympy.Rational) -> Fraction:
     """A sympy Rational as a :class:`fractions.Fraction` (exact)."""
     return Fraction(int(value.p), int(value.q))
 
@@ -220,7 +228,9 @@ def _poly(coeffs, x):
     )
 
 
-def basis_pieces(knots, order, symbol):
+def basis_pieces(
+    knots: Sequence[Any], order: int, symbol: sympy.Symbol
+) -> list[BasisPiece]:
     """Exact basis polynomials on every non-empty span of the parameter range.
 
     Parameters
@@ -256,7 +266,9 @@ def basis_pieces(knots, order, symbol):
     return pieces
 
 
-def symbolic_basis(knots, order, symbol):
+def symbolic_basis(
+    knots: Sequence[Any], order: int, symbol: sympy.Symbol
+) -> list[sympy.Piecewise]:
     """Exact B-spline basis functions as sympy ``Piecewise`` expressions.
 
     Each function ``N_i`` is given on every non-empty span of its whole
@@ -321,7 +333,9 @@ def symbolic_basis(knots, order, symbol):
     return result
 
 
-def coefficient_matrices(knots, order, symbol, local=False):
+def coefficient_matrices(
+    knots: Sequence[Any], order: int, symbol: sympy.Symbol, local: bool = False
+) -> list[tuple[Interval, sympy.Matrix]]:
     """Coefficient matrix of the basis on every span ("collect the coefficients").
 
     On span ``s`` the row of basis values is ``[1, x, ..., x**degree] @ C_s``
@@ -364,7 +378,9 @@ def coefficient_matrices(knots, order, symbol, local=False):
     return out
 
 
-def basis_latex(knots, order, symbol, name="N"):
+def basis_latex(
+    knots: Sequence[Any], order: int, symbol: sympy.Symbol, name: str = "N"
+) -> str:
     r"""LaTeX for the whole basis, one ``cases`` block per function.
 
     Examples
@@ -395,7 +411,9 @@ def basis_latex(knots, order, symbol, name="N"):
     return "\n".join(lines)
 
 
-def lambdify_basis(knots, order):
+def lambdify_basis(
+    knots: Sequence[Any], order: int
+) -> Callable[[ArrayLike], NDArray[np.float64]]:
     """Turn the exact basis into a fast numeric function ``params -> (len(params), n_ctrl)``.
 
     Each span's polynomials are evaluated in their local variable
@@ -418,7 +436,7 @@ def lambdify_basis(knots, order):
     for piece, (_, C) in zip(basis_pieces(t, order, x), mats):
         by_span[piece.span] = np.array(C.tolist(), dtype=float)
 
-    def basis(params):
+    def basis(params: ArrayLike) -> NDArray[np.float64]:
         p = as_params(params)
         spans = find_spans(p, tf, order)
         local = (p - tf[spans]) / (tf[spans + 1] - tf[spans])
@@ -428,7 +446,7 @@ def lambdify_basis(knots, order):
     return basis
 
 
-def control_matrix(values):
+def control_matrix(values: ArrayLike) -> sympy.Matrix:
     """A 2-D array of floats as an exact sympy Matrix (each float by its repr).
 
     Examples
@@ -447,7 +465,9 @@ def control_matrix(values):
     )
 
 
-def surface_polynomials(surface, membership, u, w):
+def surface_polynomials(
+    surface: NBSplineSurface, membership: FieldName, u: sympy.Symbol, w: sympy.Symbol
+) -> dict[tuple[Interval, Interval], sympy.Expr]:
     """Exact polynomial of one coordinate or membership surface on every patch.
 
     On the patch ``span_u x span_w`` the surface is
@@ -511,7 +531,7 @@ def surface_polynomials(surface, membership, u, w):
     return out
 
 
-def _fraction_array(values, name):
+def _fraction_array(values: ArrayLike, name: str) -> NDArray[np.object_]:
     """A 2-D float array as an object array of exact Fractions (each float by its repr)."""
     arr = np.asarray(values, dtype=float)
     out = np.empty(arr.shape, dtype=object)
