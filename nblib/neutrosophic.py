@@ -310,7 +310,7 @@ class ControlNet(Frozen):
         """``(n+1, m+1)``: points along u, points along w."""
         return self.x.shape
 
-    def field(self, name: FieldName) -> NDArray[np.float64]:
+    def field(self, name: str) -> NDArray[np.float64]:
         """One of the five arrays by name (``"x"``, ``"y"``, ``"truth"``, ...)."""
         return getattr(self, _checks.choice(name, "field", FIELDS))
 

@@ -47,15 +47,21 @@ arithmetic is exact.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from fractions import Fraction
+from typing import TYPE_CHECKING, Any, ClassVar, Literal
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks, _spline
 from ._frozen import Frozen, frozen
 from .deboor import _check_exact_knots, _exact_array, is_exact
-from .knots import validate_knots_for_order
+from .knots import KnotsLike, validate_knots_for_order
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES
+
+if TYPE_CHECKING:
+    from .neutrosophic import ControlNet
 
 __all__ = [
     "Refinement",
@@ -79,16 +85,18 @@ class _Triple(Frozen):
 
     __slots__ = ()
 
-    def _items(self):
+    __dataclass_fields__: ClassVar[dict[str, Any]]  # set by @frozen on the subclasses
+
+    def _items(self) -> tuple[Any, ...]:
         return tuple(getattr(self, name) for name in self.__dataclass_fields__)
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Any]:
         return iter(self._items())
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self.__dataclass_fields__)
 
-    def __getitem__(self, index):
+    def __getitem__(self, index: int) -> Any:
         return self._items()[index]
 
 
@@ -100,21 +108,21 @@ class Refinement(_Triple):
     unpacks like a tuple.
     """
 
-    knots: np.ndarray
-    control: np.ndarray
-    weights: np.ndarray | None
+    knots: NDArray[Any]
+    control: NDArray[Any]
+    weights: NDArray[Any] | None
 
 
 @frozen(eq=False)
 class NetRefinement(_Triple):
     """A refined control net: the new ``net``, the new ``knots`` of the refined direction, ``weights``."""
 
-    net: object
-    knots: np.ndarray
-    weights: np.ndarray | None
+    net: ControlNet
+    knots: NDArray[Any]
+    weights: NDArray[Any] | None
 
 
-def multiplicity(knots, value):
+def multiplicity(knots: Iterable[Any], value: float | Fraction) -> int:
     """How many times ``value`` occurs in ``knots``.
 
     Examples
@@ -125,11 +133,11 @@ def multiplicity(knots, value):
     return sum(1 for v in knots if v == value)
 
 
-def _check_int(value, name, low):
+def _check_int(value: object, name: str, low: int) -> int:
     return _checks.integer(value, name, minimum=low)
 
 
-def _check_real(value, name):
+def _check_real(value: Any, name: str) -> Any:
     """Check a real finite number (ints, floats, Fractions...); the value itself is returned unchanged."""
     _checks.real(value, name)
     return value
@@ -277,7 +285,14 @@ def _check_parameter(knots, order, value, times, name="t"):
         )
 
 
-def insert_knot(knots, order, control, t, times=1, weights=None):
+def insert_knot(
+    knots: KnotsLike,
+    order: int,
+    control: ArrayLike,
+    t: float | Fraction,
+    times: int = 1,
+    weights: ArrayLike | None = None,
+) -> Refinement:
     r"""Insert the knot ``t`` ``times`` times (Boehm's algorithm): the same curve, more control points.
 
     Parameters
@@ -376,7 +391,13 @@ def _checked_values(values):
     return checked
 
 
-def refine(knots, order, control, values, weights=None):
+def refine(
+    knots: KnotsLike,
+    order: int,
+    control: ArrayLike,
+    values: Iterable[float | Fraction],
+    weights: ArrayLike | None = None,
+) -> Refinement:
     """Insert every value of ``values`` once (in increasing order): knot refinement.
 
     All values at once by the Oslo algorithm (each new control value is the
@@ -438,7 +459,7 @@ def refine(knots, order, control, values, weights=None):
 
 def _check_multiplicities(merged, old, new, order):
     """Refuse a value whose multiplicity in the merged knots would exceed ``order`` (caller's index)."""
-    counts = {}
+    counts: dict[Any, int] = {}
     if merged.dtype == object:
         for v in merged:
             counts[v] = counts.get(v, 0) + 1
@@ -469,7 +490,9 @@ def _clamp_once(knots, order, ctrl):
     return knots, ctrl[first : first + len(knots) - order]
 
 
-def clamp(knots, order, control, weights=None):
+def clamp(
+    knots: KnotsLike, order: int, control: ArrayLike, weights: ArrayLike | None = None
+) -> Refinement:
     """The same curve on a clamped knot vector: the range ends get multiplicity ``order``.
 
     Knots outside the parameter range and the control points that act only
@@ -488,7 +511,14 @@ def clamp(knots, order, control, weights=None):
     return _finish(knots, ctrl, squeeze, exact, has_w)
 
 
-def elevate_degree(knots, order, control, times=1, weights=None, keep_range=False):
+def elevate_degree(
+    knots: KnotsLike,
+    order: int,
+    control: ArrayLike,
+    times: int = 1,
+    weights: ArrayLike | None = None,
+    keep_range: bool = False,
+) -> Refinement:
     r"""Raise the order by ``times``: the same curve, each distinct knot's multiplicity up by ``times``.
 
     Parameters
@@ -568,7 +598,7 @@ def elevate_degree(knots, order, control, times=1, weights=None, keep_range=Fals
     return _finish(new, out, squeeze, exact, has_w)
 
 
-def hodograph(knots, order, control):
+def hodograph(knots: KnotsLike, order: int, control: ArrayLike) -> Refinement:
     r"""Control values of the derivative curve (the hodograph), a B-spline of order ``order - 1``.
 
     .. math:: C'(t) = \sum_{i=0}^{n-1} Q_i\, N_{i+1,\,k-1}(t), \qquad
@@ -621,7 +651,9 @@ def hodograph(knots, order, control):
 # Control nets: refine every row (direction "u") or column ("w") at once.
 
 
-def clean_memberships(columns, tolerance=1e-12):
+def clean_memberships(
+    columns: Mapping[str, ArrayLike], tolerance: float = 1e-12
+) -> dict[str, Any]:
     """Clip rounding-level excursions of refined memberships back into [0, 1].
 
     ``columns`` maps field names to float arrays; memberships off [0, 1] by
@@ -638,7 +670,12 @@ def clean_memberships(columns, tolerance=1e-12):
     return out
 
 
-def _net_refinement(net, weights, direction, apply):
+def _net_refinement(
+    net: ControlNet,
+    weights: ArrayLike | None,
+    direction: Literal["u", "w"],
+    apply: Callable[[NDArray[Any]], Refinement],
+) -> NetRefinement:
     """Apply ``apply(control2d) -> Refinement`` to the net's rows along ``direction``."""
     from .neutrosophic import ControlNet
 
@@ -665,8 +702,15 @@ def _net_refinement(net, weights, direction, apply):
 
 
 def insert_knot_net(
-    net, knots, order, direction, value, times=1, weights=None, name="value"
-):
+    net: ControlNet,
+    knots: KnotsLike,
+    order: int,
+    direction: Literal["u", "w"],
+    value: float | Fraction,
+    times: int = 1,
+    weights: ArrayLike | None = None,
+    name: str = "value",
+) -> NetRefinement:
     """Insert ``value`` into the ``direction`` knots of a control net (every row at once).
 
     Parameters
@@ -702,7 +746,14 @@ def insert_knot_net(
     )
 
 
-def elevate_degree_net(net, knots, order, direction, times=1, weights=None):
+def elevate_degree_net(
+    net: ControlNet,
+    knots: KnotsLike,
+    order: int,
+    direction: Literal["u", "w"],
+    times: int = 1,
+    weights: ArrayLike | None = None,
+) -> NetRefinement:
     """Raise the order of a control net's ``direction`` by ``times`` (every row at once).
 
     Unclamped knots are clamped to the range first (``keep_range=True`` of
