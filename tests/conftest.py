@@ -15,6 +15,7 @@ import tempfile
 from fractions import Fraction
 
 import numpy as np
+import pytest
 from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 
@@ -29,6 +30,10 @@ os.environ.setdefault(
     os.path.join(tempfile.gettempdir(), "nblib-hypothesis"),
 )
 
+# Figures are drawn off-screen (tests/plot); set before anything imports matplotlib,
+# without importing it here (the core tests import no matplotlib).
+os.environ.setdefault("MPLBACKEND", "Agg")
+
 # Property tests stay fast: few examples, no deadline (the machine is shared),
 # no example database written into the working tree.
 FAST = settings(
@@ -41,6 +46,75 @@ FAST = settings(
 SURFACE = settings(FAST, max_examples=30)
 FIELDS = ("x", "y", "truth", "indeterminacy", "falsity")
 MEMBERSHIPS = ("truth", "indeterminacy", "falsity")
+
+
+# -- refusals ----------------------------------------------------------------
+def state_of(obj):
+    """A deep, comparable picture of an object or an input.
+
+    Arrays by dtype, shape and bytes (so ``nan`` equals ``nan`` and ``-0.0``
+    differs from ``0.0``); objects that write themselves as JSON (nets,
+    polygons) by that text; surfaces and curves by their parts; containers
+    entry by entry; anything else by ``repr``.
+    """
+    from nblib import ControlPolygon, NBSplineCurve, NBSplineSurface
+
+    if isinstance(obj, NBSplineCurve):
+        return (
+            "curve",
+            state_of(obj.polygon),
+            obj.order,
+            state_of(obj.knots),
+            state_of(obj.weights),
+        )
+    if isinstance(obj, (ControlNet, ControlPolygon)):
+        return (type(obj).__name__, obj.to_json())
+    if isinstance(obj, NBSplineSurface):
+        return (
+            "surface",
+            obj.net.to_json(),
+            obj.order_u,
+            obj.order_w,
+            state_of(obj.knots_u),
+            state_of(obj.knots_w),
+            state_of(obj.weights),
+        )
+    if isinstance(obj, np.ndarray):
+        data = obj.tobytes() if obj.dtype != object else repr(obj.tolist())
+        return ("array", obj.dtype.str, obj.shape, data)
+    if isinstance(obj, dict):
+        return ("dict", tuple((k, state_of(v)) for k, v in obj.items()))
+    if isinstance(obj, (list, tuple)):
+        return (type(obj).__name__, tuple(state_of(v) for v in obj))
+    return ("value", repr(obj))
+
+
+def refused(call, exc_type, *texts, unchanged=()):
+    """Assert that ``call()`` refuses: exactly ``exc_type``, one line naming every text, nothing changed.
+
+    The house rule for bad input (CONTRIBUTING, "Validation"): ONE
+    ``TypeError``/``ValueError`` (``NetIndexError`` for an index out of
+    range), of exactly that class (not a subclass, not a wrapper), whose
+    one-line message holds every fragment in ``texts`` (the argument's name,
+    the index, the value, what was expected); every object in ``unchanged``
+    (the caller's inputs, the objects it holds) is the same, bit for bit,
+    after the call as before (see :func:`state_of`).  Returns the message.
+    """
+    before = [state_of(v) for v in unchanged]
+    with pytest.raises(Exception) as info:
+        call()
+    error = info.value
+    assert type(error) is exc_type, (
+        f"expected {exc_type.__name__}, got {type(error).__name__}: {error}"
+    )
+    message = str(error)
+    assert "\n" not in message, f"a message of more than one line: {message!r}"
+    for text in texts:
+        assert text in message, f"{text!r} not in {message!r}"
+    after = [state_of(v) for v in unchanged]
+    for k, (old, new) in enumerate(zip(before, after)):
+        assert old == new, f"the refused call changed unchanged[{k}]"
+    return message
 
 
 # -- knot vectors ------------------------------------------------------------

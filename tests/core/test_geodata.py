@@ -1,4 +1,4 @@
-"""nblib.geodata: projection, the sea/level membership rule, the sample grid, maps, the coast widget.
+"""nblib.geodata: projection, the sea/level membership rule, the sample grid (the maps: tests/plot).
 
 Expected values are derived by hand (the rule on small arrays, written out
 entry by entry), from the haversine great-circle distance, or read from the
@@ -10,19 +10,15 @@ from __future__ import annotations
 import math
 from fractions import Fraction
 
-import matplotlib
+import numpy as np
+import pytest
+from conftest import FAST
+from hypothesis import given
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-from conftest import FAST  # noqa: E402
-from hypothesis import given  # noqa: E402
-from hypothesis import strategies as st  # noqa: E402
-from hypothesis.extra.numpy import arrays  # noqa: E402
-
-from nblib import geodata  # noqa: E402
-from nblib.geodata import (  # noqa: E402
+from nblib import geodata
+from nblib.geodata import (
     EARTH_RADIUS_KM,
     elevation_grid,
     level_memberships,
@@ -30,7 +26,6 @@ from nblib.geodata import (  # noqa: E402
     project_lonlat,
     sea_memberships,
 )
-from nblib.plot import maps  # noqa: E402
 
 R = EARTH_RADIUS_KM
 
@@ -487,51 +482,3 @@ def test_the_sample_grid_is_read_as_stored():
     assert g.y[-1] == pytest.approx(
         haversine_km(235.0, 48.0, 235.0, float(lat[-1])), rel=1e-12
     )
-
-
-# --------------------------------------------------------------------------- maps
-def test_maps_have_colorbars_km_labels_and_membership_colours():
-    g = elevation_grid(
-        [0.0, 0.1, 0.2], [0.0, 0.1], [[-50.0, 1.0, 90.0], [-80.0, -1.0, 40.0]]
-    )
-    ax = maps.plot_heights(g)
-    assert (
-        "km" in ax.get_xlabel() and "km" in ax.get_ylabel() and len(ax.figure.axes) == 2
-    )
-    plt.close(ax.figure)
-    axes = maps.plot_rule(g, sea_memberships(g.height))
-    assert len(axes[0].figure.axes) == 6  # three maps, three colorbars
-    for ax, colour in zip(axes, ("#004488", "#DDAA33", "#BB5566")):
-        top = ax.collections[0].get_cmap()(1.0)
-        assert matplotlib.colors.to_hex(top).lower() == colour.lower()
-        assert ax.get_xlabel() == "x (km)"
-    plt.close(axes[0].figure)
-    with pytest.raises(ValueError, match="field = 'truthy'"):
-        maps.plot_field([0, 1], [0, 1], np.zeros((2, 2)), field="truthy")
-
-
-# --------------------------------------------------------------------------- the widget (kernel side)
-def small_grid():
-    return elevation_grid(
-        [0.0, 0.1, 0.2], [0.0, 0.1], [[-300.0, -1.0, 80.0], [-500.0, 20.0, 400.0]]
-    )
-
-
-def test_the_class_map_counts_each_kind_of_point():
-    # by hand: -50, -80 are sea below the flag; two points at -1 m; one at 0 m; one land point
-    g = elevation_grid(
-        [0.0, 0.1, 0.2], [0.0, 0.1], [[-50.0, -1.0, 90.0], [-80.0, -1.0, 0.0]]
-    )
-    ax = maps.plot_classes(g)
-    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
-        "sea below -1 m: 2 points",
-        "exactly -1 m: 2",
-        "exactly 0 m: 1",
-        "land: 1",
-    ]
-    kinds = ax.collections[0].get_array().reshape(2, 3)
-    assert kinds.tolist() == [[0, 1, 3], [0, 1, 2]]
-    assert "km" in ax.get_xlabel()
-    plt.close(ax.figure)
-    with pytest.raises(TypeError, match="flag_value = 'x'"):
-        maps.plot_classes(g, flag_value="x")
