@@ -7,6 +7,7 @@ the explorer in :mod:`nblib.widgets` only draws what it returns.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _checks
 from . import knots as _knots
@@ -19,7 +20,13 @@ from .knots import (
     validate_order,
 )
 
-__all__ = ["KNOT_KINDS", "BasisState", "basis_state", "default_interior"]
+__all__ = [
+    "KNOT_KINDS",
+    "BasisState",
+    "basis_state",
+    "default_interior",
+    "showcase_interior",
+]
 
 KNOT_KINDS = (*_knots.KNOT_KINDS, "custom")
 """The set-ups the basis explorer offers: the named kinds of :data:`nblib.knots.KNOT_KINDS`, then
@@ -33,22 +40,22 @@ class BasisState(Frozen):
     order: int
     n_ctrl: int
     kind: str
-    knots: tuple
-    parameter_range: tuple
+    knots: tuple[float, ...]
+    parameter_range: tuple[float, float]
 
     @property
-    def degree(self):
+    def degree(self) -> int:
         """``order - 1``."""
         return self.order - 1
 
     @property
-    def interior(self):
+    def interior(self) -> tuple[float, ...]:
         """The knots strictly inside the parameter range."""
         lo, hi = self.parameter_range
         return tuple(v for v in self.knots if lo < v < hi)
 
     @property
-    def text(self):
+    def text(self) -> str:
         knots = ", ".join(f"{v:g}" for v in self.knots)
         lo, hi = self.parameter_range
         return (
@@ -56,11 +63,11 @@ class BasisState(Frozen):
             f"[{knots}]; parameter range [{lo:g}, {hi:g}]"
         )
 
-    def __str__(self):
+    def __str__(self) -> str:
         return self.text
 
 
-def default_interior(n_ctrl, order):
+def default_interior(n_ctrl: int, order: int) -> tuple[float, ...]:
     """Equally spaced interior knots for ``kind="custom"``, rounded to the slider step 0.01.
 
     Examples
@@ -72,7 +79,48 @@ def default_interior(n_ctrl, order):
     return tuple(round(float(v), 2) for v in clamped_knots(n_ctrl, order)[order:n_ctrl])
 
 
-def basis_state(order=3, n_ctrl=4, kind="clamped", interior=None, max_ctrl=None):
+def showcase_interior(n_ctrl: int, order: int) -> tuple[float, ...]:
+    """Interior knots that show what only ``kind="custom"`` can: the basis explorer's custom default.
+
+    Equally spaced interior knots would repeat the clamped case
+    (:func:`default_interior`).  With at least two interior knots and
+    ``order >= 2`` the middle distinct knot of ``n_ctrl - order - 1`` equally
+    spaced ones is doubled (a knot of multiplicity 2: the continuity drops
+    to :math:`C^{order-3}` there, and for order 3 one function reaches 1);
+    with one interior knot, or for order 1 (where a repeated knot would be
+    an empty span), the knots are graded, :math:`t = (a/(n+1))^2`, so the
+    spans are unequal.  Rounded to the explorer's slider step 0.01.  No
+    interior knot (``n_ctrl == order``) leaves nothing to choose: ``()``.
+
+    Examples
+    --------
+    >>> showcase_interior(5, 3)          # one double knot
+    (0.5, 0.5)
+    >>> showcase_interior(7, 3)          # 0.25, 0.5, 0.75 with the middle one doubled
+    (0.25, 0.5, 0.5, 0.75)
+    >>> showcase_interior(4, 3), showcase_interior(4, 1)   # graded: (1/2)^2; (1/4)^2, (2/4)^2, (3/4)^2
+    ((0.25,), (0.06, 0.25, 0.56))
+    >>> showcase_interior(4, 4)
+    ()
+    """
+    order, n_ctrl = validate_order(order, n_ctrl)
+    n_inner = n_ctrl - order
+    if n_inner == 0:
+        return ()
+    if order == 1 or n_inner == 1:
+        return tuple(round(((a + 1) / (n_inner + 1)) ** 2, 2) for a in range(n_inner))
+    distinct = [round((a + 1) / n_inner, 2) for a in range(n_inner - 1)]
+    middle = (n_inner - 2) // 2
+    return tuple(distinct[: middle + 1] + distinct[middle:])
+
+
+def basis_state(
+    order: int = 3,
+    n_ctrl: int = 4,
+    kind: str = "clamped",
+    interior: ArrayLike | None = None,
+    max_ctrl: int | None = None,
+) -> BasisState:
     """Validate a basis set-up and build its knot vector.
 
     Parameters

@@ -7,6 +7,8 @@ that nbval checks the numbers.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from . import _checks
@@ -302,33 +304,59 @@ def nurbs_state(net=None, order_u=4, order_w=3, i=1, j=1, weight=4.0):
 
 
 # --------------------------------------------------------------------------- notebook 15: decisions
+# the ranking's type only; decision_state imports nblib.decision when it runs
+if TYPE_CHECKING:
+    from .decision import RegionRanking
+
+
 @frozen(eq=False)
 class DecisionState(Frozen):
     """A surface after editing the indeterminacy of one control point, and its region ranking."""
 
     surface: NBSplineSurface
     point: tuple
-    ranking: object
+    ranking: RegionRanking
     key: str
 
     @property
-    def net(self):
+    def net(self) -> ControlNet:
+        """The edited control net."""
         return self.surface.net
 
     @property
-    def text(self):
+    def text(self) -> str:
+        """One line: the edited I, the key and what it ranks, the best and the most indeterminate region.
+
+        Ranked by accuracy the line says that the accuracy ``T - F`` leaves
+        the indeterminacy out (so moving I cannot change that ranking, ties
+        aside) and gives the best region's mean accuracy, not its score.
+        """
         r = self.ranking
         i, j = self.point
+        if self.key == "accuracy":
+            ranked = (
+                "ranked by accuracy T - F (I does not enter): best region "
+                f"{r.best.index} (mean accuracy {r.best.accuracy:.3f})"
+            )
+        else:
+            ranked = (
+                f"ranked by score: best region {r.best.index} "
+                f"(mean score {r.best.score:.3f})"
+            )
         return (
-            f"I of P[{i}, {j}] = {float(self.net.indeterminacy[i, j]):g}; ranked by {self.key}: best region "
-            f"{r.best.index} (mean score {r.best.score:.3f}), most indeterminate region "
-            f"{r.most_indeterminate.index}"
+            f"I of P[{i}, {j}] = {float(self.net.indeterminacy[i, j]):g}; {ranked}, "
+            f"most indeterminate region {r.most_indeterminate.index}"
         )
 
 
 def decision_state(
-    surface=None, i=0, j=1, indeterminacy=None, key="score", n_regions=(4, 4)
-):
+    surface: NBSplineSurface | None = None,
+    i: int = 0,
+    j: int = 1,
+    indeterminacy: float | None = None,
+    key: str = "score",
+    n_regions: int | tuple[int, int] = (4, 4),
+) -> DecisionState:
     """The ranking of regions after setting the indeterminacy of ``P_ij`` (notebook 15's explorer).
 
     Parameters

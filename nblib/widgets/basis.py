@@ -3,44 +3,53 @@
 from __future__ import annotations
 
 import html
+from collections.abc import Sequence
 
 import ipywidgets as widgets
-from matplotlib.figure import Figure
 
 from .. import _checks
-from ..basis_setup import KNOT_KINDS, basis_state, default_interior
-from ..plot import plot_basis
+from ..basis_setup import KNOT_KINDS, BasisState, basis_state, showcase_interior
 from ._controller import (
     _box,
     _Controller,
     _hook,
     _label,
     _message_widget,
-    _plot_widget,
-    _show,
     _status_widget,
 )
+from .views import BasisView
 
 MAX_BASIS = 40  # basis functions drawn in one picture at most (more are a blur)
 
 
 def basis_explorer(
-    order=3, n_ctrl=4, kind="clamped", interior=None, name="N", param="u", max_ctrl=8
-):
-    """Order, knot kind and knots of a B-spline basis; plots every ``N_{i,order}``.
+    order: int = 3,
+    n_ctrl: int = 4,
+    kind: str = "clamped",
+    interior: Sequence[float] | None = None,
+    name: str = "N",
+    param: str = "t",
+    max_ctrl: int = 8,
+) -> widgets.VBox:
+    """Order, knot kind and knots of a B-spline basis; draws every ``N_{i,order}`` live.
 
     Controls: ``order`` and ``n_ctrl`` sliders, the knot kind
     (clamped / uniform / custom) and, for custom knots, one slider per
     interior knot.  A knot slider moved past a neighbour is refused with a
     message and set back (the knots must stay non-decreasing); so is an
     order larger than ``n_ctrl`` or a knot repeated more than ``order``
-    times.  When ``order`` or ``n_ctrl`` changes the number of interior
-    knots, the custom knots start again equally spaced.
+    times.  Custom knots start at :func:`nblib.basis_setup.showcase_interior`
+    (a double knot, or unequal spans: never the clamped case again), and
+    again there when ``order`` or ``n_ctrl`` changes their number; switching
+    to another kind and back to custom restores the custom knots last used.
 
     Parameters
     ----------
-    order, n_ctrl, kind, interior
+    order, n_ctrl, kind : int, int, str
         Initial set-up, as for :func:`nblib.basis_setup.basis_state`.
+    interior : sequence of float, optional
+        Interior knots of a custom start; default
+        :func:`~nblib.basis_setup.showcase_interior`.
     name, param : str
         Labels of the functions and the parameter (``"M"``, ``"w"`` for the w direction).
     max_ctrl : int
@@ -54,17 +63,18 @@ def basis_explorer(
         ``"kind"`` and ``"knot_3"``, ``"knot_4"``, ... (one per interior
         knot, named by the knot's index in the full vector; rebuilt when their
         number changes).  Status (class ``nblib-status``) shows
-        :func:`basis_state`'s text; the plot (class ``nblib-plot``) is
-        :func:`nblib.plot.plot_basis`.
+        :func:`basis_state`'s text; the plot (``box.view``, a
+        :class:`nblib.widgets.views.BasisView`, classes ``nblib-plot`` and
+        ``nblib-view2d``) is one plotly figure, updated in place.
 
     Examples
     --------
     >>> box = basis_explorer(3, 5, "custom")
-    >>> sorted(k for k in box.controls if k.startswith("knot"))
-    ['knot_3', 'knot_4']
-    >>> box.controls["knot_3"].value = 0.9             # past its right neighbour 0.67: refused
+    >>> sorted(k for k in box.controls if k.startswith("knot")), box.state.knots[3:5]
+    (['knot_3', 'knot_4'], (0.5, 0.5))
+    >>> box.controls["knot_3"].value = 0.6             # past its right neighbour 0.5: refused
     >>> box.controls["knot_3"].value, box.state.knots[3:5]
-    (0.33, (0.33, 0.67))
+    (0.5, (0.5, 0.5))
     >>> "smaller than its left neighbour" in box.message.value
     True
     >>> basis_explorer(3, 10)
@@ -76,7 +86,15 @@ def basis_explorer(
     max_ctrl = _checks.integer(max_ctrl, "max_ctrl", minimum=1, maximum=MAX_BASIS)
     # a bad start raises here, in plain text; an n_ctrl above the sliders' max_ctrl too (it was clipped)
     first_guess = basis_state(order, n_ctrl, kind, interior, max_ctrl=max_ctrl)
-    message, status, out = _message_widget(), _status_widget(), _plot_widget()
+    if first_guess.kind == "custom" and interior is None:
+        first_guess = basis_state(
+            first_guess.order,
+            first_guess.n_ctrl,
+            "custom",
+            showcase_interior(first_guess.n_ctrl, first_guess.order),
+        )
+    message, status = _message_widget(), _status_widget()
+    view = BasisView(max_ctrl, name=name, param=param)
     fixed = {
         "order": widgets.IntSlider(
             value=first_guess.order,
@@ -98,11 +116,8 @@ def basis_explorer(
     }
     fixed["kind"].style.button_width = "80px"
     knot_box = widgets.VBox([])
-    start_interior = (
-        first_guess.interior
-        if first_guess.kind == "custom"
-        else default_interior(first_guess.n_ctrl, first_guess.order)
-    )
+    # the custom knots last drawn (kept while another kind is shown)
+    custom = {"interior": _inner(first_guess) if first_guess.kind == "custom" else ()}
     box = _box(
         [
             widgets.HBox(
@@ -111,12 +126,13 @@ def basis_explorer(
             knot_box,
             status,
             message,
-            out,
+            view.figure,
         ],
         "nblib-basis",
         fixed,
         message,
-        png=lambda: out._nblib_png(),
+        png=view.static_png,
+        view=view,
     )
 
     def knot_values(values):
@@ -126,28 +142,20 @@ def basis_explorer(
         return tuple(values[k] for k in keys)
 
     def compute(order, n_ctrl, kind, **knots):
-        o, n, kd = order, n_ctrl, kind
-        inner = knot_values(knots) if ctl.state is not None else start_interior
-        if len(inner) != n - o and n >= o:
-            inner = default_interior(n, o)
-        return basis_state(
-            o, n, kd, inner if kd == "custom" else None, max_ctrl=max_ctrl
-        )
+        if kind != "custom":
+            return basis_state(order, n_ctrl, kind, max_ctrl=max_ctrl)
+        inner = knot_values(knots) or custom["interior"]
+        if len(inner) != n_ctrl - order and n_ctrl >= order:
+            inner = showcase_interior(n_ctrl, order)
+        return basis_state(order, n_ctrl, "custom", inner, max_ctrl=max_ctrl)
 
     def render(s):
-        fig = Figure(figsize=(7.5, 3.4))
-        ax = fig.add_subplot()
-        plot_basis(list(s.knots), s.order, ax=ax, name=name, param=param)
-        ax.set_ylim(-0.05, 1.05)
-        ax.set_title(
-            f"${name}_{{i,{s.order}}}({param})$, {s.kind} knots", fontsize="medium"
-        )
+        view.draw(s)
         status.value = html.escape(s.text)
-        _show(out, fig)
 
     def sliders_for(s):
         """One slider per interior knot of a custom set-up (rebuilt only when their number changes)."""
-        wanted = s.interior if s.kind == "custom" else ()
+        wanted = _inner(s) if s.kind == "custom" else ()
         have = [k for k in ctl.controls if k.startswith("knot_")]
         if s.kind == "custom" and len(have) == len(wanted):
             ctl.set_quietly(
@@ -173,6 +181,8 @@ def basis_explorer(
 
     def accepted(s):
         box.state = s
+        if s.kind == "custom":
+            custom["interior"] = _inner(s)
         sliders_for(s)
         box.controls = dict(ctl.controls)
         _hook(box.controls)
@@ -180,3 +190,8 @@ def basis_explorer(
     ctl = _Controller(fixed, compute, render, message, on_accept=accepted)
     ctl.start()
     return box
+
+
+def _inner(state: BasisState) -> tuple[float, ...]:
+    """The ``n_ctrl - order`` interior knots of a custom set-up (``knots[order:n_ctrl]``)."""
+    return tuple(state.knots[state.order : state.n_ctrl])

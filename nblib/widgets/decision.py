@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import html
+from typing import TYPE_CHECKING
 
 import ipywidgets as widgets
 import numpy as np
@@ -21,16 +22,37 @@ from ._controller import (
 )
 from .views import Layer, MembershipView
 
+if TYPE_CHECKING:
+    from ..surface import NBSplineSurface
 
-def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4), n=41):
-    """The score surface and the region ranking after editing one control point's indeterminacy (notebook 15).
+KEYS = {
+    "score": ("score", "control scores", "score net", "Viridis"),
+    "accuracy": ("accuracy", "control accuracies", "accuracy net", "Cividis"),
+}
+"""Per ranking key: the surface layer (and colour bar title), the control points, the net lines, the colour
+scale (both names valid for plotly and, lower-cased, for matplotlib's stored picture)."""
+ZLABELS = {"score": "score (2 + T - I - F)/3", "accuracy": "accuracy T - F"}
 
-    The live 3-D view shows the score surface ``(2 + T - I - F) / 3`` over
-    ``(x, y)``, coloured by score (colour bar), with the control points'
-    scores and the edited point marked.  Controls: ``"point"`` (Dropdown
-    ``P[i,j]``; the slider jumps to that point's own I), ``"indeterminacy"``
-    (slider "I"), ``"key"`` (ToggleButtons "rank by": score / accuracy).
-    The status line is :attr:`nblib.explore.DecisionState.text`.
+
+def decision_explorer(
+    surface: NBSplineSurface | None = None,
+    point: tuple[int, int] = (0, 1),
+    key: str = "score",
+    n_regions: int | tuple[int, int] = (4, 4),
+    n: int = 41,
+) -> widgets.VBox:
+    """The surface of the ranking key and the best region after editing one control point's I (notebook 15).
+
+    The live 3-D view shows, over ``(x, y)``, the surface of what the regions
+    are ranked by -- the score ``(2 + T - I - F) / 3`` or the accuracy
+    ``T - F`` -- coloured by its value (colour bar), with the control
+    points' values of that key, the edited point marked, and the best
+    region's outline drawn on the surface (black).  Controls: ``"point"``
+    (Dropdown ``P[i,j]``; the slider jumps to that point's own I),
+    ``"indeterminacy"`` (slider "I"), ``"key"`` (ToggleButtons "rank by":
+    score / accuracy).  The accuracy leaves I out, so in accuracy mode
+    moving I changes neither the surface nor (ties aside) the ranking --
+    the status line, :attr:`nblib.explore.DecisionState.text`, says so.
 
     Parameters
     ----------
@@ -47,7 +69,10 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
     Returns
     -------
     ipywidgets.VBox
-        Class ``nblib-decision``; ``box.state`` a :class:`nblib.explore.DecisionState`.
+        Class ``nblib-decision``; ``box.state`` a :class:`nblib.explore.DecisionState`,
+        ``box.view`` the :class:`~nblib.widgets.views.MembershipView` (layer
+        groups ``"score"``, ``"accuracy"`` -- only the key's is shown -- and
+        ``"marks"``: ``"edited point"``, ``"best region"``).
 
     Examples
     --------
@@ -55,12 +80,15 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
     >>> box.controls["indeterminacy"].value = 0.9
     >>> float(box.state.net.indeterminacy[0, 1]), box.message.value
     (0.9, '')
+    >>> box.controls["key"].value = "accuracy"
+    >>> [t.name for t in box.view.figure.data if t.visible is not False], box.view.zlabel
+    (['accuracy', 'accuracy net', 'control accuracies', 'edited point', 'best region'], 'accuracy T - F')
     >>> decision_explorer(point=(0,))
     Traceback (most recent call last):
     ...
     ValueError: point = (0,) has 1 entry; expected a pair of two values
     """
-    from ..decision import score, score_surface
+    from ..decision import accuracy, score, score_surface
 
     point = _point(point)
     n = _count(n, "n")
@@ -72,30 +100,36 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
         float(np.floor(g0.score.min() * 10 - 1) / 10),
         float(np.ceil(g0.score.max() * 10 + 1) / 10),
     )
-    layers = (
-        Layer("surface", "score", "score", cmap="Viridis", clim=clim, opacity=0.95),
-        Layer("lines", "score", "score net", "#737373", net=True),
+    # the accuracy ignores I, the only thing this explorer edits: its range is fixed; symmetric about 0
+    reach = float(np.ceil(np.abs(g0.accuracy).max() * 10 + 1) / 10)
+    layers = []
+    for k, (surf, points, lines, cmap) in KEYS.items():
+        layers += [
+            Layer(
+                "surface",
+                k,
+                surf,
+                cmap=cmap,
+                clim=clim if k == "score" else (-reach, reach),
+                opacity=0.95,
+            ),
+            Layer("lines", k, lines, "#737373", net=True),
+            Layer("points", k, points, "#333333", net=True, size=4, legend=True),
+        ]
+    layers += [
         Layer(
             "points",
-            "score",
-            "control scores",
-            "#333333",
-            net=True,
-            size=4,
-            legend=True,
-        ),
-        Layer(
-            "points",
-            "score",
+            "marks",
             "edited point",
             style.HIGHLIGHT,
             marker="cross",
             size=10,
             legend=True,
         ),
-    )
+        Layer("lines", "marks", "best region", style.HIGHLIGHT, width=7, legend=True),
+    ]
     view = MembershipView(
-        fields=(), zlabel="score", zrange=None, net=False, extra=layers, height=520
+        fields=(), zlabel=ZLABELS[key], zrange=None, net=False, extra=layers, height=520
     )
     view.figure.layout.legend.itemsizing = (
         "constant"  # legend markers at a readable size, not the traces' 4 px
@@ -135,6 +169,7 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
         png=view.static_png,
         view=view,
     )
+    crisp = {"score": score, "accuracy": accuracy}
 
     def compute(point, indeterminacy, key):
         i, j = point
@@ -148,19 +183,28 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
     def render(state):
         from .views import net_lines
 
-        s = state.surface
+        s, key = state.surface, state.key
+        surf, points, lines, _ = KEYS[key]
         g = score_surface(s, *s.params(n))
         net = s.net
-        sc = score(net.truth, net.indeterminacy, net.falsity)
+        c = crisp[key](net.truth, net.indeterminacy, net.falsity)
         i, j = state.point
+        best = state.ranking.best
+        outline = region_outline(s, best.u_range, best.w_range, key)
+        lift = 0.01 * (clim[1] - clim[0] if key == "score" else 2 * reach)
         with view.batch():
-            view.set_layer("score", g.x, g.y, g.score)
-            view.set_layer("score net", *net_lines(net.x, net.y, sc))
-            view.set_layer(
-                "control scores", np.ravel(net.x), np.ravel(net.y), np.ravel(sc)
+            view.set_layer(surf, g.x, g.y, g[key])
+            view.set_layer(lines, *net_lines(net.x, net.y, c))
+            view.set_layer(points, np.ravel(net.x), np.ravel(net.y), np.ravel(c))
+            view.set_layer("edited point", [net.x[i, j]], [net.y[i, j]], [c[i, j]])
+            view.set_layer("best region", outline[0], outline[1], outline[2] + lift)
+            if view.zlabel != ZLABELS[key]:
+                view.zlabel = ZLABELS[key]
+                view.figure.layout.scene.zaxis.title.text = ZLABELS[key]
+                show_key(key)
+            view.title = (
+                f"{key} surface; ranked by {key}: best region {best.index} (outlined)"
             )
-            view.set_layer("edited point", [net.x[i, j]], [net.y[i, j]], [sc[i, j]])
-            view.title = f"score surface; ranked by {state.key}: best region {state.ranking.best.index}"
         status.value = html.escape(state.text)
 
     def accepted(state):
@@ -168,6 +212,50 @@ def decision_explorer(surface=None, point=(0, 1), key="score", n_regions=(4, 4),
         i, j = state.point
         ctl.set_quietly({"indeterminacy": float(state.net.indeterminacy[i, j])})
 
+    def show_key(key):
+        """Only the key's layers visible (the other key's leave the legend too)."""
+        for layer, trace in zip(view.layers, view.figure.data):
+            if layer.group in KEYS:
+                trace.visible = layer.group == key
+
+    show_key(key)
     ctl = _Controller(controls, compute, render, message, on_accept=accepted)
     ctl.start()
     return box
+
+
+def region_outline(
+    surface: NBSplineSurface,
+    u_range: tuple[float, float],
+    w_range: tuple[float, float],
+    key: str = "score",
+    n: int = 25,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The boundary of a parameter rectangle on the ``key`` surface: ``(x, y, z)``, a closed polyline.
+
+    Four edges of ``n`` points each, counter-clockwise in ``(u, w)``: along
+    ``u`` at ``w0``, along ``w`` at ``u1``, back along ``u`` at ``w1``, back
+    along ``w`` at ``u0`` (corners repeated; the last point is the first).
+    ``z`` is the score or the accuracy surface (:func:`nblib.score_surface`).
+
+    Examples
+    --------
+    >>> from nblib import NBSplineSurface, paper_example
+    >>> s = NBSplineSurface(paper_example(), 4, 3)
+    >>> x, y, z = region_outline(s, (0.0, 1.0), (0.0, 1.0), n=3)
+    >>> x.shape, (x[0], y[0]) == (x[-1], y[-1])
+    ((12,), True)
+    >>> round(float(z[0]), 12)      # the corner P_00: score (2 + 0.4 - 0.2 - 0.7)/3
+    0.5
+    """
+    from ..decision import score_surface
+
+    u = np.linspace(*u_range, n)
+    w = np.linspace(*w_range, n)
+    along_u = score_surface(surface, u, [w_range[0], w_range[1]])
+    along_w = score_surface(surface, [u_range[0], u_range[1]], w)
+    out = []
+    for name in ("x", "y", key):
+        a, b = along_u[name], along_w[name]
+        out.append(np.concatenate([a[:, 0], b[1, :], a[::-1, 1], b[0, ::-1]]))
+    return out[0], out[1], out[2]

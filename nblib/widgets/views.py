@@ -78,12 +78,14 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import style
+from ..basis_setup import BasisState
 from ..neutrosophic import MEMBERSHIP_NAMES
 from ..plot._png import figure_png
 
 __all__ = [
     "Layer",
     "MembershipView",
+    "BasisView",
     "CurveView",
     "TripleView",
     "LiveBox",
@@ -1172,6 +1174,178 @@ class CurveView:
         plot_curve_state(
             self.state, fig=fig, selected=self.selected, memberships=self.memberships
         )
+        return figure_png(fig, dpi=dpi)
+
+
+# --------------------------------------------------------------------------- 2-D: a basis (notebook 03)
+def _plotly_dash(dash, width):
+    """A matplotlib line style of :data:`nblib.style.SERIES` as plotly's ``line.dash``.
+
+    >>> _plotly_dash("-.", 2), _plotly_dash((0, (5, 1, 1, 1)), 2)
+    ('dashdot', '10px,2px,2px,2px')
+    """
+    if isinstance(dash, str):
+        return _DASH.get(dash, "solid")
+    return ",".join(f"{v * width:g}px" for v in dash[1])
+
+
+class BasisView:
+    """The basis explorer's live 2-D view: every ``N_{i,order}(t)`` of one knot vector (plotly).
+
+    One line trace per basis function, made once for the most functions the
+    explorer offers (colour and line style of :data:`nblib.style.SERIES`, so
+    neighbours differ in dash as well as colour); a change sends only the
+    arrays that changed, in one ``batch_update``, and hides the traces not in
+    use.  The distinct knots of the parameter range are ticks on the axis,
+    a repeated one labelled with its multiplicity (``×2``).  The legend sits
+    outside the plotting area, on the right, where it covers no peak.
+
+    Parameters
+    ----------
+    max_functions : int
+        Traces to make (the explorer's ``max_ctrl``).
+    name, param : str
+        The functions' letter and the parameter (``"N"``, ``"t"``).
+    height : int
+        Pixels.
+    n : int
+        Parameters per curve (the knots themselves are added).
+
+    Examples
+    --------
+    >>> from nblib.basis_setup import basis_state
+    >>> view = BasisView(6, param="t")
+    >>> view.draw(basis_state(3, 5, "custom", [0.5, 0.5]))
+    >>> [t.name for t in view.figure.data if t.visible is True][:2]
+    ['N<sub>0,3</sub>(t)', 'N<sub>1,3</sub>(t)']
+    >>> list(view.figure.data[-1].text)      # the knot ticks: clamped ends, a double knot
+    ['×3', '×2', '×3']
+    >>> view.static_png()[:4]
+    b'\\x89PNG'
+    """
+
+    def __init__(
+        self,
+        max_functions: int,
+        name: str = "N",
+        param: str = "u",
+        height: int = 360,
+        n: int = 301,
+    ) -> None:
+        import plotly.graph_objects as go
+
+        self.name, self.param, self.n = name, param, int(n)
+        self.state: BasisState | None = None
+        self._width = 2.5
+        traces = []
+        for i in range(int(max_functions)):
+            color, dash = style.SERIES[i % len(style.SERIES)]
+            traces.append(
+                go.Scatter(
+                    x=np.zeros(0),
+                    y=np.zeros(0),
+                    mode="lines",
+                    name=f"{name}<sub>{i}</sub>",
+                    visible=False,
+                    line=dict(
+                        color=_css_color(color),
+                        width=self._width,
+                        dash=_plotly_dash(dash, self._width),
+                    ),
+                )
+            )
+        traces.append(
+            go.Scatter(
+                x=np.zeros(0),
+                y=np.zeros(0),
+                mode="markers+text",
+                text=[],
+                textposition="top center",
+                textfont=dict(size=12, color="#000000"),
+                marker=dict(
+                    symbol="line-ns-open",
+                    size=14,
+                    color="#000000",
+                    line=dict(width=1.5, color="#000000"),
+                ),
+                name="knots",
+                showlegend=False,
+                cliponaxis=False,
+            )
+        )
+        self.figure = _figure_widget(
+            data=traces,
+            layout=dict(
+                template="plotly_white",
+                height=height,
+                margin=dict(l=50, r=10, t=_TOOLBAR_T + 12, b=45),
+                hovermode=False,
+                dragmode=False,
+                title=dict(text="", font=dict(size=14), x=0.01, xanchor="left", y=0.97),
+                xaxis=dict(title=dict(text=param), zeroline=False),
+                yaxis=dict(range=[-0.06, 1.12], zeroline=False),
+                showlegend=True,
+                legend=dict(x=1.01, xanchor="left", y=1.0, yanchor="top"),
+                uirevision="keep",
+            ),
+        )
+        self.figure._config = dict(VIEW_CONFIG)
+        self.figure.add_class("nblib-plot")
+        self.figure.add_class("nblib-view2d")
+
+    def curves(self, state: BasisState) -> tuple[np.ndarray, np.ndarray]:
+        """``(t, B)``: the parameters drawn (``n`` equally spaced plus the knots) and ``B[a, i] = N_i(t_a)``."""
+        from ..basis import basis_matrix
+
+        lo, hi = state.parameter_range
+        inside = [v for v in state.knots if lo <= v <= hi]
+        t = np.unique(np.concatenate([np.linspace(lo, hi, self.n), inside]))
+        return t, basis_matrix(t, state.knots, state.order)
+
+    def draw(self, state: BasisState) -> None:
+        """Show the basis of ``state`` (a :class:`nblib.basis_setup.BasisState`) in one update."""
+        t, B = self.curves(state)
+        lo, hi = state.parameter_range
+        knots = np.asarray(state.knots, dtype=float)
+        ticks, counts = np.unique(
+            knots[(knots >= lo) & (knots <= hi)], return_counts=True
+        )
+        name, order, param = self.name, state.order, self.param
+        data = self.figure.data
+        with self.figure.batch_update():
+            for i, trace in enumerate(data[:-1]):
+                if i < state.n_ctrl:
+                    # plotly sends a property only when its value changed (the shared t often does not)
+                    trace.x, trace.y = t, np.ascontiguousarray(B[:, i])
+                    trace.name = f"{name}<sub>{i},{order}</sub>({param})"
+                    trace.visible = True
+                else:
+                    trace.visible = False
+            data[-1].x, data[-1].y = ticks, np.zeros(ticks.size)
+            data[-1].text = [f"×{c}" if c > 1 else "" for c in counts]
+            self.figure.layout.xaxis.range = [lo, hi]
+            self.figure.layout.title.text = (
+                f"{name}<sub>i,{order}</sub>({param}), {state.kind} knots"
+            )
+        self.state = state
+
+    def static_png(self, dpi: int = 72) -> bytes:
+        """The view as a PNG (matplotlib, :func:`nblib.plot.plot_basis`; legend outside on the right)."""
+        from matplotlib.figure import Figure
+
+        from ..plot import plot_basis
+
+        fig = Figure(figsize=(8.2, 3.4))
+        ax = fig.add_subplot()
+        s = self.state
+        if s is not None:
+            plot_basis(list(s.knots), s.order, ax=ax, name=self.name, param=self.param)
+            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small")
+            ax.set_ylim(-0.06, 1.12)
+            ax.set_title(
+                f"${self.name}_{{i,{s.order}}}({self.param})$, {s.kind} knots",
+                fontsize="medium",
+            )
         return figure_png(fig, dpi=dpi)
 
 
