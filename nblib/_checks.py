@@ -312,7 +312,7 @@ def mapping(value: object, name: str) -> Mapping[Any, Any]:
 
 
 # -- arrays ---------------------------------------------------------------
-def _where(name: str, idx: Iterable[Any]) -> str:
+def entry(name: str, idx: Iterable[Any]) -> str:
     return f"{name}[{', '.join(str(int(v)) for v in idx)}]"
 
 
@@ -338,7 +338,7 @@ def reals(
     if np.ma.isMaskedArray(values) and np.ma.getmaskarray(values).any():
         idx = tuple(int(v) for v in np.argwhere(np.ma.getmaskarray(values))[0])
         raise ValueError(
-            f"{_where(name, idx) if idx else name} is masked; give the values to use, not a mask"
+            f"{entry(name, idx) if idx else name} is masked; give the values to use, not a mask"
         )
     if not isinstance(values, (np.ndarray, list, tuple)) and hasattr(
         values, "__array__"
@@ -368,7 +368,7 @@ def reals(
             raise ValueError(f"{name} is ragged: its rows have different lengths")
         out = np.empty(arr.shape, dtype=np.float64)
         for idx, v in np.ndenumerate(arr):
-            out[idx] = _real_scalar(v, _where(name, idx) if idx else name)
+            out[idx] = _real_scalar(v, entry(name, idx) if idx else name)
     if ndim == 1 and out.ndim == 0:
         out = out.reshape(1)
     if ndim is not None and out.ndim != ndim:
@@ -381,7 +381,7 @@ def reals(
         if bad.size:
             idx = tuple(bad[0]) if out.ndim else ()
             raise ValueError(
-                f"{_where(name, idx) if idx else name} = {float(out[idx])!r} is not finite"
+                f"{entry(name, idx) if idx else name} = {float(out[idx])!r} is not finite"
             )
     return out
 
@@ -413,7 +413,7 @@ def memberships(
     )  # NaN fails both comparisons
     if bad.size:
         idx = tuple(bad[0]) if out.ndim else ()
-        where = _where(name, idx) if idx else name
+        where = entry(name, idx) if idx else name
         value = float(out[idx])
         if not np.isfinite(value):
             raise ValueError(
@@ -547,14 +547,14 @@ def weights(
     if bad.size:
         idx = tuple(bad[0])
         raise ValueError(
-            f"{_where(name, idx)} = {float(arr[idx])!r}; expected a finite weight > 0"
+            f"{entry(name, idx)} = {float(arr[idx])!r}; expected a finite weight > 0"
         )
     if arr.size:
         ratio = arr.min() / arr.max()
         if not ratio >= np.finfo(float).tiny:
             idx = np.unravel_index(np.argmin(arr), arr.shape)
             raise ValueError(
-                f"{_where(name, idx)} = {float(arr[idx])!r} is {ratio:.3g} times the largest weight "
+                f"{entry(name, idx)} = {float(arr[idx])!r} is {ratio:.3g} times the largest weight "
                 f"{float(arr.max())!r}; ratios below {np.finfo(float).tiny:.3g} cannot be evaluated"
             )
     return arr

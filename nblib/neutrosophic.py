@@ -36,6 +36,13 @@ __all__ = [
     "check_membership",
     "parse_membership_order",
     "NetIndexError",
+    "check_fields",
+    "check_provenance",
+    "check_entry",
+    "as_point",
+    "parse_tuple",
+    "parse_number",
+    "check_csv_header",
 ]
 
 MembershipName = Literal["truth", "indeterminacy", "falsity"]
@@ -159,7 +166,8 @@ _TUPLE_RE = re.compile(
 )
 
 
-def _parse_number(text: str | None, where: str) -> float:
+def parse_number(text: str | None, where: str) -> float:
+    """``float(text)`` of one CSV cell or tuple slot; ``where`` names it in the message."""
     if text is None:  # e.g. a CSV row with fewer cells than the header
         raise ValueError(f"{where}: the value is missing")
     if not text.strip():
@@ -240,70 +248,12 @@ class ControlNet(Frozen):
         ) -> None: ...
 
     def __post_init__(self) -> None:
-        data = {"x": _checks.reals(self.x, "x", ndim=2, finite=False)}
-        shape = data["x"].shape
-        if 0 in shape:
-            raise ValueError(
-                f"x has shape {shape}; a control net needs at least one point"
-            )
-        data["y"] = _checks.reals(self.y, "y", ndim=2, shape=shape, finite=False)
-        for name in MEMBERSHIP_NAMES:
-            data[name] = _checks.reals(
-                getattr(self, name), name, ndim=2, shape=shape, finite=False
-            )
-        for name in FIELDS:
-            arr = data[name]
-            bad = np.argwhere(~np.isfinite(arr))
-            if bad.size:
-                i, j = (int(v) for v in bad[0])
-                raise ValueError(
-                    f"{name}[{i}, {j}] = {float(arr[i, j])!r} is not finite"
-                )
-        for name in MEMBERSHIP_NAMES:
-            _checks.memberships(data[name], name)
+        data = check_fields({f: getattr(self, f) for f in FIELDS}, 2, "control net")
         for name, arr in data.items():
             object.__setattr__(self, name, arr)
-        object.__setattr__(
-            self, "provenance", self._check_provenance(self.provenance, shape)
-        )
+        prov = check_provenance(self.provenance, data["x"].shape)
+        object.__setattr__(self, "provenance", prov)
         super().__post_init__()  # read-only arrays in immutable memory, provenance a read-only mapping
-
-    @staticmethod
-    def _check_provenance(
-        provenance: object, shape: tuple[int, ...]
-    ) -> dict[str, NDArray[np.object_]] | None:
-        if provenance is None:
-            return None
-        out = {}
-        for name, labels in _checks.mapping(provenance, "provenance").items():
-            if name not in FIELDS:
-                raise ValueError(f"provenance field {name!r}; expected one of {FIELDS}")
-            if isinstance(labels, str):
-                raise TypeError(
-                    f"provenance[{name!r}] is a string; expected an array of labels of shape {shape}"
-                )
-            try:
-                arr = np.array(labels, dtype=object)
-            except ValueError:
-                raise ValueError(
-                    f"provenance[{name!r}] is ragged; expected shape {shape}"
-                ) from None
-            if arr.shape != shape:
-                raise ValueError(
-                    f"provenance[{name!r}] has shape {arr.shape}, expected {shape}"
-                )
-            for (i, j), lab in np.ndenumerate(arr):
-                if not isinstance(lab, str) or lab not in PROVENANCE_KINDS:
-                    raise ValueError(
-                        f"provenance[{name!r}][{i}, {j}] = {lab!r}; expected one of {PROVENANCE_KINDS}"
-                    )
-            out[name] = arr
-        missing = [f for f in FIELDS if f not in out]
-        if missing:
-            raise ValueError(
-                f"provenance is missing fields {missing}; give all of {FIELDS}"
-            )
-        return out
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -348,10 +298,7 @@ class ControlNet(Frozen):
         """
         _checks.choice(field, "field", FIELDS)
         i, j = self._index(i, j)
-        if field in MEMBERSHIP_NAMES:
-            value = _checks.membership(value, f"{field}[{i}, {j}]")
-        else:
-            value = _checks.real(value, f"{field}[{i}, {j}]")
+        value = check_entry(field, value, f"{field}[{i}, {j}]")
         if self.provenance is not None:
             _checks.choice(label, "label", PROVENANCE_KINDS)
         data: dict[str, Any] = {f: np.array(getattr(self, f)) for f in FIELDS}
@@ -422,18 +369,7 @@ class ControlNet(Frozen):
         cols: dict[str, Any] = {f: np.empty((n, m)) for f in FIELDS}
         for k, p in enumerate(points):
             i, j = divmod(k, m)
-            if not isinstance(p, NeutrosophicPoint):
-                if not hasattr(p, "keys"):
-                    raise TypeError(
-                        f"points[{k}] = {p!r} is neither a NeutrosophicPoint nor a mapping"
-                    )
-                missing = [f for f in FIELDS if f not in p]
-                if missing:
-                    raise ValueError(f"points[{k}] lacks {missing}")
-                try:
-                    p = NeutrosophicPoint(**{f: p[f] for f in FIELDS})
-                except (TypeError, ValueError) as exc:
-                    raise type(exc)(f"points[{k}] (P[{i}, {j}]): {exc}") from None
+            p = as_point(p, f"points[{k}]", f" (P[{i}, {j}])")
             for f in FIELDS:
                 cols[f][i, j] = getattr(p, f)
         return cls(**cols)
@@ -478,43 +414,8 @@ class ControlNet(Frozen):
                     f"rows is ragged: row {i} has {len(row)} tuples, row 0 has {m}"
                 )
             for j, item in enumerate(row):
-                where = f"P[{i}, {j}]"
-                if isinstance(item, str):
-                    match = _TUPLE_RE.match(item)
-                    if not match:
-                        raise ValueError(
-                            f"{where} = {item!r} is not of the form '<(x, y); a, b, c>'"
-                        )
-                    xy = (
-                        _parse_number(match["x"], where),
-                        _parse_number(match["y"], where),
-                    )
-                    rest = match["rest"].split(",")
-                    mems = [
-                        _parse_number(r.strip(), f"{where} slot {a + 1}")
-                        for a, r in enumerate(rest)
-                    ]
-                else:
-                    try:
-                        xy, *mems = item
-                        xy = tuple(xy)
-                    except (TypeError, ValueError):
-                        raise ValueError(
-                            f"{where} = {item!r} is not a tuple ((x, y), a, b, c)"
-                        ) from None
-                if len(xy) != 2:
-                    raise ValueError(
-                        f"{where} has position {xy!r}; expected a pair (x, y)"
-                    )
-                if len(mems) != 3:
-                    raise ValueError(
-                        f"{where} has {len(mems)} membership values {tuple(mems)!r}; "
-                        f"expected 3 in the order {names}"
-                    )
-                for f, v in zip(("x", "y"), xy):
-                    cols[f][i, j] = _checks.real(v, f"{where}.{f}", finite=False)
-                for name, v in zip(names, mems):
-                    cols[name][i, j] = _checks.real(v, f"{where}.{name}", finite=False)
+                for f, v in parse_tuple(item, names, f"P[{i}, {j}]").items():
+                    cols[f][i, j] = v
         return cls(**cols)
 
     # -- JSON and CSV -----------------------------------------------------
@@ -619,25 +520,7 @@ class ControlNet(Frozen):
             rows = list(reader)
         except csv.Error as exc:
             raise ValueError(f"CSV line {reader.line_num}: {exc}") from None
-        dup = sorted({c for c in header if header.count(c) > 1})
-        if dup:
-            raise ValueError(f"CSV header repeats the columns {dup}")
-        missing = [c for c in ("i", "j", *FIELDS) if c not in header]
-        if missing:
-            raise ValueError(f"CSV lacks the columns {missing}; header is {header}")
-        sources = [f"{f}_source" for f in FIELDS]
-        has_prov = all(c in header for c in sources)
-        partial = [c for c in sources if c in header]
-        if partial and not has_prov:
-            raise ValueError(
-                f"CSV has the provenance columns {partial} but not all of {sources}"
-            )
-        unknown = [c for c in header if c and c not in ("i", "j", *FIELDS, *sources)]
-        if unknown:
-            raise ValueError(
-                f"CSV has unknown columns {unknown[:5]}; expected i, j, {', '.join(FIELDS)}"
-                " and optionally the *_source columns"
-            )
+        has_prov = check_csv_header(list(header), ("i", "j"))
         if not rows:
             raise ValueError("CSV has a header but no points")
         idx = []
@@ -670,7 +553,214 @@ class ControlNet(Frozen):
         prov = {f: np.empty((n, m), dtype=object) for f in FIELDS} if has_prov else None
         for k, ((i, j), row) in enumerate(zip(idx, rows), start=2):
             for f in FIELDS:
-                cols[f][i, j] = _parse_number(row[f], f"CSV line {k}, column {f}")
+                cols[f][i, j] = parse_number(row[f], f"CSV line {k}, column {f}")
                 if prov is not None:
                     prov[f][i, j] = row[f"{f}_source"]
         return cls(**cols, provenance=prov)
+
+
+# -- the rules of a grid of points (a net: ndim 2; a polygon: ndim 1) ------------------
+def check_fields(
+    values: Mapping[str, ArrayLike], ndim: int, what: str
+) -> dict[str, NDArray[np.float64]]:
+    """The five arrays of a net (``ndim=2``) or a polygon (``ndim=1``), checked and copied.
+
+    Each entry is a real number (``TypeError`` otherwise), all five have the
+    shape of ``x``, which has at least one point, every entry is finite and
+    every membership is in [0, 1] (``ValueError``); the first bad entry is
+    named with its index, ``truth[2, 1]`` in a net, ``truth[2]`` in a polygon.
+
+    Examples
+    --------
+    >>> check_fields(dict(x=[0], y=[1], truth=[2], indeterminacy=[0], falsity=[0]), 1, "polygon")
+    Traceback (most recent call last):
+    ...
+    ValueError: truth[0] = 2.0 is outside [0, 1]; a membership degree must satisfy 0 <= value <= 1
+    """
+    data = {"x": _checks.reals(values["x"], "x", ndim=ndim, finite=False)}
+    shape = data["x"].shape
+    if 0 in shape:
+        raise ValueError(f"x has shape {shape}; a {what} needs at least one point")
+    for name in FIELDS[1:]:
+        data[name] = _checks.reals(
+            values[name], name, ndim=ndim, shape=shape, finite=False
+        )
+    for name in FIELDS:
+        arr = data[name]
+        bad = np.argwhere(~np.isfinite(arr))
+        if bad.size:
+            idx = tuple(int(v) for v in bad[0])
+            raise ValueError(
+                f"{_checks.entry(name, idx)} = {float(arr[idx])!r} is not finite"
+            )
+    for name in MEMBERSHIP_NAMES:
+        _checks.memberships(data[name], name, ndim=ndim)
+    return data
+
+
+def check_provenance(
+    provenance: object, shape: tuple[int, ...]
+) -> dict[str, NDArray[np.object_]] | None:
+    """Per-entry origin labels ``{field: array of labels of shape}``, checked, or None.
+
+    Every field has its labels, each one of :data:`PROVENANCE_KINDS`; the
+    first bad label is named with its index.
+
+    Examples
+    --------
+    >>> check_provenance({f: ["user", "typo"] for f in FIELDS}, (2,))
+    Traceback (most recent call last):
+    ...
+    ValueError: provenance['x'][1] = 'typo'; expected one of ('printed', 'corrected', 'reconstructed', 'user')
+    """
+    if provenance is None:
+        return None
+    out = {}
+    for name, labels in _checks.mapping(provenance, "provenance").items():
+        if name not in FIELDS:
+            raise ValueError(f"provenance field {name!r}; expected one of {FIELDS}")
+        if isinstance(labels, str):
+            raise TypeError(
+                f"provenance[{name!r}] is a string; expected an array of labels of shape {shape}"
+            )
+        try:
+            arr = np.array(labels, dtype=object)
+        except ValueError:
+            raise ValueError(
+                f"provenance[{name!r}] is ragged; expected shape {shape}"
+            ) from None
+        if arr.shape != shape:
+            raise ValueError(
+                f"provenance[{name!r}] has shape {arr.shape}, expected {shape}"
+            )
+        for idx, lab in np.ndenumerate(arr):
+            if not isinstance(lab, str) or lab not in PROVENANCE_KINDS:
+                raise ValueError(
+                    f"{_checks.entry(f'provenance[{name!r}]', idx)} = {lab!r}; "
+                    f"expected one of {PROVENANCE_KINDS}"
+                )
+        out[name] = arr
+    missing = [f for f in FIELDS if f not in out]
+    if missing:
+        raise ValueError(
+            f"provenance is missing fields {missing}; give all of {FIELDS}"
+        )
+    return out
+
+
+def check_entry(field: str, value: object, where: str) -> float:
+    """One new entry of ``field`` (a membership in [0, 1], or a finite coordinate), as a float.
+
+    Examples
+    --------
+    >>> check_entry("x", 2, "x[3]"), check_entry("truth", 0.5, "truth[3]")
+    (2.0, 0.5)
+    """
+    if field in MEMBERSHIP_NAMES:
+        return _checks.membership(value, where)
+    return _checks.real(value, where)
+
+
+def as_point(p: object, name: str, at: str = "") -> NeutrosophicPoint:
+    """``p`` as a :class:`NeutrosophicPoint` (it is one, or a mapping with the five fields).
+
+    ``name`` is what the caller calls ``p`` (``"points[3]"``); ``at`` is added
+    to the messages about its values (``" (P[1, 1])"``).
+
+    Examples
+    --------
+    >>> as_point({"x": 0, "y": 0, "truth": 1}, "points[2]")
+    Traceback (most recent call last):
+    ...
+    ValueError: points[2] lacks ['indeterminacy', 'falsity']
+    """
+    if isinstance(p, NeutrosophicPoint):
+        return p
+    if not hasattr(p, "keys"):
+        raise TypeError(f"{name} = {p!r} is neither a NeutrosophicPoint nor a mapping")
+    values: Any = p
+    missing = [f for f in FIELDS if f not in values]
+    if missing:
+        raise ValueError(f"{name} lacks {missing}")
+    try:
+        return NeutrosophicPoint(**{f: values[f] for f in FIELDS})
+    except (TypeError, ValueError) as exc:
+        raise type(exc)(f"{name}{at}: {exc}") from None
+
+
+def parse_tuple(item: object, names: Sequence[str], where: str) -> dict[str, float]:
+    """The five fields of one tuple ``((x, y), a, b, c)`` or ``"<(x, y); a, b, c>"``.
+
+    ``names`` are the memberships the slots ``a, b, c`` hold (from
+    :func:`parse_membership_order`); ``where`` names the tuple (``"P[1, 0]"``).
+
+    Examples
+    --------
+    >>> parse_tuple("<(1, 2); 0.4, 0.7, 0.2>", ("truth", "falsity", "indeterminacy"), "P[0]")
+    {'x': 1.0, 'y': 2.0, 'truth': 0.4, 'falsity': 0.7, 'indeterminacy': 0.2}
+    """
+    xy: Any
+    mems: list[Any]
+    if isinstance(item, str):
+        match = _TUPLE_RE.match(item)
+        if not match:
+            raise ValueError(
+                f"{where} = {item!r} is not of the form '<(x, y); a, b, c>'"
+            )
+        xy = (parse_number(match["x"], where), parse_number(match["y"], where))
+        rest = match["rest"].split(",")
+        mems = [
+            parse_number(r.strip(), f"{where} slot {a + 1}") for a, r in enumerate(rest)
+        ]
+    else:
+        try:
+            xy, *mems = item  # type: ignore[misc]
+            xy = tuple(xy)
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"{where} = {item!r} is not a tuple ((x, y), a, b, c)"
+            ) from None
+    if len(xy) != 2:
+        raise ValueError(f"{where} has position {xy!r}; expected a pair (x, y)")
+    if len(mems) != 3:
+        raise ValueError(
+            f"{where} has {len(mems)} membership values {tuple(mems)!r}; "
+            f"expected 3 in the order {tuple(names)}"
+        )
+    out = {f: _checks.real(v, f"{where}.{f}", finite=False) for f, v in zip("xy", xy)}
+    for name, v in zip(names, mems):
+        out[name] = _checks.real(v, f"{where}.{name}", finite=False)
+    return out
+
+
+def check_csv_header(header: list[str], index: tuple[str, ...]) -> bool:
+    """Check the header of a net's (``index=("i", "j")``) or a polygon's (``("i",)``) CSV.
+
+    Returns whether it has the provenance columns ``<field>_source`` (all or
+    none of them); a repeated, missing or unknown column is a ``ValueError``.
+
+    Examples
+    --------
+    >>> check_csv_header(["i", "x", "y", "truth", "indeterminacy", "falsity"], ("i",))
+    False
+    """
+    dup = sorted({c for c in header if header.count(c) > 1})
+    if dup:
+        raise ValueError(f"CSV header repeats the columns {dup}")
+    missing = [c for c in (*index, *FIELDS) if c not in header]
+    if missing:
+        raise ValueError(f"CSV lacks the columns {missing}; header is {header}")
+    sources = [f"{f}_source" for f in FIELDS]
+    has_prov = all(c in header for c in sources)
+    partial = [c for c in sources if c in header]
+    if partial and not has_prov:
+        raise ValueError(
+            f"CSV has the provenance columns {partial} but not all of {sources}"
+        )
+    unknown = [c for c in header if c and c not in (*index, *FIELDS, *sources)]
+    if unknown:
+        raise ValueError(
+            f"CSV has unknown columns {unknown[:5]}; expected {', '.join(index)}, "
+            f"{', '.join(FIELDS)} and optionally the *_source columns"
+        )
+    return has_prov
