@@ -20,20 +20,34 @@ from __future__ import annotations
 import csv
 import io
 import json
-import re
+from collections.abc import Iterable, Mapping, Sequence
 from math import comb
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks, _spline
 from . import refine as _refine
 from ._frozen import Frozen, frozen
 from ._results import CurvePoints
 from .basis import basis_matrix, support
-from .deboor import de_boor
-from .knots import parameter_range, resolve_knots
-from .neutrosophic import FIELDS, ControlNet, NeutrosophicPoint  # noqa: F401 (the doctests use NeutrosophicPoint)
+from .deboor import DeBoorScheme, de_boor
+from .knots import KnotKind, KnotsLike, parameter_range, resolve_knots
+from .neutrosophic import (  # noqa: F401 (the doctests use NeutrosophicPoint)
+    FIELDS,
+    ControlNet,
+    FieldName,
+    NeutrosophicPoint,
+    as_point,
+    check_csv_header,
+    check_entry,
+    check_fields,
+    check_provenance,
+    parse_membership_order,
+    parse_number,
+    parse_tuple,
+)
 
 __all__ = [
     "ControlPolygon",
@@ -43,22 +57,23 @@ __all__ = [
     "polygon_from_array",
 ]
 
-_NET_INDEX = re.compile(r"\[(\d+), 0\]")
 _POLYGON_VERSION = 1
 _POLYGON_KEYS = ("format", "version", "length", *FIELDS, "provenance")
 
 
-def _as_polygon_message(exc):
-    """The same error with a column net's ``[i, 0]`` indices written as ``[i]``."""
-    text = _NET_INDEX.sub(r"[\1]", str(exc))
-    text = re.sub(
-        r"every \(i, j\) of a (\d+) x 1 grid", r"every index i of \1 points", text
-    )
-    return type(exc)(text)
-
-
-def _check_index(i, n):
+def _check_index(i: object, n: int) -> int:
     return _checks.index(i, "i", n)
+
+
+def _column_net(
+    columns: dict[str, NDArray[np.float64]],
+    provenance: dict[str, NDArray[np.object_]] | None,
+) -> ControlNet:
+    """The one-column net of checked polygon columns (it cannot refuse them)."""
+    prov = None
+    if provenance is not None:
+        prov = {f: labels.reshape(-1, 1) for f, labels in provenance.items()}
+    return ControlNet(**{f: columns[f].reshape(-1, 1) for f in FIELDS}, provenance=prov)
 
 
 @frozen(init=False, eq=False, repr=False)
@@ -104,7 +119,15 @@ class ControlPolygon(Frozen):
 
     _net: ControlNet  # the polygon is a one-column net (frozen by the net itself)
 
-    def __init__(self, x, y, truth, indeterminacy, falsity, provenance=None):
+    def __init__(
+        self,
+        x: ArrayLike,
+        y: ArrayLike,
+        truth: ArrayLike,
+        indeterminacy: ArrayLike,
+        falsity: ArrayLike,
+        provenance: Mapping[str, ArrayLike] | None = None,
+    ) -> None:
         columns = {}
         length = None
         for name, values in zip(FIELDS, (x, y, truth, indeterminacy, falsity)):
@@ -131,103 +154,106 @@ class ControlPolygon(Frozen):
                 raise ValueError(
                     f"{name} has length {arr.shape[0]}, expected {length} (the length of x)"
                 )
-            columns[name] = arr.reshape(-1, 1)
-        if provenance is not None:
-            provenance = {
-                f: np.array(v, dtype=object).reshape(-1, 1)
-                if not isinstance(v, str)
-                else v
-                for f, v in _checks.mapping(provenance, "provenance").items()
-            }
-        try:
-            net = ControlNet(**columns, provenance=provenance)
-        except (TypeError, ValueError) as exc:
-            raise _as_polygon_message(exc) from None
-        object.__setattr__(self, "_net", net)
+            columns[name] = arr
+        checked = check_fields(columns, 1, "control polygon")
+        labels = check_provenance(provenance, checked["x"].shape)
+        object.__setattr__(self, "_net", _column_net(checked, labels))
 
     # -- access ---------------------------------------------------------
-    x = property(
-        lambda self: self._net.x[:, 0], doc="x coordinates, shape (n+1,), read-only"
-    )
-    y = property(
-        lambda self: self._net.y[:, 0], doc="y coordinates, shape (n+1,), read-only"
-    )
-    truth = property(lambda self: self._net.truth[:, 0], doc="truth degrees in [0, 1]")
-    indeterminacy = property(
-        lambda self: self._net.indeterminacy[:, 0],
-        doc="indeterminacy degrees in [0, 1]",
-    )
-    falsity = property(
-        lambda self: self._net.falsity[:, 0], doc="falsity degrees in [0, 1]"
-    )
+    @property
+    def x(self) -> NDArray[np.float64]:
+        """x coordinates, shape (n+1,), read-only"""
+        return self._net.x[:, 0]
 
     @property
-    def provenance(self):
+    def y(self) -> NDArray[np.float64]:
+        """y coordinates, shape (n+1,), read-only"""
+        return self._net.y[:, 0]
+
+    @property
+    def truth(self) -> NDArray[np.float64]:
+        """truth degrees in [0, 1]"""
+        return self._net.truth[:, 0]
+
+    @property
+    def indeterminacy(self) -> NDArray[np.float64]:
+        """indeterminacy degrees in [0, 1]"""
+        return self._net.indeterminacy[:, 0]
+
+    @property
+    def falsity(self) -> NDArray[np.float64]:
+        """falsity degrees in [0, 1]"""
+        return self._net.falsity[:, 0]
+
+    @property
+    def provenance(self) -> dict[str, NDArray[np.object_]] | None:
         """Read-only mapping ``{field: labels of shape (n+1,)}``, or None without provenance."""
         prov = self._net.provenance
         return None if prov is None else {f: prov[f][:, 0] for f in FIELDS}
 
-    def __len__(self):
+    def __len__(self) -> int:
         return self._net.shape[0]
 
-    def __reduce__(self):  # copy and pickle through the net (checked and frozen again)
+    def __reduce__(
+        self,
+    ) -> tuple[Any, ...]:  # copy and pickle through the net (checked and frozen again)
         return (_polygon_from_net, (self._net,))
 
-    def field(self, name):
+    def field(self, name: str) -> NDArray[np.float64]:
         """One of the five arrays by name (``"x"``, ``"y"``, ``"truth"``, ...)."""
         return self._net.field(name)[:, 0]
 
-    def as_dict(self):
+    def as_dict(self) -> dict[str, NDArray[np.float64]]:
         """The five arrays (read-only) keyed by field name."""
         return {f: self.field(f) for f in FIELDS}
 
-    def as_array(self):
+    def as_array(self) -> NDArray[np.float64]:
         """A new ``(n+1, 5)`` float array, columns in the order ``x, y, truth, indeterminacy, falsity``."""
         return np.stack([self.field(f) for f in FIELDS], axis=1)
 
-    def as_net(self):
+    def as_net(self) -> ControlNet:
         """The polygon as a one-column :class:`~nblib.ControlNet` of shape ``(n+1, 1)``."""
         return self._net
 
-    def point(self, i):
+    def point(self, i: int) -> NeutrosophicPoint:
         """The control point ``P_i`` as a :class:`~nblib.NeutrosophicPoint`."""
         return self._net.point(_check_index(i, len(self)), 0)
 
-    def points(self):
+    def points(self) -> list[NeutrosophicPoint]:
         """All control points as NeutrosophicPoint objects."""
         return [self.point(i) for i in range(len(self))]
 
-    def replace(self, field, i, value):
+    def replace(self, field: FieldName, i: int, value: float) -> ControlPolygon:
         """A new polygon with one entry changed; this one is left unchanged.
 
         Invalid values raise the same errors as the constructor.
         """
         i = _check_index(i, len(self))
-        try:
-            net = self._net.replace(field, i, 0, value)
-        except (TypeError, ValueError) as exc:
-            raise _as_polygon_message(exc) from None
-        return ControlPolygon._from_net(net)
+        _checks.choice(field, "field", FIELDS)
+        value = check_entry(field, value, f"{field}[{i}]")
+        return ControlPolygon._from_net(self._net.replace(field, i, 0, value))
 
     @classmethod
-    def _from_net(cls, net):
+    def _from_net(cls, net: ControlNet) -> ControlPolygon:
         poly = cls.__new__(cls)
         object.__setattr__(poly, "_net", net)
         return poly
 
-    def __eq__(self, other):
+    def __eq__(self, other: object) -> bool:
         if not isinstance(other, ControlPolygon):
             return NotImplemented
         return self._net == other._net
 
     __hash__ = None  # type: ignore[assignment]
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"ControlPolygon({len(self)} points)"
 
     # -- constructors ----------------------------------------------------
     @classmethod
-    def from_net(cls, net, *, i=None, j=None):
+    def from_net(
+        cls, net: ControlNet, *, i: int | None = None, j: int | None = None
+    ) -> ControlPolygon:
         """Row ``i`` (points along w) or column ``j`` (points along u) of a control net.
 
         Examples
@@ -243,14 +269,17 @@ class ControlPolygon(Frozen):
         n, m = net.shape
         if i is not None:
             i = _check_index(i, n)
-            cut = (i, slice(None))
+            cut: tuple[Any, Any] = (i, slice(None))
         else:
             j = _check_index(j, m)
             cut = (slice(None), j)
-        return cls(**{f: net.field(f)[cut] for f in FIELDS})
+        columns: dict[str, Any] = {f: net.field(f)[cut] for f in FIELDS}
+        return cls(**columns)
 
     @classmethod
-    def from_points(cls, points):
+    def from_points(
+        cls, points: Iterable[NeutrosophicPoint | Mapping[str, float]]
+    ) -> ControlPolygon:
         """Build a polygon from :class:`~nblib.NeutrosophicPoint` objects or mappings.
 
         Examples
@@ -263,19 +292,18 @@ class ControlPolygon(Frozen):
             raise TypeError(
                 f"points must be a sequence of NeutrosophicPoint objects, got {type(points).__name__}"
             )
-        points = list(points)
+        points = [as_point(p, f"points[{i}]") for i, p in enumerate(points)]
         if not points:
             raise ValueError(
                 "points is empty; a control polygon needs at least one point"
             )
-        try:
-            net = ControlNet.from_points(points, (len(points), 1))
-        except (TypeError, ValueError) as exc:
-            raise _as_polygon_message(exc) from None
-        return cls._from_net(net)
+        columns: dict[str, Any] = {f: [getattr(p, f) for p in points] for f in FIELDS}
+        return cls(**columns)
 
     @classmethod
-    def from_tuples(cls, items, *, order):
+    def from_tuples(
+        cls, items: Iterable[Any], *, order: str | Sequence[str]
+    ) -> ControlPolygon:
         """Build a polygon from tuples ``<(x, y); a, b, c>`` with the memberships' ``order`` stated.
 
         Examples
@@ -289,14 +317,13 @@ class ControlPolygon(Frozen):
         items = list(items)
         if not items:
             raise ValueError("items is empty; expected n+1 tuples")
-        try:
-            net = ControlNet.from_tuples([[item] for item in items], order=order)
-        except (TypeError, ValueError) as exc:
-            raise _as_polygon_message(exc) from None
-        return cls._from_net(net)
+        names = parse_membership_order(order)
+        values = [parse_tuple(item, names, f"P[{i}]") for i, item in enumerate(items)]
+        columns: dict[str, Any] = {f: [v[f] for v in values] for f in FIELDS}
+        return cls(**columns)
 
     # -- JSON and CSV -----------------------------------------------------
-    def to_json(self, indent=1):
+    def to_json(self, indent: int | None = 1) -> str:
         """JSON text (floats by repr: the round trip is bit-exact, provenance included).
 
         Examples
@@ -316,7 +343,7 @@ class ControlPolygon(Frozen):
         return json.dumps(doc, indent=indent, allow_nan=False)
 
     @classmethod
-    def from_json(cls, text):
+    def from_json(cls, text: str | bytes) -> ControlPolygon:
         """Read :meth:`to_json` output.
 
         Duplicated keys, an unknown ``version`` and unknown keys are refused
@@ -361,7 +388,7 @@ class ControlPolygon(Frozen):
             )
         return poly
 
-    def to_csv(self):
+    def to_csv(self) -> str:
         """CSV text, one row per point: ``i, x, y, truth, indeterminacy, falsity`` (floats by repr).
 
         Examples
@@ -380,7 +407,7 @@ class ControlPolygon(Frozen):
         return buffer.getvalue()
 
     @classmethod
-    def from_csv(cls, text):
+    def from_csv(cls, text: str | bytes) -> ControlPolygon:
         """Read :meth:`to_csv` output; every index ``i`` must appear exactly once."""
         text = _checks.text(text, "text")
         try:
@@ -399,37 +426,38 @@ class ControlPolygon(Frozen):
             )
         if "i" not in header:
             raise ValueError(f"CSV lacks the column 'i'; header is {header}")
-        # reuse the net reader: add j = 0 after the column i
-        at = header.index("i")
-        buffer = io.StringIO()
-        writer = csv.writer(buffer, lineterminator="\n")
-        writer.writerow(header[: at + 1] + ["j"] + header[at + 1 :])
+        has_prov = check_csv_header(header, ("i",))
+        rows = []
         for number, cells in table[1:]:
             if len(cells) != len(header):
                 raise ValueError(
                     f"CSV line {number} has {len(cells)} cells; the header has {len(header)}"
                 )
-            writer.writerow(cells[: at + 1] + ["0"] + cells[at + 1 :])
-        lines = [table[0][0]] + [
-            number for number, _ in table[1:]
-        ]  # rebuilt line k+1 is the text's lines[k]
-        try:
-            net = ControlNet.from_csv(buffer.getvalue())
-        except (TypeError, ValueError) as exc:
-            text = re.sub(
-                r"CSV line (\d+)",
-                lambda m: (
-                    f"CSV line {lines[int(m.group(1)) - 1]}"
-                    if 0 < int(m.group(1)) <= len(lines)
-                    else m.group(0)
-                ),
-                str(exc),
-            )
-            raise _as_polygon_message(type(exc)(text)) from None
-        return cls._from_net(net)
+            row = dict(zip(header, cells))
+            try:
+                i = int(row["i"])
+            except ValueError:
+                raise ValueError(
+                    f"CSV line {number}: i = {row['i']!r} is not an integer"
+                ) from None
+            rows.append((i, number, row))
+        if not rows:
+            raise ValueError("CSV has a header but no points")
+        n = max(i for i, _, _ in rows) + 1
+        if sorted(i for i, _, _ in rows) != list(range(n)):
+            raise ValueError(f"CSV must list every index i of {n} points exactly once")
+        rows.sort(key=lambda r: r[0])
+        columns = {
+            f: [parse_number(row[f], f"CSV line {k}, column {f}") for _, k, row in rows]
+            for f in FIELDS
+        }
+        provenance = None
+        if has_prov:
+            provenance = {f: [row[f"{f}_source"] for _, _, row in rows] for f in FIELDS}
+        return cls(**columns, provenance=provenance)
 
 
-def _polygon_from_net(net):
+def _polygon_from_net(net: ControlNet) -> ControlPolygon:
     return ControlPolygon._from_net(net)
 
 
@@ -443,11 +471,11 @@ class Hodograph(Frozen):
     Frozen: read-only arrays, a read-only mapping; copies and pickles work.
     """
 
-    knots: np.ndarray
+    knots: NDArray[np.float64]
     order: int
-    control: dict
+    control: Mapping[str, NDArray[np.float64]]
 
-    def evaluate(self, t):
+    def evaluate(self, t: ArrayLike) -> CurvePoints:
         """The derivative ``C'(t)`` of every field, as :class:`CurvePoints`."""
         knots = np.asarray(self.knots, dtype=np.float64)
         t = _spline.params(t, "t", *parameter_range(knots, self.order))
@@ -463,7 +491,7 @@ class Hodograph(Frozen):
         return CurvePoints._adopt(t=t, **dict(zip(FIELDS, values)))
 
 
-def _check_finite(values, where):
+def _check_finite(values: NDArray[np.float64], where: str) -> None:
     _spline.check_finite(
         values,
         where,
@@ -472,7 +500,7 @@ def _check_finite(values, where):
     )
 
 
-def polygon_from_array(control):
+def polygon_from_array(control: ArrayLike) -> ControlPolygon:
     """A :class:`ControlPolygon` from an ``(n+1, 5)`` array (columns in FIELDS order).
 
     Memberships off [0, 1] by rounding only are clipped (see
@@ -546,10 +574,22 @@ class NBSplineCurve(Frozen):
 
     polygon: ControlPolygon
     order: int
-    knots: Any = None
-    weights: Any = None
+    knots: NDArray[np.float64] = None  # type: ignore[assignment]  # resolved by __post_init__
+    weights: NDArray[np.float64] | None = None
 
-    def __post_init__(self):
+    if (
+        TYPE_CHECKING
+    ):  # what the constructor accepts (the fields hold the checked values)
+
+        def __init__(
+            self,
+            polygon: ControlPolygon,
+            order: int,
+            knots: KnotKind | KnotsLike | None = None,
+            weights: ArrayLike | None = None,
+        ) -> None: ...
+
+    def __post_init__(self) -> None:
         if not isinstance(self.polygon, ControlPolygon):
             raise TypeError(
                 f"polygon must be a ControlPolygon, got {type(self.polygon).__name__}"
@@ -562,27 +602,28 @@ class NBSplineCurve(Frozen):
         super().__post_init__()  # freezes the arrays; copies and pickles go through the constructor
 
     @property
-    def degree(self):
+    def degree(self) -> int:
         """``order - 1``."""
         return self.order - 1
 
     @property
-    def range(self):
+    def range(self) -> tuple[float, float]:
         """Parameter range ``(t_{order-1}, t_{n+1})`` on which the basis sums to one."""
         return parameter_range(self.knots, self.order)
 
-    def params(self, n=101):
+    def params(self, n: int = 101) -> NDArray[np.float64]:
         """``n`` equally spaced parameters over :attr:`range`."""
-        return np.linspace(*self.range, n)
+        lo, hi = self.range
+        return np.linspace(lo, hi, n)
 
-    def basis(self, t, derivative=0):
+    def basis(self, t: ArrayLike, derivative: int = 0) -> NDArray[np.float64]:
         """The dense basis matrix ``N`` (``len(t) x (n+1)``) at ``t``.
 
         The lesson's matrix; :meth:`evaluate` does not need it.
         """
         return basis_matrix(t, self.knots, self.order, derivative, name="t")
 
-    def influence(self, i):
+    def influence(self, i: int) -> tuple[float, float]:
         """Parameter interval where control point ``P_i`` acts (local control).
 
         Examples
@@ -593,7 +634,7 @@ class NBSplineCurve(Frozen):
         """
         return support(self.knots, self.order, _check_index(i, len(self.polygon)))
 
-    def evaluate(self, t, derivative=0):
+    def evaluate(self, t: ArrayLike, derivative: int = 0) -> CurvePoints:
         """Every field at the parameters ``t`` (or its ``derivative``-th derivative).
 
         Parameters
@@ -618,15 +659,15 @@ class NBSplineCurve(Frozen):
         derivative = _checks.integer(
             derivative, "derivative", minimum=0, maximum=self.degree
         )
-        t = _spline.params(t, "t", *self.range)
-        values = self._values(t, derivative)
-        return CurvePoints._adopt(t=t, **dict(zip(FIELDS, values)))
+        params: NDArray[np.float64] = _spline.params(t, "t", *self.range)
+        values = self._values(params, derivative)
+        return CurvePoints._adopt(t=params, **dict(zip(FIELDS, values)))
 
-    def _values(self, t, derivative):
+    def _values(self, t: NDArray[np.float64], derivative: int) -> NDArray[np.float64]:
         """``(5, len(t))`` values of every field (span by span; no dense basis matrix)."""
         P = self.polygon.as_array()
         rational = self.weights is not None
-        if rational:
+        if self.weights is not None:
             w = self.weights / np.max(
                 self.weights
             )  # scale-free quotient; keeps w * P finite
@@ -642,7 +683,7 @@ class NBSplineCurve(Frozen):
             else:
                 parts = [self._span_values(t, P, a) for a in range(derivative + 1)]
                 # quotient rule: C^(d) = (A^(d) - sum_{a=1}^{d} binom(d, a) w^(a) C^(d-a)) / w
-                C = []
+                C: list[NDArray[np.float64]] = []
                 for d in range(derivative + 1):
                     value = parts[d][:-1] - sum(
                         comb(d, a) * parts[a][-1] * C[d - a] for a in range(1, d + 1)
@@ -659,7 +700,9 @@ class NBSplineCurve(Frozen):
             _check_finite(values, "evaluate")
         return values
 
-    def _span_values(self, t, P, derivative):
+    def _span_values(
+        self, t: NDArray[np.float64], P: NDArray[np.float64], derivative: int
+    ) -> NDArray[np.float64]:
         """``(d, len(t))`` values of the ``derivative``-th derivative of the spline with control ``P``."""
         knots, order, control = self.knots, self.order, P
         if derivative:
@@ -668,7 +711,7 @@ class NBSplineCurve(Frozen):
             )
         return _spline.evaluate(t, knots, order, control)
 
-    def de_boor(self, t):
+    def de_boor(self, t: float) -> DeBoorScheme:
         """De Boor's scheme at ``t`` for all fields at once (columns ``x, y, truth, indeterminacy, falsity``).
 
         Non-rational curves only (for a rational one, run :func:`nblib.de_boor`
@@ -686,12 +729,12 @@ class NBSplineCurve(Frozen):
             )
         return de_boor(self.knots.tolist(), self.order, self.polygon.as_array(), t)
 
-    def _from_refinement(self, result, order):
+    def _from_refinement(self, result: _refine.Refinement, order: int) -> NBSplineCurve:
         return NBSplineCurve(
             polygon_from_array(result.control), order, result.knots, result.weights
         )
 
-    def insert_knot(self, t, times=1):
+    def insert_knot(self, t: float, times: int = 1) -> NBSplineCurve:
         """The same curve with the knot ``t`` inserted ``times`` times (Boehm's algorithm).
 
         Raises
@@ -711,7 +754,7 @@ class NBSplineCurve(Frozen):
         )
         return self._from_refinement(result, self.order)
 
-    def refine(self, values):
+    def refine(self, values: Iterable[float]) -> NBSplineCurve:
         """The same curve with every value of ``values`` inserted once (knot refinement).
 
         Examples
@@ -725,7 +768,7 @@ class NBSplineCurve(Frozen):
         )
         return self._from_refinement(result, self.order)
 
-    def elevate_degree(self, times=1):
+    def elevate_degree(self, times: int = 1) -> NBSplineCurve:
         """The same curve with the order raised by ``times`` (each distinct knot repeated ``times`` more).
 
         The range stays: an unclamped knot vector is first clamped to it
@@ -751,7 +794,7 @@ class NBSplineCurve(Frozen):
         )
         return self._from_refinement(result, self.order + times)
 
-    def hodograph(self):
+    def hodograph(self) -> Hodograph:
         """The first derivative as a B-spline of order ``order - 1`` (non-rational curves).
 
         Examples
@@ -777,6 +820,6 @@ class NBSplineCurve(Frozen):
             control={f: control[:, a] for a, f in enumerate(FIELDS)},
         )
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         kind = "rational " if self.weights is not None else ""
         return f"NBSplineCurve({kind}{len(self.polygon)} points, order={self.order}, knots={self.knots.tolist()})"
