@@ -191,6 +191,26 @@ def _show(out, fig):
         display(Image(data=png, format="png"))
 
 
+def _show_png(out, png):
+    """Like :func:`_show` for a picture made elsewhere: ``png()`` returns the PNG bytes.
+
+    In a running IPython kernel ``png`` is called at once and its picture
+    replaces the Output widget's content; outside one (doctests, scripts)
+    nothing is drawn until the stored picture is asked for.
+    """
+    from IPython import get_ipython
+    from IPython.display import Image, display
+
+    if get_ipython() is None:
+        out._nblib_png = png
+        return
+    data = png()
+    out._nblib_png = lambda: data
+    with out:
+        out.clear_output(wait=True)
+        display(Image(data=data, format="png"))
+
+
 class _Controller:
     """Last-good-state bookkeeping: one pattern for every widget.
 

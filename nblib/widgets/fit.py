@@ -156,10 +156,14 @@ def fit_explorer(
         return first["fit"]
 
     def render(s):
-        view.set_surface(s, grid=s.evaluate(*s.params(n)))
+        grid = s.evaluate(*s.params(n))
+        # one batch: surfaces, nets and title reach the browser as one update, one redraw (the title set
+        # after the batch was a second message and a second full redraw of the three WebGL surfaces)
+        with view.batch():
+            view.set_surface(s, grid=grid)
+            view.title = f"fitted surfaces, net {s.net.shape[0]} x {s.net.shape[1]}"  # numbers: status
         rms = ", ".join(f"{f} {v:.3f}" for f, v in s.rms.items())
         text = f"net {s.net.shape[0]} x {s.net.shape[1]}, smoothing {s.smoothing:.1e}: rms {rms}"
-        view.title = f"fitted surfaces, net {s.net.shape[0]} x {s.net.shape[1]}"  # the numbers: status line
         status.value = html.escape(text)
 
     ctl = _Controller(

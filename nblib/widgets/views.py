@@ -73,6 +73,7 @@ from __future__ import annotations
 import base64
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import ipywidgets as widgets
 import numpy as np
@@ -81,6 +82,9 @@ from .. import style
 from ..basis_setup import BasisState
 from ..neutrosophic import MEMBERSHIP_NAMES
 from ..plot._png import figure_png
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = [
     "Layer",
@@ -617,13 +621,30 @@ class MembershipView:
             net_legend=self._net,
         )
 
-    def static_png(self, dpi=80):
-        """The view as a PNG (bytes): the stored picture for code hosts, nbviewer, books and PDF."""
+    def static_figure(self) -> Figure:
+        """The stored picture as a matplotlib ``Figure``: :meth:`static_axes` with the legend beside the scene."""
         from matplotlib.figure import Figure
 
-        fig = Figure(figsize=(7.2, 5.4))
-        self.static_axes(fig.add_subplot(projection="3d"))
-        return figure_png(fig, dpi=dpi)
+        fig = Figure(figsize=(9.4, 5.4))
+        ax = self.static_axes(fig.add_subplot(projection="3d"))
+        fig.subplots_adjust(left=0.08, right=0.8, bottom=0.02, top=0.98)
+        legend = ax.get_legend()
+        if legend is not None:  # beside the scene, never over it (it covered a surface seen from above)
+            handles = legend.legend_handles
+            labels = [text.get_text() for text in legend.get_texts()]
+            legend.remove()
+            fig.legend(
+                handles,
+                labels,
+                loc="center left",
+                bbox_to_anchor=(0.77, 0.5),
+                fontsize="small",
+            )
+        return fig
+
+    def static_png(self, dpi: float = 80) -> bytes:
+        """The view as a PNG (bytes): the stored picture for code hosts, nbviewer, books and PDF."""
+        return figure_png(self.static_figure(), dpi=dpi)
 
     def _repr_mimebundle_(self, **kwargs):
         return _with_png(self.figure._repr_mimebundle_(**kwargs), self.static_png)
