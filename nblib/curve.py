@@ -126,7 +126,7 @@ class ControlPolygon(Frozen):
         truth: ArrayLike,
         indeterminacy: ArrayLike,
         falsity: ArrayLike,
-        provenance: Mapping[str, ArrayLike] | None = None,
+        provenance: Any = None,  # a mapping {field: labels} or None (checked at run time)
     ) -> None:
         columns = {}
         length = None

@@ -67,13 +67,16 @@ True
 from __future__ import annotations
 
 import warnings
+from collections.abc import Iterator
 from dataclasses import field as _field
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks
 from ._frozen import Frozen, frozen
-from ._kernels import basis_matrix_fast, check_in_range, range_fast
+from ._kernels import basis_matrix_fast, check_in_range
 from .basis import as_params, basis_matrix, support
 from .knots import validate_knots
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
@@ -96,6 +99,7 @@ __all__ = [
     "PARAMETERIZATIONS",
 ]
 
+Parameterization = Literal["chord", "centripetal", "uniform"]
 PARAMETERIZATIONS = ("chord", "centripetal", "uniform")
 
 
@@ -113,13 +117,13 @@ class Violation(Frozen):
     and ``bound`` the limit it crosses (0 or 1).
     """
 
-    where: str
+    where: Literal["control", "surface"]
     field: str
-    index: tuple
+    index: tuple[int, int] | tuple[float, float]
     value: float
     bound: float
 
-    def __str__(self):
+    def __str__(self) -> str:
         side = ">" if self.value > self.bound else "<"
         if self.where == "control":
             i, j = self.index
@@ -149,13 +153,26 @@ class ControlGrid(Frozen):
     ValueError: truth[0, 0] = 1.5 is outside [0, 1]; a membership degree must satisfy 0 <= value <= 1
     """
 
-    x: np.ndarray
-    y: np.ndarray
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    truth: NDArray[np.float64]
+    indeterminacy: NDArray[np.float64]
+    falsity: NDArray[np.float64]
 
-    def __post_init__(self):
+    if (
+        TYPE_CHECKING
+    ):  # what the constructor accepts (the fields hold the checked arrays)
+
+        def __init__(
+            self,
+            x: ArrayLike,
+            y: ArrayLike,
+            truth: ArrayLike,
+            indeterminacy: ArrayLike,
+            falsity: ArrayLike,
+        ) -> None: ...
+
+    def __post_init__(self) -> None:
         shape = None
         for name in FIELDS:
             arr = _checks.reals(getattr(self, name), name, ndim=2, shape=shape)
@@ -164,23 +181,23 @@ class ControlGrid(Frozen):
         super().__post_init__()
 
     @property
-    def shape(self):
+    def shape(self) -> tuple[int, int]:
         """``(n+1, m+1)``."""
         return self.x.shape
 
-    def field(self, name):
+    def field(self, name: str) -> NDArray[np.float64]:
         """The read-only array of one field."""
         return getattr(self, _checks.choice(name, "field", FIELDS))
 
-    def as_dict(self):
+    def as_dict(self) -> dict[str, NDArray[np.float64]]:
         """``{field: array}`` for all five fields."""
         return {f: getattr(self, f) for f in FIELDS}
 
-    def to_control_net(self):
+    def to_control_net(self) -> ControlNet:
         """This grid as a :class:`~nblib.ControlNet` (raises ``ValueError`` naming an entry outside [0, 1])."""
         return ControlNet(**self.as_dict())
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"ControlGrid(shape={self.shape})"
 
 
@@ -227,19 +244,19 @@ class InterpolatedSurface(Frozen):
     control: ControlGrid
     order_u: int
     order_w: int
-    knots_u: np.ndarray
-    knots_w: np.ndarray
+    knots_u: NDArray[np.float64]
+    knots_w: NDArray[np.float64]
     data: ControlNet
-    params_u: np.ndarray
-    params_w: np.ndarray
-    parameterization: str
+    params_u: NDArray[np.float64]
+    params_w: NDArray[np.float64]
+    parameterization: Parameterization
     tol: float = 1e-12
     samples_per_span: int = 8
-    net: object = _field(init=False)
-    surface: object = _field(init=False)
+    net: ControlNet | ControlGrid = _field(init=False)
+    surface: NBSplineSurface | None = _field(init=False)
     valid: bool = _field(init=False)
-    check_params: tuple = _field(init=False)
-    violations: tuple = _field(init=False)
+    check_params: tuple[NDArray[np.float64], NDArray[np.float64]] = _field(init=False)
+    violations: tuple[Violation, ...] = _field(init=False)
     surface_valid: bool = _field(init=False)
 
     weights = None  # never rational
@@ -289,72 +306,57 @@ class InterpolatedSurface(Frozen):
         super().__post_init__()
 
     # -- what holds for any control values ----------------------------------------
-    @property
-    def degree_u(self):
-        """Degree in u, ``order_u - 1``."""
-        return self.order_u - 1
+    # the surface's own definitions: they read only order_u, order_w, knots_u, knots_w
+    degree_u = NBSplineSurface.degree_u
+    degree_w = NBSplineSurface.degree_w
+    range_u = NBSplineSurface.range_u
+    range_w = NBSplineSurface.range_w
+    params = NBSplineSurface.params
 
-    @property
-    def degree_w(self):
-        """Degree in w, ``order_w - 1``."""
-        return self.order_w - 1
-
-    @property
-    def range_u(self):
-        """Parameter range in u."""
-        return range_fast(self.knots_u, self.order_u)
-
-    @property
-    def range_w(self):
-        """Parameter range in w."""
-        return range_fast(self.knots_w, self.order_w)
-
-    def params(self, n_u=41, n_w=None):
-        """Equally spaced parameters over both ranges, ``(u, w)``."""
-        n_u = _checks.integer(n_u, "n_u", minimum=1, maximum=_checks.MAX_CTRL)
-        n_w = (
-            n_u
-            if n_w is None
-            else _checks.integer(n_w, "n_w", minimum=1, maximum=_checks.MAX_CTRL)
-        )
-        return np.linspace(*self.range_u, n_u), np.linspace(*self.range_w, n_w)
-
-    def basis(self, u, w, du=0, dw=0):
+    def basis(
+        self, u: ArrayLike, w: ArrayLike, du: int = 0, dw: int = 0
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The basis matrices ``(N, M)`` at ``u`` and ``w`` (derivative orders ``du``, ``dw``)."""
         du = _checks.integer(du, "du", minimum=0, maximum=self.order_u - 1)
         dw = _checks.integer(dw, "dw", minimum=0, maximum=self.order_w - 1)
-        u, w = as_params(u, "u"), as_params(w, "w")
-        check_in_range(u, self.knots_u, self.order_u, "u")
-        check_in_range(w, self.knots_w, self.order_w, "w")
+        pu, pw = as_params(u, "u"), as_params(w, "w")
+        check_in_range(pu, self.knots_u, self.order_u, "u")
+        check_in_range(pw, self.knots_w, self.order_w, "w")
         return (
-            basis_matrix_fast(u, self.knots_u, self.order_u, du),
-            basis_matrix_fast(w, self.knots_w, self.order_w, dw),
+            basis_matrix_fast(pu, self.knots_u, self.order_u, du),
+            basis_matrix_fast(pw, self.knots_w, self.order_w, dw),
         )
 
-    def matrix_form(self, u, w, field="truth"):
+    def matrix_form(
+        self, u: ArrayLike, w: ArrayLike, field: str = "truth"
+    ) -> MatrixForm:
         """``N``, ``P``, ``M`` of equation (16) for one field, on the grid ``u x w``."""
         field = _checks.choice(field, "field", FIELDS)
         N, M = self.basis(u, w)
         return MatrixForm(N=N, P=self.control.field(field), M=M, field=field)
 
-    def evaluate(self, u, w, du=0, dw=0):
+    def evaluate(
+        self, u: ArrayLike, w: ArrayLike, du: int = 0, dw: int = 0
+    ) -> SurfaceGrid:
         """All five fields on the tensor grid ``u x w`` (a :class:`~nblib.SurfaceGrid`)."""
         N, M = self.basis(u, w, du, dw)
         out = {f: tensor_product(N, self.control.field(f), M) for f in FIELDS}
         return SurfaceGrid(u=as_params(u, "u"), w=as_params(w, "w"), **out)
 
-    def evaluate_at(self, u, w):
+    def evaluate_at(self, u: ArrayLike, w: ArrayLike) -> SurfacePoints:
         """All five fields at paired parameters ``(u[a], w[a])`` (a :class:`~nblib.SurfacePoints`)."""
-        u, w = as_params(u, "u"), as_params(w, "w")
-        if u.shape != w.shape:
+        pu, pw = as_params(u, "u"), as_params(w, "w")
+        if pu.shape != pw.shape:
             raise ValueError(
-                f"u and w must have the same length, got {u.size} and {w.size}"
+                f"u and w must have the same length, got {pu.size} and {pw.size}"
             )
-        N, M = self.basis(u, w)
+        N, M = self.basis(pu, pw)
         out = {f: np.einsum("ai,ij,aj->a", N, self.control.field(f), M) for f in FIELDS}
-        return SurfacePoints(u=u, w=w, **out)
+        return SurfacePoints(u=pu, w=pw, **out)
 
-    def influence(self, i, j):
+    def influence(
+        self, i: int, j: int
+    ) -> tuple[tuple[float, float], tuple[float, float]]:
         """Parameter rectangle ``((u0, u1), (w0, w1))`` where control value ``[i, j]`` acts."""
         i = _checks.index(i, "i", self.control.shape[0])
         j = _checks.index(j, "j", self.control.shape[1])
@@ -362,13 +364,13 @@ class InterpolatedSurface(Frozen):
             self.knots_w, self.order_w, j
         )
 
-    def with_net(self, net):
+    def with_net(self, net: ControlNet) -> NBSplineSurface:
         """A plain ``NBSplineSurface`` with the same orders and knots on another net."""
         return NBSplineSurface(
             net, self.order_u, self.order_w, self.knots_u, self.knots_w
         )
 
-    def _find_violations(self):
+    def _find_violations(self) -> Iterator[Violation]:
         tol = self.tol
         for name in MEMBERSHIP_NAMES:
             arr = self.control.field(name)
@@ -394,7 +396,7 @@ class InterpolatedSurface(Frozen):
                     "surface", name, (float(u[a]), float(w[b])), float(vals[a, b]), 1.0
                 )
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         state = (
             "valid" if self.valid else f"NOT valid: {len(self.violations)} violation(s)"
         )
@@ -404,7 +406,7 @@ class InterpolatedSurface(Frozen):
         )
 
 
-def _as_net_if_valid(control, tol):
+def _as_net_if_valid(control: ControlGrid, tol: float) -> ControlNet | None:
     fields = control.as_dict()
     for name in MEMBERSHIP_NAMES:
         arr = fields[name]
@@ -416,14 +418,18 @@ def _as_net_if_valid(control, tol):
     return ControlNet(**fields)
 
 
-def _check_grid(knots, order, params, per_span):
+def _check_grid(
+    knots: NDArray[np.float64], order: int, params: ArrayLike, per_span: int
+) -> NDArray[np.float64]:
     lo, hi = float(knots[order - 1]), float(knots[len(knots) - order])
     inner = np.unique(knots[(knots >= lo) & (knots <= hi)])
     pieces = [np.linspace(a, b, per_span + 1) for a, b in zip(inner[:-1], inner[1:])]
     return np.unique(np.concatenate(pieces + [np.asarray(params, dtype=np.float64)]))
 
 
-def _chord_params(x, y, power, direction):
+def _chord_params(
+    x: NDArray[np.float64], y: NDArray[np.float64], power: float, direction: str
+) -> NDArray[np.float64]:
     """Chord-length (power 1) or centripetal (power 1/2) parameters along axis 0, averaged over axis 1."""
     scale = max(float(np.abs(x).max()), float(np.abs(y).max()))
     if (
@@ -456,7 +462,9 @@ def _chord_params(x, y, power, direction):
     return params
 
 
-def interpolation_params(data, parameterization="chord"):
+def interpolation_params(
+    data: ControlNet, parameterization: Parameterization = "chord"
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Parameters ``(params_u, params_w)`` of a grid of data points, each from 0 to 1.
 
     Parameters
@@ -499,7 +507,7 @@ def interpolation_params(data, parameterization="chord"):
     return pu, pw
 
 
-def averaged_knots(params, order):
+def averaged_knots(params: ArrayLike, order: int) -> NDArray[np.float64]:
     """Clamped knots with interior knots averaged from the parameters (P&T eq. 9.8).
 
     ``t_{j+p} = (u_j + ... + u_{j+p-1}) / p`` for ``j = 1 .. n - p``, degree
@@ -525,7 +533,7 @@ def averaged_knots(params, order):
     return np.concatenate([np.full(order, u[0]), inner, np.full(order, u[-1])])
 
 
-def _warning_text(surface):
+def _warning_text(surface: InterpolatedSurface) -> str:
     parts = []
     for name in MEMBERSHIP_NAMES:
         bad = [
@@ -555,15 +563,15 @@ def _warning_text(surface):
 
 
 def interpolate_surface(
-    data,
-    order_u,
-    order_w,
-    parameterization="chord",
+    data: ControlNet,
+    order_u: int,
+    order_w: int,
+    parameterization: Parameterization = "chord",
     *,
-    tol=1e-12,
-    samples_per_span=8,
-    warn=True,
-):
+    tol: float = 1e-12,
+    samples_per_span: int = 8,
+    warn: bool = True,
+) -> InterpolatedSurface:
     r"""The neutrosophic B-spline surface through every point of a data grid.
 
     Solves ``N P_f M^T = D_f`` for the control values of all five fields

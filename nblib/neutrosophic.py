@@ -244,7 +244,7 @@ class ControlNet(Frozen):
             truth: ArrayLike,
             indeterminacy: ArrayLike,
             falsity: ArrayLike,
-            provenance: Mapping[str, ArrayLike] | None = None,
+            provenance: Any = None,  # a mapping {field: labels} or None (checked at run time)
         ) -> None: ...
 
     def __post_init__(self) -> None:
