@@ -10,6 +10,11 @@ nothing the caller passed in or already holds may change.  Expected values
 of the cases that must *compute* come from mathematics (scale invariance of
 the rational quotient, linearity of the surface in its control values,
 exact powers of two), not from the code under test.
+
+The generic checks themselves (nblib._checks) meet every category of bad
+value in test_checks.py; here each entry point gets one bad value per kind of
+check it makes (the values rotate through the categories), to show that it
+goes through the layer and that the message names the caller's argument.
 """
 
 import copy
@@ -21,6 +26,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
+from conftest import refused
 
 import nblib
 from nblib import (
@@ -40,20 +46,10 @@ from nblib import (
     validate_knots,
 )
 from nblib._checks import NetIndexError
+from nblib.knots import validate_knots_for_order
 
 W = [0, 0, 0, 0.5, 1, 1, 1]  # order 3, four functions
 FIELDS = ("x", "y", "truth", "indeterminacy", "falsity")
-
-
-def check(call, exc_type, *fragments):
-    with pytest.raises(exc_type) as info:
-        call()
-    assert type(info.value) is exc_type, f"{type(info.value).__name__}: {info.value}"
-    message = str(info.value)
-    assert "\n" not in message, message
-    for fragment in fragments:
-        assert fragment in message, f"{fragment!r} not in {message!r}"
-    return message
 
 
 def refused_change(call, *fragments):
@@ -91,59 +87,63 @@ NOT_REAL = [
 ]
 
 
-@pytest.mark.parametrize("value, shown", NOT_REAL)
+REAL_CALLS = [
+    ("u", lambda s, v: s.evaluate([0.1, v], [0.5]), "u[1] = "),
+    ("w", lambda s, v: s.evaluate_at([0.5, 0.5], [0.2, v]), "w[1] = "),
+    ("params", lambda s, v: basis_matrix([0.0, 0.2, v], W, 3), "params[2] = "),
+    (
+        "knots",
+        lambda s, v: validate_knots([0, 0, 0, v, 1, 1, 1], 4, 3),
+        "knots[3] = ",
+    ),
+    (
+        "knots_w",
+        lambda s, v: NBSplineSurface(
+            paper_example(), 4, 3, knots_w=[0, 0, 0, v, 1, 1, 1]
+        ),
+        "knots_w[3] = ",
+    ),
+    ("domain", lambda s, v: clamped_knots(4, 3, (0.0, v)), "domain[1] = "),
+    (
+        "membership",
+        lambda s, v: paper_example().replace("truth", 1, 2, v),
+        "truth[1, 2] = ",
+    ),
+    (
+        "coordinate",
+        lambda s, v: paper_example().replace("y", 0, 3, v),
+        "y[0, 3] = ",
+    ),
+    ("point", lambda s, v: NeutrosophicPoint(0.0, v, 0.5, 0.5, 0.5), "y = "),
+    (
+        "net entry",
+        lambda s, v: ControlNet(
+            *(
+                grid_lists(0.5, (2, 1), v) if f == "falsity" else grid_lists()
+                for f in FIELDS
+            )
+        ),
+        "falsity[2, 1] = ",
+    ),
+    (
+        "weights",
+        lambda s, v: NBSplineSurface(
+            paper_example(), 4, 3, weights=grid_lists(1.0, (3, 0), v)
+        ),
+        "weights[3, 0] = ",
+    ),
+    ("score", lambda s, v: score([0.5, v], 0.1, 0.2), "truth[1] = "),
+]
+
+
 @pytest.mark.parametrize(
-    "where, call, fragment",
-    [
-        ("u", lambda s, v: s.evaluate([0.1, v], [0.5]), "u[1] = "),
-        ("w", lambda s, v: s.evaluate_at([0.5, 0.5], [0.2, v]), "w[1] = "),
-        ("params", lambda s, v: basis_matrix([0.0, 0.2, v], W, 3), "params[2] = "),
-        (
-            "knots",
-            lambda s, v: validate_knots([0, 0, 0, v, 1, 1, 1], 4, 3),
-            "knots[3] = ",
-        ),
-        (
-            "knots_w",
-            lambda s, v: NBSplineSurface(
-                paper_example(), 4, 3, knots_w=[0, 0, 0, v, 1, 1, 1]
-            ),
-            "knots_w[3] = ",
-        ),
-        ("domain", lambda s, v: clamped_knots(4, 3, (0.0, v)), "domain[1] = "),
-        (
-            "membership",
-            lambda s, v: paper_example().replace("truth", 1, 2, v),
-            "truth[1, 2] = ",
-        ),
-        (
-            "coordinate",
-            lambda s, v: paper_example().replace("y", 0, 3, v),
-            "y[0, 3] = ",
-        ),
-        ("point", lambda s, v: NeutrosophicPoint(0.0, v, 0.5, 0.5, 0.5), "y = "),
-        (
-            "net entry",
-            lambda s, v: ControlNet(
-                *(
-                    grid_lists(0.5, (2, 1), v) if f == "falsity" else grid_lists()
-                    for f in FIELDS
-                )
-            ),
-            "falsity[2, 1] = ",
-        ),
-        (
-            "weights",
-            lambda s, v: NBSplineSurface(
-                paper_example(), 4, 3, weights=grid_lists(1.0, (3, 0), v)
-            ),
-            "weights[3, 0] = ",
-        ),
-        ("score", lambda s, v: score([0.5, v], 0.1, 0.2), "truth[1] = "),
-    ],
+    "where, call, fragment, value, shown",
+    [(*entry, *NOT_REAL[k % len(NOT_REAL)]) for k, entry in enumerate(REAL_CALLS)],
+    ids=[entry[0] for entry in REAL_CALLS],
 )
 def test_real_arguments_refuse_non_reals(surface, where, call, fragment, value, shown):
-    message = check(
+    # one non-real per entry point, rotating through the categories (all of them: test_checks)
+    message = refused(
         lambda: call(surface, value), TypeError, fragment, "is not a real number"
     )
     assert shown in message
@@ -173,21 +173,24 @@ INDEX_CALLS = [
 ]
 
 
-@pytest.mark.parametrize("name, call", INDEX_CALLS)
+NOT_INDEX = [True, 1.0, np.float64(2.0), "1", None, Fraction(1, 1), 1.5]
+OUTSIDE = [4, -1, 10**100, -(10**100)]
+
+
 @pytest.mark.parametrize(
-    "value",
-    [True, False, np.True_, 1.0, 1.5, np.float64(2.0), "1", None, Fraction(1, 1)],
+    "name, call, value",
+    [(*c, NOT_INDEX[k % len(NOT_INDEX)]) for k, c in enumerate(INDEX_CALLS)],
 )
 def test_indices_refuse_bools_and_non_integers(surface, name, call, value):
-    net_before = copy.deepcopy(surface.net)
-    check(lambda: call(surface, value), TypeError, f"{name} = ")
-    assert surface.net == net_before
+    refused(lambda: call(surface, value), TypeError, f"{name} = ", unchanged=[surface])
 
 
-@pytest.mark.parametrize("name, call", INDEX_CALLS)
-@pytest.mark.parametrize("value", [4, -1, 10**100, -(10**100)])
+@pytest.mark.parametrize(
+    "name, call, value",
+    [(*c, OUTSIDE[k % len(OUTSIDE)]) for k, c in enumerate(INDEX_CALLS)],
+)
 def test_indices_outside_the_range(surface, name, call, value):
-    check(lambda: call(surface, value), NetIndexError, str(value))
+    refused(lambda: call(surface, value), NetIndexError, str(value), f"0 <= {name} < 4")
 
 
 @pytest.mark.parametrize("value", [np.int64(1), np.uint8(2), 3])
@@ -221,10 +224,16 @@ INTEGER_CALLS = [
 ]
 
 
-@pytest.mark.parametrize("name, call", INTEGER_CALLS)
-@pytest.mark.parametrize("value", [3.0, True, "3", None, 3 + 0j, Fraction(3, 1), [3]])
+NOT_INTEGER = [3.0, True, "3", None, 3 + 0j, Fraction(3, 1), [3]]
+
+
+@pytest.mark.parametrize(
+    "name, call, value",
+    [(*c, NOT_INTEGER[k % len(NOT_INTEGER)]) for k, c in enumerate(INTEGER_CALLS)],
+    ids=[f"{c[0]}-{k}" for k, c in enumerate(INTEGER_CALLS)],
+)
 def test_integer_arguments_refuse_non_integers(name, call, value):
-    check(lambda: call(value), TypeError, f"{name} = ")
+    refused(lambda: call(value), TypeError, f"{name} = ")
 
 
 @pytest.mark.parametrize(
@@ -249,7 +258,7 @@ def test_integer_arguments_refuse_non_integers(name, call, value):
     ],
 )
 def test_integer_arguments_out_of_range(call, fragments):
-    check(call, ValueError, *fragments)
+    refused(call, ValueError, *fragments)
 
 
 # -- 4. membership orders: only ordered, complete statements ----------------------------------------
@@ -284,14 +293,14 @@ TUPLE_ROW = [["<(-16, 16); 0.4, 0.7, 0.2>"]]
     ],
 )
 def test_unordered_or_wrongly_typed_orders(order):
-    check(lambda: ControlNet.from_tuples(TUPLE_ROW, order=order), TypeError, "order")
+    refused(lambda: ControlNet.from_tuples(TUPLE_ROW, order=order), TypeError, "order")
 
 
 @pytest.mark.parametrize(
     "order", ["TF", "TFII", "TFX", "", "T F I F", ("truth", "falsity"), ["t", "f", "f"]]
 )
 def test_incomplete_orders(order):
-    check(
+    refused(
         lambda: ControlNet.from_tuples(TUPLE_ROW, order=order),
         ValueError,
         "order = ",
@@ -319,44 +328,44 @@ def test_every_stated_order_gives_the_same_net(order):
 
 
 # -- 5. knot vectors and the functions that read them ----------------------------------------------
+BAD_KNOTS = [
+    (None, TypeError, ["knots must be a sequence of numbers, got NoneType"]),
+    ("0011", TypeError, ["got str"]),
+    (3, TypeError, ["got int"]),
+    ({0, 1}, TypeError, ["ordered sequence", "set"]),
+    ([[0, 0], [1, 1], 2, 3, 4], ValueError, ["one-dimensional", "knots[0]"]),
+    (np.zeros((3, 3)), ValueError, ["one-dimensional", "(3, 3)"]),
+    ([0, 0, 0, 0.7, 0.5, 1, 1], ValueError, ["knots[4] = 0.5 < knots[3] = 0.7"]),
+    ([0, 0, 0, np.nan, 1, 1, 1], ValueError, ["knots[3] = nan is not finite"]),
+    ([0, 0, 0, np.inf, 1, 1, 1], ValueError, ["knots[3] = inf is not finite"]),
+    ([0, 0, 0, 0, 1, 1, 1], ValueError, ["knot 0.0 is repeated 4 times"]),
+    ([0, 0, 1], ValueError, ["3 knots cannot carry a basis of order 3"]),
+    ([0.5] * 7, ValueError, ["repeated 7 times"]),
+]
+KNOT_CALLS = [
+    ("basis_matrix", lambda kn: basis_matrix([0.5], kn, 3)),
+    ("find_spans", lambda kn: find_spans([0.5], kn, 3)),
+    ("nonzero_basis", lambda kn: nonzero_basis([0.5], kn, 3)),
+    ("parameter_range", lambda kn: parameter_range(kn, 3)),
+    ("greville", lambda kn: greville(kn, 3)),
+    ("support", lambda kn: support(kn, 3, 0)),
+]
+
+
+@pytest.mark.parametrize("knots, exc, fragments", BAD_KNOTS)
+def test_the_knot_rule_refuses_every_kind_of_bad_vector(knots, exc, fragments):
+    # the one rule every reader of a knot vector goes through (nblib.knots)
+    refused(lambda: validate_knots_for_order(knots, 3), exc, *fragments)
+
+
 @pytest.mark.parametrize(
-    "knots, exc, fragments",
-    [
-        (None, TypeError, ["knots must be a sequence of numbers, got NoneType"]),
-        ("0011", TypeError, ["got str"]),
-        (3, TypeError, ["got int"]),
-        ({0, 1}, TypeError, ["ordered sequence", "set"]),
-        ([[0, 0], [1, 1], 2, 3, 4], ValueError, ["one-dimensional", "knots[0]"]),
-        (np.zeros((3, 3)), ValueError, ["one-dimensional", "(3, 3)"]),
-        ([0, 0, 0, 0.7, 0.5, 1, 1], ValueError, ["knots[4] = 0.5 < knots[3] = 0.7"]),
-        ([0, 0, 0, np.nan, 1, 1, 1], ValueError, ["knots[3] = nan is not finite"]),
-        ([0, 0, 0, np.inf, 1, 1, 1], ValueError, ["knots[3] = inf is not finite"]),
-        ([0, 0, 0, 0, 1, 1, 1], ValueError, ["knot 0.0 is repeated 4 times"]),
-        ([0, 0, 1], ValueError, ["3 knots cannot carry a basis of order 3"]),
-        ([0.5] * 7, ValueError, ["repeated 7 times"]),
-    ],
-)
-@pytest.mark.parametrize(
-    "call",
-    [
-        lambda kn: basis_matrix([0.5], kn, 3),
-        lambda kn: find_spans([0.5], kn, 3),
-        lambda kn: nonzero_basis([0.5], kn, 3),
-        lambda kn: parameter_range(kn, 3),
-        lambda kn: greville(kn, 3),
-        lambda kn: support(kn, 3, 0),
-    ],
-    ids=[
-        "basis_matrix",
-        "find_spans",
-        "nonzero_basis",
-        "parameter_range",
-        "greville",
-        "support",
-    ],
+    "call, knots, exc, fragments",
+    [(c[1], *BAD_KNOTS[(3 * k) % len(BAD_KNOTS)]) for k, c in enumerate(KNOT_CALLS)],
+    ids=[c[0] for c in KNOT_CALLS],
 )
 def test_invalid_knot_vectors_everywhere(call, knots, exc, fragments):
-    check(lambda: call(knots), exc, *fragments)
+    # one bad vector per reader, each a different kind
+    refused(lambda: call(knots), exc, *fragments)
 
 
 @pytest.mark.parametrize(
@@ -378,7 +387,7 @@ def test_invalid_knot_vectors_everywhere(call, knots, exc, fragments):
     ],
 )
 def test_knot_vectors_a_float_cannot_carry(knots, order, fragment):
-    check(
+    refused(
         lambda: validate_knots(knots, len(knots) - order, order), ValueError, fragment
     )
 
@@ -402,7 +411,9 @@ def test_knot_vectors_a_float_cannot_carry(knots, order, fragment):
     ],
 )
 def test_bad_tuple_text(text, fragments):
-    check(lambda: ControlNet.from_tuples([[text]], order="TFI"), ValueError, *fragments)
+    refused(
+        lambda: ControlNet.from_tuples([[text]], order="TFI"), ValueError, *fragments
+    )
 
 
 @pytest.mark.parametrize(
@@ -422,7 +433,7 @@ def test_bad_tuple_text(text, fragments):
     ],
 )
 def test_bad_tuple_rows(rows, exc, fragment):
-    check(lambda: ControlNet.from_tuples(rows, order="TFI"), exc, fragment)
+    refused(lambda: ControlNet.from_tuples(rows, order="TFI"), exc, fragment)
 
 
 # -- 7. JSON -----------------------------------------------------------------------------------
@@ -492,12 +503,12 @@ def json_with(**changes):
     ],
 )
 def test_bad_json(text, exc, fragments):
-    check(lambda: ControlNet.from_json(text), exc, *fragments)
+    refused(lambda: ControlNet.from_json(text), exc, *fragments)
 
 
 @pytest.mark.parametrize("text", [42, None, ["{}"]])
 def test_json_text_must_be_text(text):
-    check(lambda: ControlNet.from_json(text), TypeError, "text must be a str")
+    refused(lambda: ControlNet.from_json(text), TypeError, "text must be a str")
 
 
 @pytest.mark.parametrize(
@@ -555,7 +566,7 @@ HEADER = GOOD_CSV.splitlines()[0]
     ],
 )
 def test_bad_csv(text, fragments):
-    check(lambda: ControlNet.from_csv(text), ValueError, *fragments)
+    refused(lambda: ControlNet.from_csv(text), ValueError, *fragments)
 
 
 @pytest.mark.parametrize(
@@ -597,7 +608,7 @@ def test_csv_as_spreadsheets_write_it_is_read(text):
     ],
 )
 def test_integers_too_large_for_a_float(call, exc, fragment):
-    message = check(call, exc, fragment, "too large for a float")
+    message = refused(call, exc, fragment, "too large for a float")
     assert len(message) < 300  # the number is not printed in full
 
 
@@ -629,7 +640,7 @@ def test_large_integers_that_fit_are_read_as_floats(value):
     ],
 )
 def test_overflow_refused_clearly(call, fragment):
-    check(call, ValueError, fragment)
+    refused(call, ValueError, fragment)
 
 
 @pytest.mark.parametrize("scale", [1e300, 1e308, 1.7e308, 1e-300])
@@ -679,7 +690,7 @@ def test_derivative_that_overflows_is_refused():
     net = paper_example()
     big = ControlNet(net.x * 1e307, net.y, net.truth, net.indeterminacy, net.falsity)
     s = NBSplineSurface(big, 4, 3)
-    check(
+    refused(
         lambda: s.evaluate([0.5], [0.5], du=2),
         ValueError,
         "x values overflow the float range",
@@ -692,7 +703,7 @@ def test_fit_over_a_subnormal_box_is_refused(width):
     x = rng.uniform(0, 1, 50) * width
     y = rng.uniform(0, 1, 50)
     t = np.full(50, 0.5)
-    check(
+    refused(
         lambda: nblib.fit_surface(x, y, t, t, t, n_ctrl=3, order=2),
         ValueError,
         "x spans",
@@ -707,7 +718,7 @@ def test_fit_over_a_box_wider_than_a_float_is_refused(lo, hi):
     x = rng.uniform(0, 1, 50)
     x[0], x[1] = lo, hi
     t = np.full(50, 0.5)
-    check(
+    refused(
         lambda: nblib.fit_surface(y, x, t, t, t, n_ctrl=3, order=2),
         ValueError,
         "y spans",
@@ -826,7 +837,7 @@ def test_evaluation_results_are_frozen(surface):
 )
 def test_bad_provenance(provenance, exc, fragment):
     arrays = {f: np.full((4, 4), 0.5) for f in FIELDS}
-    check(lambda: ControlNet(**arrays, provenance=provenance), exc, fragment)
+    refused(lambda: ControlNet(**arrays, provenance=provenance), exc, fragment)
 
 
 # -- 12. sizes that would only exhaust memory are refused before allocating ------------------------
@@ -852,7 +863,7 @@ def test_bad_provenance(provenance, exc, fragment):
     ],
 )
 def test_sizes_that_would_exhaust_memory(call, fragment):
-    check(call, ValueError, fragment)
+    refused(call, ValueError, fragment)
 
 
 # -- 13. the caller's input is never changed --------------------------------------------------------
@@ -872,30 +883,29 @@ def test_refused_input_is_left_as_it_was(bad):
 
 
 # -- 14. objects of the wrong kind where a surface or a symbol is expected --------------------------
-@pytest.mark.parametrize("thing", [None, paper_example(), "surface", {"truth": 1}])
-@pytest.mark.parametrize(
-    "call",
-    [
-        lambda s: nblib.score_surface(s, [0.5], [0.5]),
-        lambda s: nblib.rank_regions(s, 2),
+NOT_SURFACES = [None, paper_example(), "surface", {"truth": 1}]
+SURFACE_CALLS = [
+    ("score_surface", lambda s: nblib.score_surface(s, [0.5], [0.5])),
+    ("rank_regions", lambda s: nblib.rank_regions(s, 2)),
+    (
+        "surface_polynomials",
         lambda s: nblib.surface_polynomials(
             s, "truth", *__import__("sympy").symbols("u w")
         ),
-        lambda s: nblib.rational_field(s, [[1.0]], [0.5], [0.5]),
-        lambda s: NBSplineSurface(
-            getattr(s, "x", s), 2, 2
-        ),  # a net's x array is not a net
-    ],
-    ids=[
-        "score_surface",
-        "rank_regions",
-        "surface_polynomials",
-        "rational_field",
-        "NBSplineSurface",
-    ],
+    ),
+    ("rational_field", lambda s: nblib.rational_field(s, [[1.0]], [0.5], [0.5])),
+    # a net's x array is not a net
+    ("NBSplineSurface", lambda s: NBSplineSurface(getattr(s, "x", s), 2, 2)),
+]
+
+
+@pytest.mark.parametrize(
+    "call, thing",
+    [(c[1], NOT_SURFACES[k % len(NOT_SURFACES)]) for k, c in enumerate(SURFACE_CALLS)],
+    ids=[c[0] for c in SURFACE_CALLS],
 )
 def test_a_surface_argument_must_be_a_surface(call, thing):
-    check(lambda: call(thing), TypeError, "must be a")
+    refused(lambda: call(thing), TypeError, "must be a")
 
 
 # -- 15. array-likes: masks are not values, dtypes must be real ------------------------------------
@@ -922,7 +932,7 @@ def test_a_surface_argument_must_be_a_surface(call, thing):
     ],
 )
 def test_array_likes_that_are_not_real_parameters(params, exc, fragment):
-    check(lambda: basis_matrix(params, W, 3), exc, fragment)
+    refused(lambda: basis_matrix(params, W, 3), exc, fragment)
 
 
 class _ArrayLike:
@@ -940,13 +950,13 @@ def test_array_likes_are_judged_by_their_dtype():
     np.testing.assert_array_equal(
         basis_matrix(_ArrayLike([0.0, 0.25, 1.0]), W, 3), expected
     )
-    check(
+    refused(
         lambda: basis_matrix(_ArrayLike([True, False]), W, 3),
         TypeError,
         "params[0] = ",
         "(bool)",
     )
-    check(
+    refused(
         lambda: basis_matrix(_ArrayLike(["0.5"]), W, 3), TypeError, "params[0] = '0.5'"
     )
     assert basis_matrix(np.ma.masked_array([0.5, 0.7]), W, 3).shape == (
@@ -977,7 +987,7 @@ def test_array_likes_are_judged_by_their_dtype():
     ],
 )
 def test_errors_name_the_argument_the_caller_gave(fitted, call, fragment):
-    message = check(
+    message = refused(
         lambda: call(fitted),
         ValueError if "real number" not in fragment else TypeError,
         fragment,
@@ -1011,4 +1021,4 @@ def test_interpolation_of_huge_or_tiny_coordinates_uses_the_same_parameters(scal
 def test_averaged_knots_inputs(params, order, exc, fragment):
     from nblib.interpolate import averaged_knots
 
-    check(lambda: averaged_knots(params, order), exc, fragment)
+    refused(lambda: averaged_knots(params, order), exc, fragment)

@@ -18,6 +18,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
+from conftest import refused, state_of
 from scipy.interpolate import BSpline
 
 from nblib import ControlPolygon, NBSplineCurve, NBSplineSurface, de_boor, paper_example
@@ -37,52 +38,6 @@ def _polygon(n=4):
     )
 
 
-def _state(obj):
-    """A deep, comparable picture of an object or an input (arrays by bytes, curves by their parts)."""
-    if isinstance(obj, NBSplineCurve):
-        return (
-            "curve",
-            _state(obj.polygon),
-            obj.order,
-            _state(obj.knots),
-            _state(obj.weights),
-        )
-    if isinstance(obj, ControlPolygon):
-        return ("polygon", obj.to_json())
-    if isinstance(obj, NBSplineSurface):
-        return (
-            "surface",
-            obj.net.to_json(),
-            _state(obj.knots_u),
-            _state(obj.knots_w),
-            _state(obj.weights),
-        )
-    if isinstance(obj, np.ndarray):
-        return (
-            "array",
-            obj.dtype.str,
-            obj.shape,
-            obj.tobytes() if obj.dtype != object else repr(obj.tolist()),
-        )
-    if isinstance(obj, dict):
-        return ("dict", tuple((k, _state(v)) for k, v in obj.items()))
-    if isinstance(obj, (list, tuple)):
-        return (type(obj).__name__, tuple(_state(v) for v in obj))
-    return ("value", repr(obj))
-
-
-def _refused(call, inputs, exc_type, *fragments):
-    """``call()`` raises exactly ``exc_type`` naming every fragment, and leaves ``inputs`` unchanged."""
-    before = [_state(v) for v in inputs]
-    with pytest.raises(Exception) as info:
-        call()
-    assert type(info.value) is exc_type, f"{type(info.value).__name__}: {info.value}"
-    message = str(info.value)
-    for fragment in fragments:
-        assert fragment in message, f"{fragment!r} not in {message!r}"
-    assert [_state(v) for v in inputs] == before, "the call changed its inputs"
-
-
 # -- silent wrong results --------------------------------------------------------------------------
 TINY_RATIOS = [
     ([5e-324, 1, 1, 1], "weights[0] = 5e-324"),
@@ -96,30 +51,30 @@ TINY_RATIOS = [
 def test_a_weight_ratio_that_cannot_be_evaluated_is_refused(weights, named):
     poly = _polygon()
     w = list(weights)
-    _refused(
+    refused(
         lambda: NBSplineCurve(poly, 3, weights=w),
-        [poly, w],
         ValueError,
         named,
         "times the largest weight",
+        unchanged=[poly, w],
     )
-    _refused(
+    refused(
         lambda: insert_knot(
             [0, 0, 0, 0.5, 1, 1, 1], 3, poly.as_array(), 0.25, weights=w
         ),
-        [w],
         ValueError,
         named,
+        unchanged=[w],
     )
     # the surface refuses the same ratio with the same words (the weights as the first row of its net)
     net_w = np.ones((4, 4))
     net_w[0] = weights
-    _refused(
+    refused(
         lambda: NBSplineSurface(paper_example(), 4, 3, weights=net_w),
-        [net_w],
         ValueError,
         named.replace("[", "[0, ").replace("weights[0, 0]", "weights[0, 0]"),
         "times the largest weight",
+        unchanged=[net_w],
     )
 
 
@@ -155,13 +110,13 @@ EXACT_DISORDER = [
 def test_exact_knots_out_of_order_are_refused(name, call):
     assert float(A) == float(B) and A > B
     knots, P = [0, 0, 0, A, B, 1, 1, 1], [0, 1, 2, 3, 4]
-    _refused(
+    refused(
         lambda: call(knots, P),
-        [knots, P],
         ValueError,
         "knots must be non-decreasing",
         "knots[4] = 1/3",
         "knots[3] = ",
+        unchanged=[knots, P],
     )
 
 
@@ -197,7 +152,12 @@ JSON_CASES = [
 def test_polygon_json_refuses_what_the_net_refuses(old, new, named):
     poly = _polygon()
     text = _json_with(poly, old, new)
-    _refused(lambda: ControlPolygon.from_json(text), [poly, text], ValueError, named)
+    refused(
+        lambda: ControlPolygon.from_json(text),
+        ValueError,
+        named,
+        unchanged=[poly, text],
+    )
 
 
 PROVENANCE = [
@@ -254,19 +214,24 @@ BAD_VALUES = [
 )
 def test_refine_refuses_values_that_are_not_a_sequence_of_numbers(values, exc, named):
     curve = NBSplineCurve(_polygon(), 3)
-    _refused(lambda: curve.refine(values), [curve, values], exc, named)
-    _refused(lambda: refine([0, 0, 1, 1], 2, [0.0, 1.0], values), [values], exc, named)
+    refused(lambda: curve.refine(values), exc, named, unchanged=[curve, values])
+    refused(
+        lambda: refine([0, 0, 1, 1], 2, [0.0, 1.0], values),
+        exc,
+        named,
+        unchanged=[values],
+    )
 
 
 @pytest.mark.parametrize("keep_range", ["no", "", 1, 0.0, None, np.array([True])])
 def test_elevate_degree_keep_range_must_be_a_bool(keep_range):
     knots, P = [0, 0, 1, 1], [0.0, 1.0]
-    _refused(
+    refused(
         lambda: elevate_degree(knots, 2, P, keep_range=keep_range),
-        [knots, P],
         TypeError,
         f"keep_range = {keep_range!r}",
         "expected True or False",
+        unchanged=[knots, P],
     )
 
 
@@ -297,7 +262,7 @@ BOOLS = [
 @pytest.mark.parametrize("call, exc, named", BOOLS)
 def test_bools_are_refused_where_numbers_are_expected(call, exc, named):
     curve = NBSplineCurve(_polygon(), 3)
-    _refused(lambda: call(curve), [curve], exc, named)
+    refused(lambda: call(curve), exc, named, unchanged=[curve])
 
 
 # -- NaN or inf from finite input --------------------------------------------------------------------
@@ -373,22 +338,26 @@ def test_a_derivative_beyond_the_float_range_is_refused(x, order, knots, derivat
     curve = NBSplineCurve(_huge_polygon(x), order, knots)
     lo, hi = curve.range
     t = [lo, (lo + hi) / 2]
-    _refused(
+    refused(
         lambda: curve.evaluate(t, derivative=derivative),
-        [curve, t],
         ValueError,
         "evaluate: the x values",
         "overflow the float range",
+        unchanged=[curve, t],
     )
     if derivative == 1:
-        _refused(
-            curve.hodograph, [curve], ValueError, "hodograph: the x values", "overflow"
+        refused(
+            curve.hodograph,
+            ValueError,
+            "hodograph: the x values",
+            "overflow",
+            unchanged=[curve],
         )
-        _refused(
+        refused(
             lambda: hodograph(curve.knots, order, np.asarray(x)),
-            [x],
             ValueError,
             "overflow the float range",
+            unchanged=[x],
         )
 
 
@@ -458,7 +427,7 @@ def _objects():
 
 def _same(a, b):
     if isinstance(a, NBSplineCurve):
-        return _state(a) == _state(b)
+        return state_of(a) == state_of(b)
     if isinstance(a, ControlPolygon):
         return a == b and a.to_json() == b.to_json()
     names = a.__dataclass_fields__
@@ -467,7 +436,7 @@ def _same(a, b):
         return dict(v) if isinstance(v, types.MappingProxyType) else v
 
     return all(
-        _state(plain(getattr(a, n))) == _state(plain(getattr(b, n))) for n in names
+        state_of(plain(getattr(a, n))) == state_of(plain(getattr(b, n))) for n in names
     )
 
 
@@ -568,7 +537,7 @@ def test_messages_name_the_callers_argument(call, exc, named):
         NBSplineCurve(_polygon(), 3),
         NBSplineSurface(paper_example(), 4, 3),
     )
-    _refused(lambda: call(curve, surface), [curve, surface], exc, named)
+    refused(lambda: call(curve, surface), exc, named, unchanged=[curve, surface])
 
 
 # -- requests that grow without bound ---------------------------------------------------------------------
@@ -599,7 +568,7 @@ GROWTH = [
 @pytest.mark.parametrize("call, exc, named", GROWTH)
 def test_runaway_requests_are_refused_before_the_work(call, exc, named):
     curve = NBSplineCurve(_polygon(), 3)
-    _refused(lambda: call(curve), [curve], exc, named)
+    refused(lambda: call(curve), exc, named, unchanged=[curve])
 
 
 def test_many_knots_at_once_equal_the_one_by_one_insertion():
