@@ -26,14 +26,18 @@ ValueError: assignment destination is read-only
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
+from typing import Any, ClassVar, TypeVar
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ._frozen import Frozen, adopt, frozen
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES
 
 __all__ = ["CurvePoints", "SurfaceGrid", "SurfacePoints", "MembershipPoints"]
+
+_V = TypeVar("_V", bound="_Values")
 
 
 class _Values(Frozen, Mapping):
@@ -49,9 +53,10 @@ class _Values(Frozen, Mapping):
 
     __slots__ = ()
     _NAMES: tuple[str, ...] = FIELDS
+    __dataclass_fields__: ClassVar[dict[str, Any]]  # set by @frozen on the subclasses
 
     @classmethod
-    def _adopt(cls, **fields):
+    def _adopt(cls: type[_V], **fields: NDArray[Any]) -> _V:
         """The result over arrays the library has just made and holds nowhere else (no copy)."""
         if set(fields) != set(cls.__dataclass_fields__):
             raise TypeError(
@@ -62,15 +67,15 @@ class _Values(Frozen, Mapping):
             object.__setattr__(obj, name, adopt(value))
         return obj
 
-    def __getitem__(self, name):
+    def __getitem__(self, name: str) -> NDArray[np.float64]:
         if name not in self._NAMES:
             raise KeyError(f"{name!r}; expected one of {self._NAMES}")
         return getattr(self, name)
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[str]:
         return iter(self._NAMES)
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self._NAMES)
 
     __eq__ = object.__eq__
@@ -89,12 +94,12 @@ class CurvePoints(_Values):
     leave [0, 1]).
     """
 
-    t: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
+    t: NDArray[np.float64]
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    truth: NDArray[np.float64]
+    indeterminacy: NDArray[np.float64]
+    falsity: NDArray[np.float64]
 
 
 @frozen(eq=False)
@@ -109,26 +114,26 @@ class SurfaceGrid(_Values):
     (['x', 'y', 'truth', 'indeterminacy', 'falsity'], True)
     """
 
-    u: np.ndarray
-    w: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
+    u: NDArray[np.float64]
+    w: NDArray[np.float64]
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    truth: NDArray[np.float64]
+    indeterminacy: NDArray[np.float64]
+    falsity: NDArray[np.float64]
 
 
 @frozen(eq=False)
 class SurfacePoints(_Values):
     """Surface values at paired parameters ``(u[a], w[a])``; every array has shape ``(len(u),)``."""
 
-    u: np.ndarray
-    w: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
+    u: NDArray[np.float64]
+    w: NDArray[np.float64]
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    truth: NDArray[np.float64]
+    indeterminacy: NDArray[np.float64]
+    falsity: NDArray[np.float64]
 
 
 @frozen(eq=False)
@@ -137,8 +142,8 @@ class MembershipPoints(_Values):
 
     _NAMES = MEMBERSHIP_NAMES
 
-    x: np.ndarray
-    y: np.ndarray
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    truth: NDArray[np.float64]
+    indeterminacy: NDArray[np.float64]
+    falsity: NDArray[np.float64]

@@ -7,7 +7,7 @@ the explorer in :mod:`nblib.widgets` only draws what it returns.
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks
 from . import knots as _knots
@@ -187,7 +187,9 @@ def basis_state(
     )
 
 
-def _custom_knots(order, n_ctrl, interior):
+def _custom_knots(
+    order: int, n_ctrl: int, interior: ArrayLike | None
+) -> NDArray[np.float64]:
     """Clamped ends at 0 and 1 around the checked ``interior`` knots (named as the caller gave them)."""
     n_inner = n_ctrl - order
     if interior is None:

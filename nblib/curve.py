@@ -478,17 +478,19 @@ class Hodograph(Frozen):
     def evaluate(self, t: ArrayLike) -> CurvePoints:
         """The derivative ``C'(t)`` of every field, as :class:`CurvePoints`."""
         knots = np.asarray(self.knots, dtype=np.float64)
-        t = _spline.params(t, "t", *parameter_range(knots, self.order))
+        params: NDArray[np.float64] = _spline.params(
+            t, "t", *parameter_range(knots, self.order)
+        )
         control = np.stack([self.control[f] for f in FIELDS], axis=1)
         e = _spline.scale_exponent(
             control
         )  # exact power-of-two scaling near the largest float
         with np.errstate(over="ignore", invalid="ignore"):
             values = np.ldexp(
-                _spline.evaluate(t, knots, self.order, np.ldexp(control, -e)), e
+                _spline.evaluate(params, knots, self.order, np.ldexp(control, -e)), e
             )
         _check_finite(values, "Hodograph.evaluate")
-        return CurvePoints._adopt(t=t, **dict(zip(FIELDS, values)))
+        return CurvePoints._adopt(t=params, **dict(zip(FIELDS, values)))
 
 
 def _check_finite(values: NDArray[np.float64], where: str) -> None:
