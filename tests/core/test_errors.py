@@ -2,7 +2,8 @@
 
 Each case lists the exception type and fragments that must appear in the
 message (plain substrings: the offending name/index, its value, or what was
-expected).
+expected).  The generic checks meet every category of bad value in
+test_checks.py; an entry point here gets one bad value per kind of check.
 """
 
 import copy
@@ -10,7 +11,7 @@ import json
 
 import numpy as np
 import pytest
-from conftest import FIELDS, simple_net
+from conftest import FIELDS, refused, simple_net
 
 from nblib import (
     ControlNet,
@@ -31,16 +32,6 @@ W = [0, 0, 0, 0.5, 1, 1, 1]  # the example's w knots (order 3, four points)
 OK = np.full((4, 4), 0.5)
 
 
-def check(call, exc_type, *fragments):
-    with pytest.raises(exc_type) as info:
-        call()
-    assert type(info.value) is exc_type, f"{type(info.value).__name__}: {info.value}"
-    message = str(info.value)
-    for fragment in fragments:
-        assert fragment in message, f"{fragment!r} not in {message!r}"
-    return message
-
-
 def with_entry(value, i=2, j=1):
     """A nested list of 0.5 with one entry replaced (lists keep non-float values as they are)."""
     rows = [[0.5] * 4 for _ in range(4)]
@@ -49,51 +40,58 @@ def with_entry(value, i=2, j=1):
 
 
 # -- ControlNet constructor ------------------------------------------------------
-@pytest.mark.parametrize("name", ["truth", "indeterminacy", "falsity"])
+BAD_MEMBERSHIPS = [
+    (1.2, ValueError, ["[2, 1] = 1.2 is outside [0, 1]"]),
+    (-0.1, ValueError, ["[2, 1] = -0.1 is outside [0, 1]"]),
+    (
+        1.0000000000000002,
+        ValueError,
+        ["[2, 1] = 1.0000000000000002 is outside [0, 1]"],
+    ),
+    (float("nan"), ValueError, ["[2, 1] = nan is not finite"]),
+    (float("inf"), ValueError, ["[2, 1] = inf is not finite"]),
+    (-float("inf"), ValueError, ["[2, 1] = -inf is not finite"]),
+    ("0.5", TypeError, ["[2, 1] = '0.5' is not a real number"]),
+    (None, TypeError, ["[2, 1] = None is not a real number"]),
+    (True, TypeError, ["[2, 1] = True is not a real number"]),
+    (np.bool_(False), TypeError, ["[2, 1] =", "is not a real number"]),
+    (0.5 + 0j, TypeError, ["[2, 1] =", "is not a real number"]),
+]
+
+
 @pytest.mark.parametrize(
-    "value, exc_type, fragments",
+    "name, value, exc_type, fragments",
     [
-        (1.2, ValueError, ["[2, 1] = 1.2 is outside [0, 1]"]),
-        (-0.1, ValueError, ["[2, 1] = -0.1 is outside [0, 1]"]),
-        (
-            1.0000000000000002,
-            ValueError,
-            ["[2, 1] = 1.0000000000000002 is outside [0, 1]"],
-        ),
-        (float("nan"), ValueError, ["[2, 1] = nan is not finite"]),
-        (float("inf"), ValueError, ["[2, 1] = inf is not finite"]),
-        (-float("inf"), ValueError, ["[2, 1] = -inf is not finite"]),
-        ("0.5", TypeError, ["[2, 1] = '0.5' is not a real number"]),
-        (None, TypeError, ["[2, 1] = None is not a real number"]),
-        (True, TypeError, ["[2, 1] = True is not a real number"]),
-        (np.bool_(False), TypeError, ["[2, 1] =", "is not a real number"]),
-        (0.5 + 0j, TypeError, ["[2, 1] =", "is not a real number"]),
+        (name, *BAD_MEMBERSHIPS[k * 4 % len(BAD_MEMBERSHIPS)])
+        for k, name in enumerate(["truth", "indeterminacy", "falsity"])
     ],
 )
 def test_bad_membership_entry(name, value, exc_type, fragments):
     arrays = {f: OK.copy() for f in FIELDS}
     arrays[name] = with_entry(value)
-    snapshot = copy.deepcopy(arrays)
-    check(lambda: ControlNet(**arrays), exc_type, name, *fragments)
-    for f in FIELDS:  # the caller's input is untouched
-        assert repr(arrays[f]) == repr(snapshot[f])
+    # the caller's input is untouched
+    refused(
+        lambda: ControlNet(**arrays), exc_type, name, *fragments, unchanged=[arrays]
+    )
 
 
-@pytest.mark.parametrize("name", ["x", "y"])
+BAD_COORDINATES = [
+    (float("nan"), ValueError, "[2, 1] = nan is not finite"),
+    (float("inf"), ValueError, "[2, 1] = inf is not finite"),
+    ("a", TypeError, "[2, 1] = 'a' is not a real number"),
+    (False, TypeError, "[2, 1] = False is not a real number"),
+    ([1, 2], ValueError, "is ragged"),
+]
+
+
 @pytest.mark.parametrize(
-    "value, exc_type, fragment",
-    [
-        (float("nan"), ValueError, "[2, 1] = nan is not finite"),
-        (float("inf"), ValueError, "[2, 1] = inf is not finite"),
-        ("a", TypeError, "[2, 1] = 'a' is not a real number"),
-        (False, TypeError, "[2, 1] = False is not a real number"),
-        ([1, 2], ValueError, "is ragged"),
-    ],
+    "name, value, exc_type, fragment",
+    [("x", *BAD_COORDINATES[0]), ("y", *BAD_COORDINATES[4])],
 )
 def test_bad_coordinate_entry(name, value, exc_type, fragment):
     arrays = {f: OK.copy() for f in FIELDS}
     arrays[name] = with_entry(value)
-    check(lambda: ControlNet(**arrays), exc_type, name, fragment)
+    refused(lambda: ControlNet(**arrays), exc_type, name, fragment)
 
 
 def test_coordinates_may_be_any_finite_value():
@@ -139,31 +137,31 @@ def test_coordinates_may_be_any_finite_value():
 )
 def test_bad_shapes_and_dtypes(arrays, exc_type, fragments):
     full = {f: OK.copy() for f in FIELDS} | arrays
-    check(lambda: ControlNet(**full), exc_type, *fragments)
+    refused(lambda: ControlNet(**full), exc_type, *fragments)
 
 
 def test_bad_provenance():
     base = {f: OK.copy() for f in FIELDS}
     labels = {f: np.full((4, 4), "printed", dtype=object) for f in FIELDS}
-    check(
+    refused(
         lambda: ControlNet(**base, provenance={**labels, "colour": labels["x"]}),
         ValueError,
         "'colour'",
     )
     bad = {**labels, "truth": labels["truth"].copy()}
     bad["truth"][1, 3] = "guessed"
-    check(
+    refused(
         lambda: ControlNet(**base, provenance=bad),
         ValueError,
         "provenance['truth'][1, 3] = 'guessed'",
     )
-    check(
+    refused(
         lambda: ControlNet(**base, provenance={"x": labels["x"]}),
         ValueError,
         "missing fields",
         "'falsity'",
     )
-    check(
+    refused(
         lambda: ControlNet(**base, provenance={**labels, "y": labels["y"][:2]}),
         ValueError,
         "provenance['y']",
@@ -205,7 +203,7 @@ def test_bad_provenance():
 def test_failed_replace_changes_nothing(args, exc_type, fragments):
     net = paper_example()
     before = ControlNet.from_json(net.to_json())
-    check(lambda: net.replace(*args), exc_type, *fragments)
+    refused(lambda: net.replace(*args), exc_type, *fragments)
     assert net == before
     assert all(not net.field(f).flags.writeable for f in FIELDS)
 
@@ -265,12 +263,12 @@ def test_failed_replace_changes_nothing(args, exc_type, fragments):
     ],
 )
 def test_bad_tuples(rows, exc_type, fragments):
-    check(lambda: ControlNet.from_tuples(rows, order="TFI"), exc_type, *fragments)
+    refused(lambda: ControlNet.from_tuples(rows, order="TFI"), exc_type, *fragments)
 
 
 @pytest.mark.parametrize("order", ["TTF", "TF", "TIFX", "abc", ("truth", "falsity")])
 def test_bad_tuple_order(order):
-    check(
+    refused(
         lambda: ControlNet.from_tuples([["<(1, 2); 0.4, 0.7, 0.1>"]], order=order),
         ValueError,
         f"order = {order!r}",
@@ -279,22 +277,22 @@ def test_bad_tuple_order(order):
 
 def test_bad_points():
     p = NeutrosophicPoint(0, 0, truth=1, indeterminacy=0, falsity=0)
-    check(
+    refused(
         lambda: ControlNet.from_points([p] * 3, (2, 2)),
         ValueError,
         "got 3 points for a net of shape (2, 2); expected 4",
     )
-    check(
+    refused(
         lambda: ControlNet.from_points([p, 5, p, p], (2, 2)), TypeError, "points[1] = 5"
     )
     good = {"x": 0, "y": 0, "truth": 1, "indeterminacy": 0, "falsity": 0}
     short = {k: v for k, v in good.items() if k != "falsity"}
-    check(
+    refused(
         lambda: ControlNet.from_points([good, good, short, good], (2, 2)),
         ValueError,
         "points[2] lacks ['falsity']",
     )
-    check(
+    refused(
         lambda: ControlNet.from_points(
             [good, good, good, good | {"truth": 1.5}], (2, 2)
         ),
@@ -302,17 +300,17 @@ def test_bad_points():
         "points[3] (P[1, 1])",
         "truth = 1.5 is outside [0, 1]",
     )
-    check(
+    refused(
         lambda: NeutrosophicPoint(0, 0, truth=0.5, indeterminacy=0.5, falsity=-0.1),
         ValueError,
         "falsity = -0.1",
     )
-    check(
+    refused(
         lambda: NeutrosophicPoint("a", 0, truth=0.5, indeterminacy=0.5, falsity=0.1),
         TypeError,
         "x = 'a'",
     )
-    check(
+    refused(
         lambda: NeutrosophicPoint(
             0, float("nan"), truth=0.5, indeterminacy=0.5, falsity=0.1
         ),
@@ -377,7 +375,7 @@ def _doc():
     ],
 )
 def test_bad_json(edit, exc_type, fragments):
-    check(lambda: ControlNet.from_json(edit(_doc())), exc_type, *fragments)
+    refused(lambda: ControlNet.from_json(edit(_doc())), exc_type, *fragments)
 
 
 def _csv_lines():
@@ -433,7 +431,7 @@ def _set_cell(line, column, value):
     ],
 )
 def test_bad_csv(edit, exc_type, fragments):
-    check(
+    refused(
         lambda: ControlNet.from_csv("\n".join(edit(_csv_lines())) + "\n"),
         exc_type,
         *fragments,
@@ -442,15 +440,15 @@ def test_bad_csv(edit, exc_type, fragments):
 
 def test_bad_field_point_and_variant():
     net = simple_net()
-    check(lambda: net.field("T"), ValueError, "field = 'T'")
-    check(lambda: net.point(5, 0), NetIndexError, "P[5, 0]")
+    refused(lambda: net.field("T"), ValueError, "field = 'T'")
+    refused(lambda: net.point(5, 0), NetIndexError, "P[5, 0]")
     for caught in (
         ValueError,
         IndexError,
     ):  # code catching either kind of input error catches it
         with pytest.raises(caught):
             net.replace("truth", 0, 9, 0.5)
-    check(
+    refused(
         lambda: paper_example("printed"), ValueError, "variant = 'printed'", "printed-y"
     )
 
@@ -550,40 +548,47 @@ def test_bad_field_point_and_variant():
 )
 def test_bad_knots(knots, n_ctrl, order, exc_type, fragments):
     snapshot = copy.deepcopy(knots)
-    check(lambda: validate_knots(knots, n_ctrl, order), exc_type, *fragments)
+    refused(lambda: validate_knots(knots, n_ctrl, order), exc_type, *fragments)
     assert repr(knots) == repr(snapshot)  # the caller's knots are untouched
 
 
-@pytest.mark.parametrize("maker", [clamped_knots, uniform_knots])
+BAD_REQUESTS = [
+    ((4, 0), ValueError, ["order = 0"]),
+    (
+        (4, 5),
+        ValueError,
+        ["order = 5 is larger than the number of control points n_ctrl = 4"],
+    ),
+    ((0, 1), ValueError, ["n_ctrl = 0"]),
+    ((4.0, 3), TypeError, ["n_ctrl = 4.0 (float) is not an integer"]),
+    ((4, 3, (1, 0)), ValueError, ["domain = (1.0, 0.0)", "start < end"]),
+    ((4, 3, (0, 0)), ValueError, ["domain = (0.0, 0.0)"]),
+    ((4, 3, (0, np.inf)), ValueError, ["domain[1] = inf is not finite"]),
+    ((4, 3, 5), TypeError, ["domain must be a pair", "got 5"]),
+    ((4, 3, ("a", 1)), TypeError, ["domain[0] = 'a' is not a real number"]),
+]
+
+
+@pytest.mark.parametrize("args, exc_type, fragments", BAD_REQUESTS)
+def test_bad_knot_vector_requests(args, exc_type, fragments):
+    refused(lambda: clamped_knots(*args), exc_type, *fragments)
+
+
 @pytest.mark.parametrize(
-    "args, exc_type, fragments",
-    [
-        ((4, 0), ValueError, ["order = 0"]),
-        (
-            (4, 5),
-            ValueError,
-            ["order = 5 is larger than the number of control points n_ctrl = 4"],
-        ),
-        ((0, 1), ValueError, ["n_ctrl = 0"]),
-        ((4.0, 3), TypeError, ["n_ctrl = 4.0 (float) is not an integer"]),
-        ((4, 3, (1, 0)), ValueError, ["domain = (1.0, 0.0)", "start < end"]),
-        ((4, 3, (0, 0)), ValueError, ["domain = (0.0, 0.0)"]),
-        ((4, 3, (0, np.inf)), ValueError, ["domain[1] = inf is not finite"]),
-        ((4, 3, 5), TypeError, ["domain must be a pair", "got 5"]),
-        ((4, 3, ("a", 1)), TypeError, ["domain[0] = 'a' is not a real number"]),
-    ],
+    "args, exc_type, fragments", [BAD_REQUESTS[1], BAD_REQUESTS[6]]
 )
-def test_bad_knot_vector_requests(maker, args, exc_type, fragments):
-    check(lambda: maker(*args), exc_type, *fragments)
+def test_uniform_knots_goes_through_the_same_checks(args, exc_type, fragments):
+    # one order and one domain: the checks uniform_knots shares with clamped_knots
+    refused(lambda: uniform_knots(*args), exc_type, *fragments)
 
 
 def test_validate_order_messages():
-    check(
+    refused(
         lambda: validate_order(5, 4),
         ValueError,
         "order = 5 is larger than the number of control points n_ctrl = 4",
     )
-    check(lambda: validate_order(0, 4, name="order_w"), ValueError, "order_w = 0")
+    refused(lambda: validate_order(0, 4, name="order_w"), ValueError, "order_w = 0")
 
 
 # -- parameters and derivatives ------------------------------------------------------------
@@ -611,7 +616,7 @@ def test_validate_order_messages():
     ],
 )
 def test_bad_params(params, exc_type, fragments):
-    check(lambda: basis_matrix(params, W, 3), exc_type, *fragments)
+    refused(lambda: basis_matrix(params, W, 3), exc_type, *fragments)
 
 
 @pytest.mark.parametrize(
@@ -628,7 +633,7 @@ def test_bad_params(params, exc_type, fragments):
     ],
 )
 def test_bad_derivative_order(derivative, exc_type, fragments):
-    check(
+    refused(
         lambda: basis_matrix([0.5], W, 3, derivative=derivative), exc_type, *fragments
     )
 
@@ -654,15 +659,15 @@ def test_bad_derivative_order(derivative, exc_type, fragments):
     ],
 )
 def test_bad_basis_request(knots, order, exc_type, fragments):
-    check(lambda: basis_matrix([0.5], knots, order), exc_type, *fragments)
+    refused(lambda: basis_matrix([0.5], knots, order), exc_type, *fragments)
 
 
 def test_bad_span_and_support_requests():
-    check(lambda: find_spans([2.0], W, 3), ValueError, "params[0] = 2.0 is outside")
-    check(lambda: support(W, 3, 4), NetIndexError, "i = 4", "0 <= i < 4")
-    check(lambda: support(W, 3, -1), NetIndexError, "i = -1")
-    check(lambda: support(W, 3, 1.0), TypeError, "i = 1.0", "not an integer index")
-    check(lambda: support(W, 3, True), TypeError, "i = True", "bool")
+    refused(lambda: find_spans([2.0], W, 3), ValueError, "params[0] = 2.0 is outside")
+    refused(lambda: support(W, 3, 4), NetIndexError, "i = 4", "0 <= i < 4")
+    refused(lambda: support(W, 3, -1), NetIndexError, "i = -1")
+    refused(lambda: support(W, 3, 1.0), TypeError, "i = 1.0", "not an integer index")
+    refused(lambda: support(W, 3, True), TypeError, "i = True", "bool")
 
 
 # -- the surface --------------------------------------------------------------------------
@@ -746,12 +751,12 @@ def net():
 def test_bad_surface_definition(net, kwargs, exc_type, fragments):
     before = ControlNet.from_json(net.to_json())
     args = {"order_u": 4, "order_w": 3} | kwargs
-    check(lambda: NBSplineSurface(net, **args), exc_type, *fragments)
+    refused(lambda: NBSplineSurface(net, **args), exc_type, *fragments)
     assert net == before
 
 
 def test_bad_net_type():
-    check(
+    refused(
         lambda: NBSplineSurface({"x": 1}, 2, 2),
         TypeError,
         "net must be a ControlNet, got dict",
@@ -801,12 +806,12 @@ def test_bad_net_type():
 )
 def test_bad_evaluation(net, call, exc_type, fragments):
     surface = NBSplineSurface(net, 4, 3)
-    check(lambda: call(surface), exc_type, *fragments)
+    refused(lambda: call(surface), exc_type, *fragments)
 
 
 def test_rational_surface_has_no_derivatives(net):
     surface = NBSplineSurface(net, 4, 3, weights=np.arange(1, 17).reshape(4, 4))
-    check(
+    refused(
         lambda: surface.evaluate([0.5], [0.5], du=1),
         ValueError,
         "derivatives of a rational",
@@ -819,20 +824,22 @@ def test_bad_symbolic_input():
     sympy = pytest.importorskip("sympy")
     from nblib.symbolic import exact_knots, surface_polynomials, to_rational
 
-    check(
+    refused(
         lambda: to_rational(True), TypeError, "value = True is not a real number (bool)"
     )
-    check(lambda: to_rational("0.5", "knots[2]"), TypeError, "knots[2] = '0.5'")
-    check(lambda: to_rational(float("inf")), ValueError, "value = inf is not finite")
-    check(lambda: to_rational(float("nan"), "P[1, 2]"), ValueError, "P[1, 2] = nan")
-    check(
+    refused(lambda: to_rational("0.5", "knots[2]"), TypeError, "knots[2] = '0.5'")
+    refused(lambda: to_rational(float("inf")), ValueError, "value = inf is not finite")
+    refused(lambda: to_rational(float("nan"), "P[1, 2]"), ValueError, "P[1, 2] = nan")
+    refused(
         lambda: exact_knots([0, 0, 0, 0.7, 0.5, 1, 1], 3),
         ValueError,
         "knots[4] = 0.5 < knots[3] = 0.7",
     )
-    check(lambda: exact_knots([0, 0, 0, "a", 1, 1, 1], 3), TypeError, "knots[3] = 'a'")
+    refused(
+        lambda: exact_knots([0, 0, 0, "a", 1, 1, 1], 3), TypeError, "knots[3] = 'a'"
+    )
     surface = NBSplineSurface(simple_net(), 4, 3)
     u, w = sympy.symbols("u w")
-    check(
+    refused(
         lambda: surface_polynomials(surface, "T", u, w), ValueError, "membership = 'T'"
     )
