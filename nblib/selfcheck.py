@@ -41,8 +41,10 @@ from __future__ import annotations
 import hashlib
 import math
 import os
+from collections.abc import Callable
 from fractions import Fraction
 from numbers import Integral, Number, Rational
+from typing import Any
 
 __all__ = ["NotYet", "check", "exact", "expect", "fingerprint", "grading"]
 
@@ -51,7 +53,7 @@ class NotYet(AssertionError):
     """An answer that does not (yet) meet an exercise's criterion; its message is one readable line."""
 
 
-def grading():
+def grading() -> bool:
     """True when nbgrader runs the notebook (``nbgrader validate`` or ``autograde``).
 
     nbgrader 0.9 sets ``NBGRADER_EXECUTION`` to ``"validate"`` or
@@ -60,7 +62,7 @@ def grading():
     return bool(os.environ.get("NBGRADER_EXECUTION"))
 
 
-def expect(condition, reason):
+def expect(condition: object, reason: str) -> None:
     """Raise :class:`NotYet` with ``reason`` unless ``condition`` is exactly true.
 
     ``condition`` must be ``True`` (or a numpy boolean scalar that is true);
@@ -77,11 +79,11 @@ def expect(condition, reason):
         raise NotYet(reason)
 
 
-def _type_name(value):
+def _type_name(value: object) -> str:
     return type(value).__name__
 
 
-def exact(value, name=None):
+def exact(value: Any, name: str | None = None) -> Fraction | list[Any]:
     """``value`` as a ``Fraction`` if it is an exact rational, else :class:`NotYet`.
 
     Accepted: ``int``, ``Fraction`` and sympy's ``Integer``/``Rational``.
@@ -121,11 +123,11 @@ def exact(value, name=None):
     if getattr(value, "is_Rational", False) is True:  # sympy Integer / Rational
         return Fraction(int(value.p), int(value.q))
     if isinstance(value, Rational) and not isinstance(value, float):
-        return Fraction(value.numerator, value.denominator)
+        return Fraction(int(value.numerator), int(value.denominator))
     raise NotYet(f"{where}expected a Fraction, got {_type_name(value)}")
 
 
-def _is_true(result):
+def _is_true(result: object) -> bool:
     """Only ``True`` itself, a numpy boolean scalar or a 0-d boolean array that is true count as true."""
     if result is True:
         return True
@@ -138,7 +140,7 @@ def _is_true(result):
     return False
 
 
-def _unanswered(exc):
+def _unanswered(exc: BaseException) -> str | None:
     """A reason when an exception means 'the placeholder is still there', else None."""
     if isinstance(exc, NameError):
         return f"no answer yet: {exc}; run your answer cell first"
@@ -147,7 +149,7 @@ def _unanswered(exc):
     return None
 
 
-def _reason(exc):
+def _reason(exc: BaseException) -> str:
     if isinstance(exc, NotYet):
         return str(exc)
     reason = _unanswered(exc)
@@ -162,7 +164,9 @@ def _reason(exc):
     return reason
 
 
-def check(label, test, *args, **kwargs):
+def check(
+    label: str, test: Callable[..., Any] | Any, *args: Any, **kwargs: Any
+) -> None:
     """Run the predicate ``test(*args, **kwargs)`` and print ``"<label>: right"`` or ``"<label>: not yet (...)"``.
 
     Parameters
@@ -217,12 +221,12 @@ def check(label, test, *args, **kwargs):
     return None
 
 
-def _is_false_scalar(result):
+def _is_false_scalar(result: object) -> bool:
     kind = getattr(getattr(result, "dtype", None), "kind", None)
     return kind == "b" and getattr(result, "shape", None) == ()
 
 
-def _canonical(value, digits):
+def _canonical(value: Any, digits: int | None) -> str:
     if isinstance(value, str):
         return "s:" + value.strip().lower()
     if isinstance(value, bool) or value is None or value is Ellipsis:
@@ -276,7 +280,7 @@ def _canonical(value, digits):
     )
 
 
-def fingerprint(value, digits=9):
+def fingerprint(value: Any, digits: int | None = 9) -> str:
     """A short hash of ``value``, to compare a predicted answer without showing it.
 
     Parameters

@@ -11,6 +11,8 @@ colour; control polygons and nets are grey.
 ('#004488', '--', '^')
 """
 
+from __future__ import annotations
+
 from .neutrosophic import MEMBERSHIP_NAMES
 
 __all__ = [
@@ -24,10 +26,14 @@ __all__ = [
     "SERIES",
 ]
 
-COLORS = {"truth": "#004488", "indeterminacy": "#DDAA33", "falsity": "#BB5566"}
-LINESTYLES = {"truth": "-", "indeterminacy": "--", "falsity": "-."}
-MARKERS = {"truth": "o", "indeterminacy": "s", "falsity": "^"}
-LABELS = {
+COLORS: dict[str, str] = {
+    "truth": "#004488",
+    "indeterminacy": "#DDAA33",
+    "falsity": "#BB5566",
+}
+LINESTYLES: dict[str, str] = {"truth": "-", "indeterminacy": "--", "falsity": "-."}
+MARKERS: dict[str, str] = {"truth": "o", "indeterminacy": "s", "falsity": "^"}
+LABELS: dict[str, str] = {
     "truth": "truth T",
     "indeterminacy": "indeterminacy I",
     "falsity": "falsity F",
