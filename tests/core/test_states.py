@@ -15,6 +15,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
+from conftest import refused
 
 import nblib
 from nblib import NBSplineSurface, NetIndexError, paper_example
@@ -31,18 +32,6 @@ from nblib.explore import (
     param_grid,
 )
 from nblib.triples import triple_report
-
-
-def refused(call, exc_type, *fragments):
-    """``call()`` raises exactly ``exc_type`` with a one-line message holding every fragment."""
-    with pytest.raises(exc_type) as info:
-        call()
-    assert type(info.value) is exc_type, f"{type(info.value).__name__}: {info.value}"
-    message = str(info.value)
-    assert "\n" not in message, message
-    for fragment in fragments:
-        assert fragment in message, f"{fragment!r} not in {message!r}"
-    return message
 
 
 @pytest.fixture(scope="module")
@@ -285,6 +274,7 @@ def test_bad_arguments_are_named(call, exc, fragments):
 
 
 # -- 3. indices: NetIndexError outside the net, TypeError for non-integers; named i or j ---------------
+# one value outside and one non-integer per entry point (every category of index: test_checks.py)
 INDEXED = [
     ("explorer_state", lambda i, j: explorer_state(i=i, j=j)),
     ("nurbs_state", lambda i, j: nurbs_state(i=i, j=j)),
@@ -297,16 +287,19 @@ INDEXED = [
 ]
 
 
-@pytest.mark.parametrize("where, call", INDEXED)
+OUTSIDE = [
+    (-1, 0, "i", "i = -1"),
+    (4, 0, "i", "i = 4"),
+    (0, -1, "j", "j = -1"),
+    (0, 4, "j", "j = 4"),
+    (10**20, 0, "i", "i = 100000000000000000000"),
+]
+
+
 @pytest.mark.parametrize(
-    "i, j, name, shown",
-    [
-        (-1, 0, "i", "i = -1"),
-        (4, 0, "i", "i = 4"),
-        (0, -1, "j", "j = -1"),
-        (0, 4, "j", "j = 4"),
-        (10**20, 0, "i", "i = 100000000000000000000"),
-    ],
+    "where, call, i, j, name, shown",
+    [(*c, *OUTSIDE[k % len(OUTSIDE)]) for k, c in enumerate(INDEXED)],
+    ids=[c[0] for c in INDEXED],
 )
 def test_indices_outside_the_net_are_a_net_index_error(where, call, i, j, name, shown):
     message = refused(lambda: call(i, j), NetIndexError, shown, f"0 <= {name} < 4")
@@ -315,17 +308,20 @@ def test_indices_outside_the_net_are_a_net_index_error(where, call, i, j, name, 
     )
 
 
-@pytest.mark.parametrize("where, call", INDEXED)
+NOT_INDICES = [
+    (1.5, 0, "i = 1.5 (float)"),
+    (1.0, 0, "i = 1.0 (float)"),
+    (True, 0, "i = True is a bool"),
+    (0, np.float64(2.0), "j = np.float64(2.0) (float64)"),
+    (0, "1", "j = '1' (str)"),
+    (None, 0, "i = None"),
+]
+
+
 @pytest.mark.parametrize(
-    "i, j, shown",
-    [
-        (1.5, 0, "i = 1.5 (float)"),
-        (1.0, 0, "i = 1.0 (float)"),
-        (True, 0, "i = True is a bool"),
-        (0, np.float64(2.0), "j = np.float64(2.0) (float64)"),
-        (0, "1", "j = '1' (str)"),
-        (None, 0, "i = None"),
-    ],
+    "where, call, i, j, shown",
+    [(*c, *NOT_INDICES[k % len(NOT_INDICES)]) for k, c in enumerate(INDEXED)],
+    ids=[c[0] for c in INDEXED],
 )
 def test_non_integer_indices_are_a_type_error(where, call, i, j, shown):
     refused(lambda: call(i, j), TypeError, shown)
