@@ -252,7 +252,10 @@ def capture_systems(data, kwargs):
     original = fit_module._bounded_solve
 
     def spy(H, b, L=None, start=None):
-        systems.append((H.copy(), b.copy(), L, start.copy()))
+        # the fit hands over a dense factor only when it made one (it factorises banded):
+        # the bvls baseline gets the dense Cholesky factor, computed here, outside its time
+        factor = np.linalg.cholesky(H) if L is None else L
+        systems.append((H.copy(), b.copy(), factor, start.copy()))
         return original(H, b, L=L, start=start)
 
     fit_module._bounded_solve = spy

@@ -497,23 +497,6 @@ def _small_dense_blas():
         yield
 
 
-def _cholesky(H, what):
-    try:
-        L = np.linalg.cholesky(H)
-    except np.linalg.LinAlgError:
-        raise ValueError(
-            f"the normal equations are singular: the data do not determine every control value "
-            f"({what}); use smoothing > 0, fewer control points, or data that cover the box"
-        ) from None
-    d = np.diag(L) ** 2
-    if d.min() <= 1e-13 * d.max():
-        raise ValueError(
-            f"the normal equations are numerically singular (pivot ratio {d.min() / d.max():.1e}; {what}); "
-            f"use smoothing > 0, fewer control points, or data that cover the box"
-        )
-    return L
-
-
 def _banded_rss(gram, R, rhs, zz, candidates):
     """``RSS / N = zz - c^T rhs - lambda c^T R c`` per candidate and right-hand side, ``c`` solving
     ``(G + lambda R) c = rhs`` by banded Cholesky; ``None`` without scipy or if a factorisation fails."""
@@ -539,9 +522,21 @@ def _banded_rss(gram, R, rhs, zz, candidates):
     return zz[None, :] - np.einsum("kif,if->kf", C, rhs) - candidates[:, None] * cRc
 
 
-def _lower_bands(*matrices):
+def _bandwidth(A):
+    """The lower bandwidth of a square matrix: the largest ``i - j`` with ``A[i, j] != 0``."""
+    if A.shape[0] == 0:
+        return 0
+    nz = A != 0
+    rows = np.arange(A.shape[0])
+    # the first non-zero column of each row; a zero row adds nothing
+    first = np.where(nz.any(axis=1), np.argmax(nz, axis=1), rows)
+    return max(int(np.max(rows - first)), 0)
+
+
+def _lower_bands(*matrices, width=None):
     """Symmetric matrices in LAPACK's lower band storage (``band[k, j] = A[j + k, j]``), one common width."""
-    width = max(int(np.max(np.subtract(*np.nonzero(A)), initial=0)) for A in matrices)
+    if width is None:
+        width = max(_bandwidth(A) for A in matrices)
     size = matrices[0].shape[0]
     bands = []
     for A in matrices:
@@ -550,6 +545,21 @@ def _lower_bands(*matrices):
             band[k, : size - k] = np.diagonal(A, -k)
         bands.append(band)
     return bands
+
+
+def _symmetric_product(H, width):
+    """``x -> H @ x`` for a symmetric ``H`` of lower bandwidth ``width``: BLAS's banded product
+    (``dsbmv``, half the time for a 40 x 30 net's normal matrix) when the band is
+    narrow and scipy is installed, else the dense product."""
+    if 4 * (width + 1) <= H.shape[0]:
+        try:
+            from scipy.linalg.blas import dsbmv
+        except ImportError:
+            pass
+        else:
+            band = _lower_bands(H, width=width)[0]
+            return lambda x: dsbmv(width, 1.0, band, x, lower=1)
+    return lambda x: H @ x
 
 
 def _solve_spd(A, b):
@@ -585,6 +595,86 @@ def _cho_solve(L, B):
     return _solve_lower(L, _solve_lower(L, B), transpose=True)
 
 
+def _factor_spd(H, what):
+    """Cholesky factor of the normal matrix ``H``: ``("band", factor)`` in LAPACK's lower
+    band storage when scipy is installed and ``H`` is banded (a tensor-product
+    spline's normal matrix has bandwidth ``(order_u - 1) * n_w + order_w - 1``:
+    a 40 x 30 cubic net factorises in 2 ms instead of 50 ms), else ``("dense", L)``.
+
+    Raises the fit's ValueError if ``H`` is singular or numerically singular.
+    """
+    try:
+        from scipy.linalg import cholesky_banded
+    except ImportError:
+        cholesky_banded = None
+    kind, factor = "dense", None
+    width = _bandwidth(H)
+    if cholesky_banded is not None and 4 * (width + 1) <= H.shape[0]:
+        try:
+            kind = "band"
+            band = _lower_bands(H, width=width)[0]
+            factor = cholesky_banded(band, lower=True, check_finite=False)
+            d = factor[0] ** 2
+        except np.linalg.LinAlgError:
+            factor = None
+    else:
+        try:
+            factor = np.linalg.cholesky(H)
+            d = np.diag(factor) ** 2
+        except np.linalg.LinAlgError:
+            factor = None
+    if factor is None:
+        raise ValueError(
+            f"the normal equations are singular: the data do not determine every control value "
+            f"({what}); use smoothing > 0, fewer control points, or data that cover the box"
+        )
+    if d.min() <= 1e-13 * d.max():
+        raise ValueError(
+            f"the normal equations are numerically singular (pivot ratio {d.min() / d.max():.1e}; {what}); "
+            f"use smoothing > 0, fewer control points, or data that cover the box"
+        )
+    return kind, factor
+
+
+def _solve_factor(fac, B):
+    """``H^{-1} B`` from :func:`_factor_spd`'s factor."""
+    kind, factor = fac
+    if kind == "band":
+        from scipy.linalg import cho_solve_banded
+
+        return cho_solve_banded((factor, True), B, check_finite=False)
+    return _cho_solve(factor, B)
+
+
+def _free_solve(H, idx, r, width):
+    """``H_FF^{-1} r`` on the free variables ``idx`` (sorted) of a symmetric positive definite ``H``
+    with lower bandwidth ``width``; ``LinAlgError`` if ``H_FF`` is not positive definite.
+
+    ``H_FF`` keeps a band in the order of ``idx``: its width is the largest
+    number of free indices within ``width`` of each other.  When that band is
+    narrow the banded Cholesky of scipy solves it (O(n_F w^2) instead of
+    O(n_F^3); the free sets of a 40 x 30 fit have 250-650 values, bands of
+    about 40); otherwise, or without scipy, the dense block (:func:`_solve_spd`).
+    """
+    n_free = idx.size
+    first = np.searchsorted(idx, idx - width)  # the first free index within the band
+    w = int(np.max(np.arange(n_free) - first, initial=0))
+    if 4 * (w + 1) <= n_free:
+        try:
+            from scipy.linalg import cho_solve_banded, cholesky_banded
+        except ImportError:
+            pass
+        else:
+            j = np.arange(n_free)
+            pos = j[None, :] + np.arange(w + 1)[:, None]  # band[k, j] = H_FF[j + k, j]
+            band = H[idx[np.minimum(pos, n_free - 1)], idx[None, :]]
+            band[pos >= n_free] = 0.0
+            factor = cholesky_banded(band, lower=True, check_finite=False)
+            return cho_solve_banded((factor, True), r, check_finite=False)
+    rows = H.take(idx, axis=0)  # contiguous rows: 3x faster than fancy 2-D indexing
+    return _solve_spd(rows.take(idx, axis=1), r)
+
+
 _KKT_TOL = 1e-12  # gradient tolerance, relative to max_i (sum_j |H_ij| + |b_i|), the gradient's size on the box
 _SNAP = 1e-12  # a free value this close to a bound is rounding: it is put on the bound
 
@@ -616,8 +706,10 @@ def _bounded_solve(H, b, L=None, start=None):
 
     Objectives agree with bvls's to 4e-16 relative (DAQP, quadprog, proxsuite
     to 5e-15; HiGHS only to 6e-8 at tolerances 1e-10).  The whole 40 x 30 fit
-    of notebook 13's data takes 0.14x the CPU time of bvls alone on its normal
-    equations (0.48 s against 3.4 s).
+    of notebook 13's data takes 0.08x the CPU time of bvls alone on its normal
+    equations (0.31 s against 3.8 s; 0.12x, 0.45 s, before the normal matrix's
+    band was used: banded Cholesky of ``H`` and of the free blocks, banded
+    ``H c``, and GCV's eigenvalues in one generalized LAPACK call).
     """
     c = _active_set_solve(H, b, start)
     if c is not None:
@@ -663,6 +755,8 @@ def _active_set_solve(H, b, start=None, max_iter=100):
     if start is None:
         start = np.linalg.solve(H, b)
     tol = _KKT_TOL * float(np.abs(H).sum(axis=1).max() + np.abs(b).max())
+    width = _bandwidth(H)
+    product = _symmetric_product(H, width)
     lo, hi = start < 0.0, start > 1.0
     seen = set()
     for _ in range(max_iter):
@@ -670,14 +764,12 @@ def _active_set_solve(H, b, start=None, max_iter=100):
         idx = np.flatnonzero(free)
         c = hi.astype(np.float64)  # the bounds' values; 0 on the free set for now
         if idx.size:
-            rows = H.take(
-                idx, axis=0
-            )  # contiguous rows: 3x faster than fancy 2-D indexing
+            # H_FA c_A is (H c)[F] while c is 0 on the free set: one product, no copy of H
             try:
-                c[idx] = _solve_spd(rows.take(idx, axis=1), b[idx] - rows @ c)
+                c[idx] = _free_solve(H, idx, b[idx] - product(c)[idx], width)
             except np.linalg.LinAlgError:
                 return None
-        g = H @ c - b
+        g = product(c) - b
         new_lo = (free & (c < 0.0)) | (lo & (g >= -tol))
         new_hi = (free & (c > 1.0)) | (hi & (g <= tol))
         if np.array_equal(new_lo, lo) and np.array_equal(new_hi, hi):
@@ -707,6 +799,25 @@ def _kkt_holds(H, b, c, tol):
     )
 
 
+def _generalized_eigenvalues(R, gram):
+    """Eigenvalues ``s`` of ``R v = s G v`` (those of ``L^{-1} R L^{-T}``, ``G = L L^T``), clipped
+    at 0; ``None`` if ``G`` is not positive definite or scipy is not installed.
+
+    One LAPACK call (``?sygv``: Cholesky, reduction to a standard problem,
+    eigenvalues only): 0.17 s for a 40 x 30 net, against 0.23 s for numpy's
+    Cholesky, two triangular solves for ``L^{-1} R L^{-T}`` and ``eigvalsh``.
+    """
+    try:
+        from scipy.linalg import eigh
+    except ImportError:
+        return None
+    try:
+        s = eigh(R, gram, eigvals_only=True, driver="gv", check_finite=False)
+    except np.linalg.LinAlgError:
+        return None
+    return np.maximum(s, 0.0)
+
+
 def _gcv(gram, rhs, zz, R, n, candidates):
     """GCV scores of the unconstrained smoother for every candidate smoothing value.
 
@@ -715,31 +826,33 @@ def _gcv(gram, rhs, zz, R, n, candidates):
     ``tr H = sum d_i`` and, with ``q = U^T L^{-1} rhs``,
     ``RSS / N = zz - sum q_i^2 (2 d_i - d_i^2)`` -- one factorisation and one
     eigendecomposition for all candidates.  With scipy installed only the
-    eigenvalues are computed (``tr H``) and ``RSS / N = zz - c^T rhs - lambda c^T R c``
-    comes from the banded Cholesky factor of ``G + lambda R`` (``c`` its
-    solution), which both matrices' band structure makes cheap: 0.30 s
-    instead of 0.44 s CPU for a 40 x 30 net.  Otherwise (data gaps: ``G``
-    singular) every candidate is factorised separately.
+    eigenvalues are computed (``tr H``), as the generalized eigenvalues of
+    ``R v = s G v`` in one LAPACK call (:func:`_generalized_eigenvalues`), and
+    ``RSS / N = zz - c^T rhs - lambda c^T R c`` comes from the banded Cholesky
+    factor of ``G + lambda R`` (``c`` its solution), which both matrices' band
+    structure makes cheap.  Otherwise (data gaps: ``G`` singular) every
+    candidate is factorised separately.
     """
     candidates = np.asarray(candidates, dtype=np.float64)
-    try:
-        L = np.linalg.cholesky(gram)
-    except np.linalg.LinAlgError:
-        L = None
-    if L is not None:
-        K = _solve_lower(
-            L, _solve_lower(L, R.T).T
-        )  # L^-1 R L^-T (R.T = R, no copy); its lower half is read
-        rss = _banded_rss(gram, R, rhs, zz, candidates)
-        if rss is None:
+    rss = _banded_rss(gram, R, rhs, zz, candidates)
+    s = None if rss is None else _generalized_eigenvalues(R, gram)
+    if s is not None:
+        d = 1.0 / (1.0 + candidates[:, None] * s[None, :])
+    else:  # no scipy: numpy's Cholesky and eigendecomposition, RSS from the eigenvectors
+        try:
+            L = np.linalg.cholesky(gram)
+        except np.linalg.LinAlgError:
+            L = None
+        if L is not None:
+            K = _solve_lower(
+                L, _solve_lower(L, R.T).T
+            )  # L^-1 R L^-T (R.T = R, no copy); its lower half is read
             s, U = np.linalg.eigh(K)
             s = np.maximum(s, 0.0)
             q2 = (U.T @ _solve_lower(L, rhs)) ** 2  # (n_ctrl, 3)
             d = 1.0 / (1.0 + candidates[:, None] * s[None, :])  # (n_candidates, n_ctrl)
             rss = zz[None, :] - (2 * d - d**2) @ q2  # (n_candidates, 3)
-        else:
-            s = np.maximum(np.linalg.eigvalsh(K), 0.0)
-            d = 1.0 / (1.0 + candidates[:, None] * s[None, :])
+    if s is not None:
         dof = d.sum(axis=1)
         rss = np.maximum(rss.sum(axis=1) / 3, 0.0)
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -946,8 +1059,11 @@ def fit_surface(
             H = gram
         else:
             H = gram + lam * R
-        L = _cholesky(H, f"n_ctrl = ({n_u}, {n_w}), smoothing = {lam:.3g}")
-        free_solution = _cho_solve(L, rhs)  # one factorisation, three right-hand sides
+        fac = _factor_spd(H, f"n_ctrl = ({n_u}, {n_w}), smoothing = {lam:.3g}")
+        free_solution = _solve_factor(fac, rhs)  # one factorisation, three right sides
+        L = (
+            fac[1] if fac[0] == "dense" else None
+        )  # bvls's fallback factorises if needed
 
         control, unconstrained, active = {}, {}, {}
         for m, name in enumerate(MEMBERSHIP_NAMES):
