@@ -67,9 +67,12 @@ lab: venv-teach
 lab-instructor: venv-teach
 	$(VENV)/bin/jupyter lab --notebook-dir=notebooks $(ROOT_FLAG) $(LAB_ARGS)
 
-# everything: the doctests, tests/ (all of it, browser included) and every notebook under nbval
+# everything: the doctests, tests/ (all of it, browser included) and every notebook under nbval.
+# Scheduling: one xdist group per file (per chapter for the exercise replays; tests/conftest.py),
+# handed out in the order named here, slowest first, so both workers finish together.
+TEST_PATHS := tests/browser tests/notebooks notebooks nblib tests/core tests/plot tests/widgets tests/project
 test: venv-test
-	$(PY) -m pytest -n 2 --dist loadfile nblib tests notebooks $(PYTEST_ARGS)
+	$(PY) -m pytest -n 2 --dist loadgroup --no-loadscope-reorder $(TEST_PATHS) $(PYTEST_ARGS)
 
 # the developer's loop = a plain `pytest` (pyproject's testpaths): core, plot, widgets and project
 # tests and the doctests; no notebook, no browser, no npm
