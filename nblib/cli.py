@@ -33,7 +33,9 @@ import secrets
 import shutil
 import sys
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
+from typing import Literal
 
 from . import _checks
 
@@ -74,7 +76,7 @@ example:
 """
 
 
-def build_parser():
+def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``python -m nblib``."""
     parser = argparse.ArgumentParser(
         prog="python -m nblib",
@@ -124,7 +126,7 @@ def build_parser():
     return parser
 
 
-def _formats(text):
+def _formats(text: str) -> tuple[str, ...]:
     items = [f.strip().lower() for f in text.split(",") if f.strip()]
     bad = [f for f in items if f not in FORMATS]
     if bad or not items:
@@ -134,7 +136,13 @@ def _formats(text):
     return tuple(dict.fromkeys(items))
 
 
-def write_figures(out, variant="printed-y", dpi=150, grid=41, formats=FORMATS):
+def write_figures(
+    out: str | os.PathLike[str],
+    variant: Literal["printed-y", "printed-label"] = "printed-y",
+    dpi: int = 150,
+    grid: int = 41,
+    formats: Sequence[str] = FORMATS,
+) -> list[Path]:
     """Write Figures 1–4 and the example net into ``out``; return the paths written.
 
     Parameters
@@ -246,9 +254,9 @@ OUT_MARKER = ".nblib-build"
 OUT_TOOL = "nblib figures"
 
 
-def _inventory(folder):
+def _inventory(folder: Path) -> dict[str, list[int | str]]:
     """``{name: [size, sha256]}`` of the files in ``folder`` (flat; a link or sub-folder is listed as foreign)."""
-    files = {}
+    files: dict[str, list[int | str]] = {}
     for path in sorted(folder.iterdir()):
         if path.name == OUT_MARKER:
             continue
@@ -262,7 +270,7 @@ def _inventory(folder):
     return files
 
 
-def _protected():
+def _protected() -> tuple[list[Path], list[Path]]:
     """``(folders never written nor contained, folders never written into)``."""
     package = Path(__file__).resolve().parent
     sources = [package]
@@ -280,7 +288,7 @@ def _protected():
     ]
 
 
-def _check_out(out):
+def _check_out(out: Path) -> None:
     """Refuse (ValueError) an ``out`` this command must not write; nothing is changed."""
     protected, sources = _protected()
     for folder in protected:
@@ -333,7 +341,7 @@ def _check_out(out):
         )
 
 
-def _prepare_out(out):
+def _prepare_out(out: object) -> tuple[Path, list[Path]]:
     """``(out as a resolved Path, folders created)``; a clear ValueError when ``out`` cannot be used."""
     if not isinstance(out, (str, os.PathLike)):
         raise TypeError(f"out must be a path (str or Path), got {type(out).__name__}")
@@ -378,7 +386,7 @@ def _prepare_out(out):
     return resolved, created
 
 
-def main(argv=None):
+def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``python -m nblib``; returns the exit code."""
     parser = build_parser()
     args = parser.parse_args(argv)
