@@ -126,7 +126,7 @@ def decision_explorer(
             size=10,
             legend=True,
         ),
-        Layer("lines", "marks", "best region", style.HIGHLIGHT, width=7, legend=True),
+        Layer("lines", "marks", "best region", style.HIGHLIGHT, width=6, legend=True),
     ]
     view = MembershipView(
         fields=(), zlabel=ZLABELS[key], zrange=None, net=False, extra=layers, height=520
@@ -191,7 +191,7 @@ def decision_explorer(
         i, j = state.point
         best = state.ranking.best
         outline = region_outline(s, best.u_range, best.w_range, key)
-        lift = 0.01 * (clim[1] - clim[0] if key == "score" else 2 * reach)
+        lift = 0.02 * (clim[1] - clim[0] if key == "score" else 2 * reach)
         with view.batch():
             view.set_layer(surf, g.x, g.y, g[key])
             view.set_layer(lines, *net_lines(net.x, net.y, c))

@@ -1215,7 +1215,8 @@ class BasisView:
 
     One line trace per basis function, made once for the most functions the
     explorer offers (colour and line style of :data:`nblib.style.SERIES`, so
-    neighbours differ in dash as well as colour); a change sends only the
+    neighbours differ in dash as well as colour; from the eighth function on
+    the colours repeat with the next dash); a change sends only the
     arrays that changed, in one ``batch_update``, and hides the traces not in
     use.  The distinct knots of the parameter range are ticks on the axis,
     a repeated one labelled with its multiplicity (``×2``).  The legend sits
@@ -1259,8 +1260,11 @@ class BasisView:
         self.state: BasisState | None = None
         self._width = 2.5
         traces = []
+        series = len(style.SERIES)
         for i in range(int(max_functions)):
-            color, dash = style.SERIES[i % len(style.SERIES)]
+            # past the seventh function the colours repeat with the next dash: no two traces alike
+            color = style.SERIES[i % series][0]
+            dash = style.SERIES[(i + i // series) % series][1]
             traces.append(
                 go.Scatter(
                     x=np.zeros(0),

@@ -119,6 +119,8 @@ def test_legend_outside_the_plot_and_the_collection_colours():
     for a, b in zip(lines, lines[1:]):  # neighbours differ in colour and in dash
         assert a.color != b.color and a.dash != b.dash
     assert len({line.dash for line in lines[:7]}) == 7
+    # eight functions, seven colours: the eighth repeats the first colour, never its dash
+    assert len({(line.color, line.dash) for line in lines}) == 8
 
 
 def test_a_change_is_one_update_of_the_same_figure_and_a_refusal_none():

@@ -186,3 +186,15 @@ def test_an_edit_is_one_update_and_the_static_picture_draws():
     assert len(calls) == 1 and box.view.figure is fig
     box.controls["key"].value = "accuracy"
     assert box.view.static_png()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("value", [0.3, 0.35, 0.45, 0.5])
+def test_the_outline_follows_the_score_ranking_as_i_rises(value):
+    # notebook 15 says: (0, 1) up to I = 0.3, (0, 2) from 0.35, (1, 2) from 0.5; scipy decides here
+    box = decision_explorer(point=(0, 1), n=11)
+    box.controls["indeterminacy"].value = value
+    ind = NET.indeterminacy.copy()
+    ind[0, 1] = value
+    expected = best_by_scipy(NET.truth, ind, NET.falsity, "score")
+    assert box.state.ranking.best.index == expected
+    assert expected == {0.3: (0, 1), 0.35: (0, 2), 0.45: (0, 2), 0.5: (1, 2)}[value]
