@@ -79,8 +79,11 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Mapping, Sequence
+from typing import Any, Literal
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import _checks
 from ._frozen import Frozen, frozen, readonly
@@ -116,7 +119,7 @@ _TINY = float(np.finfo(np.float64).tiny)
 
 
 # --------------------------------------------------------------------------- checks
-def _array(values, name):
+def _array(values: ArrayLike, name: str) -> NDArray[np.float64]:
     """A new float64 array of finite reals of any dimension (0-d allowed), checked by ``_checks.reals``."""
     try:
         ndim = np.ndim(values)
@@ -127,11 +130,13 @@ def _array(values, name):
     return _checks.reals(values, name, ndim=ndim)
 
 
-def _where(name, values, idx):
+def _where(name: str, values: NDArray[Any], idx: Sequence[int]) -> str:
     return f"{name}[{', '.join(map(str, idx))}]" if values.ndim else name
 
 
-def _first_outside(values, lo, hi):
+def _first_outside(
+    values: NDArray[np.float64], lo: float, hi: float
+) -> tuple[int, ...] | None:
     """Index (a tuple, ``()`` for 0-d) of the first entry outside ``[lo, hi]``, or None."""
     bad = np.argwhere(np.atleast_1d(~((values >= lo) & (values <= hi))))
     if not bad.size:
@@ -139,7 +144,9 @@ def _first_outside(values, lo, hi):
     return tuple(int(v) for v in bad[0]) if values.ndim else ()
 
 
-def _degrees(values, name, lo, hi, what):
+def _degrees(
+    values: NDArray[np.float64], name: str, lo: float, hi: float, what: str
+) -> NDArray[np.float64]:
     idx = _first_outside(values, lo, hi)
     if idx is not None:
         raise ValueError(
@@ -149,18 +156,20 @@ def _degrees(values, name, lo, hi, what):
     return values
 
 
-def _latitudes(lat, name):
+def _latitudes(lat: NDArray[np.float64], name: str) -> NDArray[np.float64]:
     return _degrees(lat, name, -90.0, 90.0, "latitude")
 
 
-def _longitudes(lon, name):
+def _longitudes(lon: NDArray[np.float64], name: str) -> NDArray[np.float64]:
     return _degrees(
         lon, name, -360.0, 360.0, "longitude in degrees (either -180..180 or 0..360)"
     )
 
 
 # --------------------------------------------------------------------------- projection
-def _projection(origin, true_scale_lat, radius_km):
+def _projection(
+    origin: Sequence[float], true_scale_lat: float, radius_km: float
+) -> tuple[float, float, float, float]:
     """The checked projection: ``lon0, lat0, kx, ky`` (kilometres per degree east on the map, and north)."""
     if (
         isinstance(origin, (str, bytes))
@@ -193,7 +202,13 @@ def _projection(origin, true_scale_lat, radius_km):
     return lon0, lat0, kx, ky
 
 
-def project_lonlat(lon, lat, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
+def project_lonlat(
+    lon: ArrayLike,
+    lat: ArrayLike,
+    origin: Sequence[float],
+    true_scale_lat: float,
+    radius_km: float = EARTH_RADIUS_KM,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     r"""Longitude/latitude in degrees to kilometres, local equirectangular projection.
 
     .. math:: x = R\,(\lambda - \lambda_0)\cos\varphi_s, \qquad y = R\,(\varphi - \varphi_0)
@@ -260,7 +275,13 @@ def project_lonlat(lon, lat, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
     return kx * dlon, ky * (lat - lat0)
 
 
-def unproject_xy(x, y, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
+def unproject_xy(
+    x: ArrayLike,
+    y: ArrayLike,
+    origin: Sequence[float],
+    true_scale_lat: float,
+    radius_km: float = EARTH_RADIUS_KM,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """The inverse of :func:`project_lonlat`: kilometres back to longitude/latitude in degrees.
 
     Longitudes come back in the convention of ``origin[0]`` (e.g. 0..360 east for
@@ -307,7 +328,7 @@ def unproject_xy(x, y, origin, true_scale_lat, radius_km=EARTH_RADIUS_KM):
 
 
 # --------------------------------------------------------------------------- the grid
-def _increasing(v, name):
+def _increasing(v: NDArray[np.float64], name: str) -> NDArray[np.float64]:
     if v.size < 2:
         raise ValueError(f"{name} has {v.size} value(s); expected at least 2")
     drops = np.flatnonzero(~(np.diff(v) > 0))
@@ -346,16 +367,16 @@ class ElevationGrid(Frozen):
     :func:`elevation_grid`, which computes ``x`` and ``y``.
     """
 
-    lon: np.ndarray
-    lat: np.ndarray
-    height: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    origin: tuple
+    lon: NDArray[np.float64]
+    lat: NDArray[np.float64]
+    height: NDArray[np.float64]
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    origin: tuple[float, float]
     true_scale_lat: float
     source: str = ""
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         lon = _increasing(_longitudes(_checks.reals(self.lon, "lon"), "lon"), "lon")
         lat = _increasing(_latitudes(_checks.reals(self.lat, "lat"), "lat"), "lat")
         height = _checks.reals(
@@ -383,16 +404,18 @@ class ElevationGrid(Frozen):
         super().__post_init__()
 
     @property
-    def shape(self):
+    def shape(self) -> tuple[int, int]:
         """``height.shape`` = ``(n_lat, n_lon)``."""
         return self.height.shape
 
     @property
-    def spacing_km(self):
+    def spacing_km(self) -> tuple[float, float]:
         """Mean grid steps ``(dx, dy)`` in kilometres."""
         return float(np.mean(np.diff(self.x))), float(np.mean(np.diff(self.y)))
 
-    def samples(self, values=None, step=1):
+    def samples(
+        self, values: ArrayLike | None = None, step: int = 1
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
         """Flattened ``(x, y, values)`` of every ``step``-th grid point, ready for :func:`nblib.fit_surface`.
 
         ``values`` defaults to ``height``; any array of the grid's shape works
@@ -421,7 +444,14 @@ class ElevationGrid(Frozen):
         )
 
 
-def elevation_grid(lon, lat, height, origin=None, true_scale_lat=None, source=""):
+def elevation_grid(
+    lon: ArrayLike,
+    lat: ArrayLike,
+    height: ArrayLike,
+    origin: Sequence[float] | None = None,
+    true_scale_lat: float | None = None,
+    source: str = "",
+) -> ElevationGrid:
     """An :class:`ElevationGrid` from 1-D longitudes, latitudes and a ``(n_lat, n_lon)`` height array.
 
     ``origin`` defaults to ``(lon[0], lat[0])`` and ``true_scale_lat`` to the
@@ -460,7 +490,9 @@ def elevation_grid(lon, lat, height, origin=None, true_scale_lat=None, source=""
     )
 
 
-def load_topobathy(origin=(234.0, 48.0), true_scale_lat=49.0):
+def load_topobathy(
+    origin: Sequence[float] = (234.0, 48.0), true_scale_lat: float = 49.0
+) -> ElevationGrid:
     """matplotlib's sample grid ``topobathy.npz`` as an :class:`ElevationGrid` (read at run time).
 
     91 x 120 heights in metres (stored as float32, here float64) over
@@ -483,7 +515,8 @@ def load_topobathy(origin=(234.0, 48.0), true_scale_lat=49.0):
     """
     from matplotlib import cbook
 
-    with cbook.get_sample_data("topobathy.npz") as data:
+    sample: Any = cbook.get_sample_data("topobathy.npz")  # an NpzFile
+    with sample as data:
         lon, lat, topo = data["longitude"], data["latitude"], data["topo"]
     return elevation_grid(
         lon.astype(np.float64),
@@ -521,15 +554,15 @@ class GridMemberships(Frozen):
     ``m["truth"]`` works as well as ``m.truth``.
     """
 
-    truth: np.ndarray
-    indeterminacy: np.ndarray
-    falsity: np.ndarray
-    evidence: np.ndarray
-    crossing: np.ndarray
-    flagged: np.ndarray
+    truth: NDArray[np.float64]
+    indeterminacy: NDArray[np.float64]
+    falsity: NDArray[np.float64]
+    evidence: NDArray[np.float64]
+    crossing: NDArray[np.float64]
+    flagged: NDArray[np.bool_]
     rule: str
 
-    def __getitem__(self, name):
+    def __getitem__(self, name: str) -> NDArray[np.float64]:
         if name not in MEMBERSHIP_NAMES:
             raise KeyError(f"{name!r}; expected one of {MEMBERSHIP_NAMES}")
         return getattr(self, name)
@@ -544,7 +577,9 @@ _NEIGHBOURS = (
 )
 
 
-def _crossing(sign, size, reach):
+def _crossing(
+    sign: NDArray[np.int8], size: NDArray[np.float64], reach: float
+) -> NDArray[np.float64]:
     """``max(0, 1 - t / reach)``, ``t`` (grid steps) the nearest level crossing along the four grid lines.
 
     ``sign`` (int8) and ``size`` (>= 0) are the sign and the magnitude of a
@@ -568,7 +603,16 @@ def _crossing(sign, size, reach):
     return tmin
 
 
-def _rule(heights, level, side, scales, reach, flag_value, flag_indeterminacy, names):
+def _rule(
+    heights: ArrayLike,
+    level: float,
+    side: Literal["below", "above"],
+    scales: tuple[float, float],
+    reach: float,
+    flag_value: float | None,
+    flag_indeterminacy: float,
+    names: Mapping[str, str],
+) -> GridMemberships:
     """The checked rule; ``names`` are the caller's parameter names (for messages and the rule text)."""
     h = _checks.reals(
         heights, names["heights"], ndim=2
@@ -655,15 +699,15 @@ def _rule(heights, level, side, scales, reach, flag_value, flag_indeterminacy, n
 
 
 def level_memberships(
-    heights,
-    level=0.0,
-    side="below",
-    truth_scale=20.0,
-    falsity_scale=20.0,
-    reach=0.5,
-    flag_value=None,
-    flag_indeterminacy=0.5,
-):
+    heights: ArrayLike,
+    level: float = 0.0,
+    side: Literal["below", "above"] = "below",
+    truth_scale: float = 20.0,
+    falsity_scale: float = 20.0,
+    reach: float = 0.5,
+    flag_value: float | None = None,
+    flag_indeterminacy: float = 0.5,
+) -> GridMemberships:
     r"""Truth, indeterminacy and falsity of "the height is below (or above) ``level``" on a grid.
 
     The margin is ``d = level - h`` (``side="below"``) or ``d = h - level``
@@ -762,17 +806,17 @@ def level_memberships(
 
 
 def sea_memberships(
-    heights,
-    depth_scale=20.0,
-    height_scale=20.0,
-    reach=0.5,
-    flag_value=-1.0,
-    flag_indeterminacy=0.5,
-    sea_level=0.0,
+    heights: ArrayLike,
+    depth_scale: float = 20.0,
+    height_scale: float = 20.0,
+    reach: float = 0.5,
+    flag_value: float | None = -1.0,
+    flag_indeterminacy: float = 0.5,
+    sea_level: float = 0.0,
     *,
-    border_scale=None,
-    relief_scale=None,
-):
+    border_scale: float | None = None,
+    relief_scale: float | None = None,
+) -> GridMemberships:
     """The proposition *"this place is sea"*: :func:`level_memberships` below ``sea_level``.
 
     Depth is evidence for sea and height evidence against, each full at
