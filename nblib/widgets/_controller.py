@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import html
+from collections.abc import Callable, Mapping
+from typing import Any
 
 import ipywidgets as widgets
 import numpy as np
@@ -191,7 +193,7 @@ def _show(out, fig):
         display(Image(data=png, format="png"))
 
 
-def _show_png(out, png):
+def _show_png(out: widgets.Output, png: Callable[[], bytes]) -> None:
     """Like :func:`_show` for a picture made elsewhere: ``png()`` returns the PNG bytes.
 
     In a running IPython kernel ``png`` is called at once and its picture
@@ -224,8 +226,15 @@ class _Controller:
     (:meth:`watch`, :meth:`unwatch`), e.g. one slider per interior knot.
     """
 
-    def __init__(self, controls, compute, render, message, on_accept=None):
-        self.controls = {}
+    def __init__(
+        self,
+        controls: Mapping[str, widgets.ValueWidget],
+        compute: Callable[..., Any],
+        render: Callable[[Any], object],
+        message: widgets.HTML,
+        on_accept: Callable[[Any], object] | None = None,
+    ) -> None:
+        self.controls: dict[str, widgets.ValueWidget] = {}
         self.compute, self.render, self.message, self.on_accept = (
             compute,
             render,
@@ -233,13 +242,13 @@ class _Controller:
             on_accept,
         )
         self.busy = False
-        self.state = None
-        self.changed_name = None
-        self.good = {}
+        self.state: Any = None
+        self.changed_name: str | None = None
+        self.good: dict[str, Any] = {}
         for name, w in controls.items():
             self.watch(name, w)
 
-    def watch(self, name, widget):
+    def watch(self, name: str, widget: widgets.ValueWidget) -> None:
         self.controls[name] = widget
         widget.observe(self._observer(name), names="value")
         self.good[name] = widget.value
@@ -251,15 +260,15 @@ class _Controller:
 
         return changed
 
-    def unwatch(self, name):
+    def unwatch(self, name: str) -> widgets.ValueWidget | None:
         w = self.controls.pop(name, None)
         self.good.pop(name, None)
         return w
 
-    def values(self):
+    def values(self) -> dict[str, Any]:
         return {name: w.value for name, w in self.controls.items()}
 
-    def set_quietly(self, updates):
+    def set_quietly(self, updates: Mapping[str, Any]) -> None:
         """Set control values without triggering a recomputation."""
         self.busy = True
         try:
@@ -268,7 +277,7 @@ class _Controller:
         finally:
             self.busy = False
 
-    def start(self):
+    def start(self) -> Any:
         """The first state: computed and drawn; a bad start raises the library's own error."""
         self.changed_name = None
         state = self.compute(**self.values())
@@ -283,7 +292,7 @@ class _Controller:
             self.on_accept(state)
         self.good = self.values()
 
-    def update(self, changed=None):
+    def update(self, changed: str | None = None) -> bool:
         """Recompute from the current control values; True if accepted."""
         self.changed_name = changed
         try:
@@ -291,7 +300,7 @@ class _Controller:
             self.render(state)
         except Exception as exc:  # noqa: BLE001 -- a callback must never raise into the kernel
             _set_message(self.message, _describe(exc))
-            if changed in self.good:
+            if changed is not None and changed in self.good:
                 self.set_quietly({changed: self.good[changed]})
             return False
         self._accept(state)

@@ -45,7 +45,12 @@ function plotlyModule(model) {
   const key = "__nblib_plotly_" + model.get("_nblib_bundle_key");
   if (!globalThis[key]) {
     const url = URL.createObjectURL(new Blob([model.get("_nblib_bundle")], {type: "text/javascript"}));
-    globalThis[key] = import(/* webpackIgnore: true */ url);
+    // a failed import is not kept: the next view (or "retry the live view") tries again
+    globalThis[key] = import(/* webpackIgnore: true */ url).catch((e) => {
+      delete globalThis[key];
+      URL.revokeObjectURL(url);
+      throw e;
+    });
   }
   return globalThis[key];
 }
@@ -180,7 +185,7 @@ def _figure_widget_class():
     return FigureWidget
 
 
-def __getattr__(name):
+def __getattr__(name: str) -> type:
     if name == "FigureWidget":
         return _figure_widget_class()
     raise AttributeError(name)

@@ -8,7 +8,7 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..geodata import SEA_RULE_DEFAULTS
+from ..geodata import SEA_RULE_DEFAULTS, ElevationGrid, GridMemberships
 from ._controller import (
     _box,
     _Controller,
@@ -18,6 +18,7 @@ from ._controller import (
     _show_png,
     _status_widget,
 )
+from .views import LiveBox
 
 _COAST_CONTROLS = (
     ("depth_scale", "depth scale (m)"),
@@ -72,7 +73,9 @@ class _CoastPicture:
 
     PAD_INCHES = 0.1  # savefig's pad around a tight bounding box
 
-    def __init__(self, grid, memberships, dpi: float = 72.0) -> None:
+    def __init__(
+        self, grid: ElevationGrid, memberships: GridMemberships, dpi: float = 72.0
+    ) -> None:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
 
         from ..neutrosophic import MEMBERSHIP_NAMES
@@ -117,7 +120,7 @@ class _CoastPicture:
             )
         fig.set_size_inches(box.width, box.height)
 
-    def pixels(self, memberships) -> np.ndarray:
+    def pixels(self, memberships: GridMemberships) -> np.ndarray:
         """The maps of ``memberships`` as RGBA pixels (rows top-down), repainted over the background."""
         for mesh, name in zip(self.meshes, self.names):
             mesh.set_array(np.asarray(memberships[name], dtype=float))
@@ -129,7 +132,7 @@ class _CoastPicture:
                 ax.draw_artist(spine)
         return np.asarray(self.canvas.buffer_rgba())
 
-    def png(self, memberships) -> bytes:
+    def png(self, memberships: GridMemberships) -> bytes:
         """The maps of ``memberships`` as PNG bytes."""
         import io
 
@@ -148,12 +151,12 @@ class _CoastPicture:
 
 
 def coast_explorer(
-    grid=None,
-    depth_scale=SEA_RULE_DEFAULTS["depth_scale"],
-    height_scale=SEA_RULE_DEFAULTS["height_scale"],
-    reach=SEA_RULE_DEFAULTS["reach"],
-    flag_indeterminacy=SEA_RULE_DEFAULTS["flag_indeterminacy"],
-):
+    grid: ElevationGrid | None = None,
+    depth_scale: float = SEA_RULE_DEFAULTS["depth_scale"],
+    height_scale: float = SEA_RULE_DEFAULTS["height_scale"],
+    reach: float = SEA_RULE_DEFAULTS["reach"],
+    flag_indeterminacy: float = SEA_RULE_DEFAULTS["flag_indeterminacy"],
+) -> LiveBox:
     """The parameters of the rule "this place is sea" as four number fields, and its three membership maps.
 
     Every accepted change recomputes :func:`nblib.geodata.sea_memberships`
@@ -200,7 +203,7 @@ def coast_explorer(
     >>> float(box.state.truth[0, 0])
     0.25
     """
-    from ..geodata import ElevationGrid, load_topobathy, sea_memberships
+    from ..geodata import load_topobathy, sea_memberships
 
     grid = (
         load_topobathy()

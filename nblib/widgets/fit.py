@@ -5,6 +5,7 @@ from __future__ import annotations
 import html
 
 import ipywidgets as widgets
+from numpy.typing import ArrayLike
 
 from .. import _checks
 from ._controller import (
@@ -18,23 +19,23 @@ from ._controller import (
     _number_range,
     _status_widget,
 )
-from .views import MembershipView
+from .views import LiveBox, MembershipView
 
 
 def fit_explorer(
-    x,
-    y,
-    truth,
-    indeterminacy,
-    falsity,
-    n_u=16,
-    smoothing=1e-6,
-    order=(4, 4),
-    aspect=0.6,
-    n_range=(4, 40),
-    smoothing_range=(1e-10, 1e-2),
-    n=41,
-):
+    x: ArrayLike,
+    y: ArrayLike,
+    truth: ArrayLike,
+    indeterminacy: ArrayLike,
+    falsity: ArrayLike,
+    n_u: int = 16,
+    smoothing: float = 1e-6,
+    order: int | tuple[int, int] = (4, 4),
+    aspect: float = 0.6,
+    n_range: tuple[int, int] = (4, 40),
+    smoothing_range: tuple[float, float] = (1e-10, 1e-2),
+    n: int = 41,
+) -> LiveBox:
     """Net size and smoothing of a least-squares fit (notebook 12), with the fitted surfaces live in 3-D.
 
     Each change refits with :func:`nblib.fit_surface` (``n_ctrl = (n_u,

@@ -11,7 +11,7 @@ from .. import _checks
 from ..explore import (
     nurbs_state,
 )
-from ..neutrosophic import MEMBERSHIP_NAMES
+from ..neutrosophic import MEMBERSHIP_NAMES, ControlNet
 from ._controller import (
     _box,
     _Controller,
@@ -24,19 +24,19 @@ from ._controller import (
     _status_widget,
 )
 from .surface import _membership_view
-from .views import Layer
+from .views import Layer, LiveBox
 
 
 def nurbs_explorer(
-    net=None,
-    order_u=4,
-    order_w=3,
-    point=(1, 1),
-    weight=4.0,
-    membership="all",
-    weight_range=(0.05, 50.0),
-    n=25,
-):
+    net: ControlNet | None = None,
+    order_u: int = 4,
+    order_w: int = 3,
+    point: tuple[int, int] = (1, 1),
+    weight: float = 4.0,
+    membership: str = "all",
+    weight_range: tuple[float, float] = (0.05, 50.0),
+    n: int = 25,
+) -> LiveBox:
     """One weight of a neutrosophic NURBS surface (notebook 14): the surface leans towards ``P_ij``.
 
     The live 3-D view shows the rational membership surfaces and their

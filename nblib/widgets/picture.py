@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any
+
 import ipywidgets as widgets
 
 from .._checks import _describe
@@ -9,7 +12,7 @@ from ..plot import figure_png as _figure_png
 from .views import LiveBox
 
 
-def interact_with_picture(function, **controls):
+def interact_with_picture(function: Callable[..., object], **controls: Any) -> LiveBox:
     """``ipywidgets.interact`` whose display also carries a PNG of the first picture.
 
     Use it where a notebook would write ``ipywidgets.interact(draw, t=slider)``

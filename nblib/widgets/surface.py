@@ -16,7 +16,7 @@ from ..explore import (
     param_grid,
 )
 from ..knots import KNOT_KINDS
-from ..neutrosophic import MEMBERSHIP_NAMES
+from ..neutrosophic import MEMBERSHIP_NAMES, ControlNet
 from ._controller import (
     _box,
     _Controller,
@@ -25,7 +25,7 @@ from ._controller import (
     _point,
     _status_widget,
 )
-from .views import Layer, MembershipView, rim_lines
+from .views import Layer, LiveBox, MembershipView, rim_lines
 
 
 def _membership_view(fields=MEMBERSHIP_NAMES, marks=True, **options):
@@ -61,16 +61,16 @@ def _draw_marks(view, state, grid, u, w, on=True):
 
 
 def surface_explorer(
-    net=None,
-    order_u=EXAMPLE_ORDERS["order_u"],
-    order_w=EXAMPLE_ORDERS["order_w"],
-    knots="clamped",
-    membership="truth",
-    point=(1, 3),
-    elevation=25,
-    azimuth=-60,
-    n=33,
-):
+    net: ControlNet | None = None,
+    order_u: int = EXAMPLE_ORDERS["order_u"],
+    order_w: int = EXAMPLE_ORDERS["order_w"],
+    knots: str = "clamped",
+    membership: str = "truth",
+    point: tuple[int, int] = (1, 3),
+    elevation: float = 25,
+    azimuth: float = -60,
+    n: int = 33,
+) -> LiveBox:
     """Interactive explorer of the neutrosophic B-spline surface (notebook 09).
 
     The surface is a live 3-D view (:class:`nblib.widgets.views.MembershipView`):
@@ -279,8 +279,10 @@ def surface_explorer(
         ctl.update()
 
     reset.on_click(on_reset)
-    view.on_net_toggle(
-        lambda on: ctl.set_quietly({"net": on}) or ctl.good.update(net=on)
-    )
+    def on_net_toggle(on):
+        ctl.set_quietly({"net": on})
+        ctl.good.update(net=on)
+
+    view.on_net_toggle(on_net_toggle)
     ctl.start()
     return box

@@ -15,10 +15,15 @@ from ._controller import (
     _message_widget,
     _status_widget,
 )
-from .views import TripleView
+from .views import LiveBox, TripleView
 
 
-def triple_checker(truth=0.5, indeterminacy=0.3, falsity=0.2, step=0.05):
+def triple_checker(
+    truth: float = 0.5,
+    indeterminacy: float = 0.3,
+    falsity: float = 0.2,
+    step: float = 0.05,
+) -> LiveBox:
     """Three sliders for T, I, F; says which kinds of set the triple belongs to.
 
     Parameters

@@ -84,7 +84,17 @@ from ..neutrosophic import MEMBERSHIP_NAMES
 from ..plot._png import figure_png
 
 if TYPE_CHECKING:
+    from collections.abc import Callable, Mapping, Sequence
+    from contextlib import AbstractContextManager
+    from typing import Any
+
+    from matplotlib.axes import Axes
     from matplotlib.figure import Figure
+    from numpy.typing import ArrayLike
+
+    from ..neutrosophic import ControlNet
+    from ..surface import NBSplineSurface, SurfaceGrid
+    from ..triples import TripleReport
 
 __all__ = [
     "Layer",
@@ -145,7 +155,9 @@ def _plotly_color(c):
     return to_hex(c)
 
 
-def camera_eye(elevation=25.0, azimuth=-60.0, distance=2.1):
+def camera_eye(
+    elevation: float = 25.0, azimuth: float = -60.0, distance: float = 2.1
+) -> dict[str, float]:
     """plotly's camera ``eye`` for matplotlib-style angles in degrees.
 
     Examples
@@ -162,7 +174,7 @@ def camera_eye(elevation=25.0, azimuth=-60.0, distance=2.1):
     }
 
 
-def camera_angles(eye):
+def camera_angles(eye: Mapping[str, float]) -> tuple[float, float]:
     """``(elevation, azimuth)`` in degrees of a plotly camera ``eye`` (inverse of :func:`camera_eye`).
 
     Examples
@@ -174,7 +186,9 @@ def camera_angles(eye):
     return math.degrees(math.atan2(z, math.hypot(x, y))), math.degrees(math.atan2(y, x))
 
 
-def net_lines(x, y, z):
+def net_lines(
+    x: ArrayLike, y: ArrayLike, z: ArrayLike
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The rows and columns of a control net as one polyline with NaN breaks: ``(X, Y, Z)`` 1-D.
 
     Examples
@@ -196,11 +210,17 @@ def net_lines(x, y, z):
     return out[:, 0], out[:, 1], out[:, 2]
 
 
-def rim_lines(x, y, z, rows, cols):
+def rim_lines(
+    x: np.ndarray,
+    y: np.ndarray,
+    z: np.ndarray,
+    rows: tuple[int, int],
+    cols: tuple[int, int],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The outline of the grid patch ``rows x cols`` (index ranges, inclusive) as one NaN-broken polyline."""
     a0, a1 = rows
     b0, b1 = cols
-    idx = [
+    idx: list[tuple[Any, Any]] = [
         (slice(a0, a1 + 1), b0),
         (a1, slice(b0, b1 + 1)),
         (slice(a0, a1 + 1), b1),
@@ -262,11 +282,12 @@ class Layer:
     y: np.ndarray = field(default_factory=lambda: np.zeros(0))
     z: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         # plotly wants CSS colours; accept any matplotlib colour too (e.g. nblib.style.NET_COLOR = "0.45")
         self.color = _css_color(self.color)
 
-    def trace(self):
+    def trace(self) -> Any:
+        """This layer as a plotly trace (``go.Surface`` or ``go.Scatter3d``)."""
         import plotly.graph_objects as go
 
         common = dict(
@@ -362,18 +383,18 @@ class MembershipView:
 
     def __init__(
         self,
-        fields=MEMBERSHIP_NAMES,
-        title="",
-        zlabel="membership degree",
-        zrange=(0.0, 1.0),
-        elevation=25.0,
-        azimuth=-60.0,
-        height=520,
-        extra=(),
-        net=True,
-    ):
+        fields: Sequence[str] = MEMBERSHIP_NAMES,
+        title: str = "",
+        zlabel: str = "membership degree",
+        zrange: tuple[float, float] | None = (0.0, 1.0),
+        elevation: float = 25.0,
+        azimuth: float = -60.0,
+        height: int = 520,
+        extra: Sequence[Layer] = (),
+        net: bool = True,
+    ) -> None:
         self.fields = tuple(fields)
-        self.layers = []
+        self.layers: list[Layer] = []
         for f in self.fields:
             c = style.COLORS.get(f, "#444444")
             self.layers.append(
@@ -420,7 +441,7 @@ class MembershipView:
         self.layers.extend(extra)
         self._groups = {layer.group: True for layer in self.layers}
         self._net = True
-        self._net_callbacks = []
+        self._net_callbacks: list[Callable[[bool], object]] = []
         self.zlabel, self.zrange = zlabel, zrange
         self._title = title
         scene = dict(
@@ -457,7 +478,7 @@ class MembershipView:
             self.figure.data[net_entry[0]].on_change(self._net_legend, "visible")
 
     # ---- data
-    def layer(self, label):
+    def layer(self, label: str) -> Layer:
         """The layer called ``label`` (its ``label``, or ``"<group> surface"`` / ``"<group> net"``)."""
         for layer in self.layers:
             if layer.label == label or (
@@ -466,7 +487,7 @@ class MembershipView:
                 return layer
         raise KeyError(f"no layer {label!r} in this view")
 
-    def set_layer(self, label, x, y, z):
+    def set_layer(self, label: str, x: ArrayLike, y: ArrayLike, z: ArrayLike) -> None:
         """New arrays for one layer (sent at once unless inside :meth:`batch`)."""
         layer = self.layer(label)
         # contiguous copies: plotly sends them as binary buffers (a strided view goes as a list, and the
@@ -490,11 +511,17 @@ class MembershipView:
         else:
             trace.update(x=layer.x, y=layer.y, z=layer.z)
 
-    def batch(self):
+    def batch(self) -> AbstractContextManager[Any]:
         """Context manager: every change inside it reaches the browser as one update (one redraw)."""
         return self.figure.batch_update()
 
-    def set_surface(self, surface, n=33, grid=None, net=None):
+    def set_surface(
+        self,
+        surface: NBSplineSurface,
+        n: int = 33,
+        grid: SurfaceGrid | None = None,
+        net: ControlNet | None = None,
+    ) -> None:
         """Show ``surface`` (an ``NBSplineSurface``): the memberships on a grid and its control net.
 
         ``grid`` (a ``SurfaceGrid``) may be given instead of ``n``; ``net``
@@ -521,11 +548,12 @@ class MembershipView:
                 )
 
     @property
-    def title(self):
+    def title(self) -> str:
+        """The title over the scene (setting it sends it, inside :meth:`batch` with the rest)."""
         return self._title
 
     @title.setter
-    def title(self, text):
+    def title(self, text: str) -> None:
         self._title = text
         self.figure.layout.title.text = text
 
@@ -540,20 +568,20 @@ class MembershipView:
                     True if on else ("legendonly" if layer.legend else False)
                 )
 
-    def show(self, group, visible=True):
+    def show(self, group: str, visible: bool = True) -> None:
         """Hide or show a membership (its surface, control points and polygon), or another group."""
         if group not in self._groups:
             raise ValueError(f"group = {group!r}; this view has {tuple(self._groups)}")
         self._groups[group] = bool(visible)
         self._apply_visibility()
 
-    def show_only(self, groups):
+    def show_only(self, groups: Sequence[str]) -> None:
         """Show exactly the memberships in ``groups`` (other groups keep their state)."""
         for f in self.fields:
             self._groups[f] = f in groups
         self._apply_visibility()
 
-    def show_net(self, visible=True):
+    def show_net(self, visible: bool = True) -> None:
         """Hide or show every control point and control polygon."""
         self._net = bool(visible)
         self._apply_visibility()
@@ -565,11 +593,11 @@ class MembershipView:
             for callback in self._net_callbacks:
                 callback(on)
 
-    def on_net_toggle(self, callback):
+    def on_net_toggle(self, callback: Callable[[bool], object]) -> None:
         """``callback(visible)`` when the student hides or shows the net from the legend."""
         self._net_callbacks.append(callback)
 
-    def visible_groups(self):
+    def visible_groups(self) -> tuple[str, ...]:
         """The memberships currently shown (taking legend clicks in the browser into account)."""
         shown = []
         for layer, trace in zip(self.layers, self.figure.data):
@@ -583,7 +611,7 @@ class MembershipView:
 
     # ---- camera
     @property
-    def camera(self):
+    def camera(self) -> dict[str, dict[str, float]]:
         """The camera as the student left it: ``{"eye": {...}, "center": {...}, "up": {...}}``.
 
         Rotating, zooming or panning in the browser changes it (plotly syncs
@@ -595,12 +623,12 @@ class MembershipView:
             for k in ("eye", "center", "up")
         }
 
-    def angles(self):
+    def angles(self) -> tuple[float, float]:
         """``(elevation, azimuth)`` in degrees of the current camera."""
         return camera_angles(self.camera["eye"])
 
     # ---- static picture
-    def static_axes(self, ax=None):
+    def static_axes(self, ax: Axes | None = None) -> Axes:
         """Draw the visible layers with matplotlib, seen from the current camera; returns the axes."""
         from ..plot import plot_layers
 
@@ -630,8 +658,12 @@ class MembershipView:
         fig.subplots_adjust(left=0.08, right=0.8, bottom=0.02, top=0.98)
         legend = ax.get_legend()
         if legend is not None:  # beside the scene, never over it (it covered a surface seen from above)
-            handles = legend.legend_handles
-            labels = [text.get_text() for text in legend.get_texts()]
+            pairs = [
+                (handle, text.get_text())
+                for handle, text in zip(legend.legend_handles, legend.get_texts())
+                if handle is not None
+            ]
+            handles, labels = [h for h, _ in pairs], [t for _, t in pairs]
             legend.remove()
             fig.legend(
                 handles,
@@ -690,7 +722,12 @@ class LiveBox(widgets.VBox):
     ['application/vnd.jupyter.widget-view+json', 'image/png', 'text/plain']
     """
 
-    def __init__(self, children=(), png=None, **kwargs):
+    def __init__(
+        self,
+        children: Sequence[widgets.Widget] = (),
+        png: Callable[[], bytes] | None = None,
+        **kwargs: Any,
+    ) -> None:
         super().__init__(children, **kwargs)
         self._png = png
         self._live = None
@@ -703,7 +740,7 @@ class LiveBox(widgets.VBox):
         return _with_png(bundle, self._png) if self._png is not None else bundle
 
     @property
-    def live_status(self):
+    def live_status(self) -> dict[int, str]:
         """``{k: status}`` of the k-th plotly view inside: ``"live"``, ``"waiting"``, ``"rebuilt"`` or ``"picture"``
         (the stored picture and the retry line are shown instead)."""
         return self._live.status() if self._live is not None else {}
@@ -1391,11 +1428,15 @@ class TripleView:
         "neutrosophic": "#000000",
     }
 
-    def __init__(self, height=480, elevation=18.0, azimuth=-130.0):
+    def __init__(
+        self, height: int = 480, elevation: float = 18.0, azimuth: float = -130.0
+    ) -> None:
         import plotly.graph_objects as go
 
         corners = [(a, b, c) for a in (0, 1) for b in (0, 1) for c in (0, 1)]
-        ex, ey, ez = [], [], []
+        ex: list[float | None] = []
+        ey: list[float | None] = []
+        ez: list[float | None] = []
         for p in corners:
             for q in corners:
                 if sum(abs(u - v) for u, v in zip(p, q)) == 1 and p < q:
@@ -1475,9 +1516,9 @@ class TripleView:
         self.figure._config = dict(VIEW_CONFIG)
         self.figure.add_class("nblib-plot")
         self.figure.add_class("nblib-view3d")
-        self.report = None
+        self.report: TripleReport | None = None
 
-    def show(self, report):
+    def show(self, report: TripleReport) -> None:
         """Move the marked triple to ``report`` (a :class:`nblib.triples.TripleReport`)."""
         self.report = report
         t, i, f = report.truth, report.indeterminacy, report.falsity
@@ -1490,14 +1531,15 @@ class TripleView:
             )
 
     @property
-    def camera(self):
+    def camera(self) -> dict[str, dict[str, float]]:
+        """The camera as the student left it: ``{"eye": {...}, "center": {...}, "up": {...}}``."""
         cam = self.figure.layout.scene.camera
         return {
             k: {a: getattr(getattr(cam, k), a) for a in "xyz"}
             for k in ("eye", "center", "up")
         }
 
-    def static_png(self, dpi=72):
+    def static_png(self, dpi: float = 72) -> bytes:
         """The cube as a PNG (matplotlib, :func:`nblib.plot.plot_triple_cube`, seen from the current camera)."""
         from matplotlib.figure import Figure
 
