@@ -12,9 +12,14 @@ browser does, or through ``box.move`` for the curve editor's drags) never
 raises: the message line says why, the control is set back and
 ``box.state`` is the very object it was.
 
-Categories (several inputs each, per builder where the argument exists):
-non-numbers, bools where numbers are expected (and non-bools where a flag is),
-NaN/inf, out of range, wrong shapes and lengths, wrong types of objects, empty.
+Each builder's argument gets one bad value per kind of check it makes (a
+type, a range, a shape, a rule of its own), to show that it goes through the
+validation layer and names the argument; the checks themselves meet every
+category of bad value (non-numbers, bools where numbers are expected and
+non-bools where a flag is, NaN/inf, out of range, wrong shapes and lengths,
+wrong types of objects, empty) in tests/core/test_checks.py (the generic ones)
+and below (the widgets' own: pairs, points, slider ranges, flags, labels,
+counts, instances).
 """
 
 from __future__ import annotations
@@ -31,10 +36,12 @@ import matplotlib
 matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
+from conftest import refused  # noqa: E402
 from ipywidgets.widgets import widget as _ipywidget  # noqa: E402
 
-from nblib import paper_example, style, widgets  # noqa: E402
+from nblib import NetIndexError, paper_example, style, widgets  # noqa: E402
 from nblib.geodata import elevation_grid  # noqa: E402
+from nblib.widgets import _controller  # noqa: E402
 
 NAN, INF = float("nan"), float("inf")
 
@@ -45,13 +52,9 @@ def _alive():
 
 
 def _refused(build, error, needles):
-    """``build()`` raises ``error`` (exactly that class or a subclass) naming every needle; no widget made."""
+    """``build()`` raises exactly ``error`` naming every needle (conftest.refused); no widget made."""
     before = _alive()
-    with pytest.raises(error) as info:
-        build()
-    text = str(info.value)
-    for needle in needles:
-        assert needle in text, f"{needle!r} not in {text!r}"
+    text = refused(build, error, *needles)
     assert "<span" not in text and "Traceback" not in text
     assert _alive() == before, "a refused builder made widgets"
     return text
@@ -89,12 +92,6 @@ def _fit_data(position, value):
 CASES = [
     # triple_checker: the three degrees, the step
     (
-        "triple-truth-str",
-        lambda: widgets.triple_checker(truth="0.5"),
-        TypeError,
-        ["truth", "'0.5'"],
-    ),
-    (
         "triple-truth-bool",
         lambda: widgets.triple_checker(truth=True),
         TypeError,
@@ -113,22 +110,10 @@ CASES = [
         ["falsity = 1.5", "[0, 1]"],
     ),
     (
-        "triple-falsity-none",
-        lambda: widgets.triple_checker(falsity=None),
-        TypeError,
-        ["falsity = None"],
-    ),
-    (
         "triple-step-zero",
         lambda: widgets.triple_checker(step=0),
         ValueError,
         ["step = 0.0", "> 0"],
-    ),
-    (
-        "triple-step-neg",
-        lambda: widgets.triple_checker(step=-0.1),
-        ValueError,
-        ["step = -0.1"],
     ),
     (
         "triple-step-big",
@@ -136,31 +121,7 @@ CASES = [
         ValueError,
         ["step = 2.0", "step <= 1"],
     ),
-    (
-        "triple-step-bool",
-        lambda: widgets.triple_checker(step=True),
-        TypeError,
-        ["step = True", "bool"],
-    ),
-    (
-        "triple-step-inf",
-        lambda: widgets.triple_checker(step=INF),
-        ValueError,
-        ["step = inf"],
-    ),
-    (
-        "triple-step-str",
-        lambda: widgets.triple_checker(step="0.1"),
-        TypeError,
-        ["step = '0.1'"],
-    ),
     # basis_explorer: order, n_ctrl, kind, interior, labels, max_ctrl
-    (
-        "basis-order-float",
-        lambda: widgets.basis_explorer(order=2.0),
-        TypeError,
-        ["order = 2.0", "integer"],
-    ),
     (
         "basis-order-bool",
         lambda: widgets.basis_explorer(order=True),
@@ -168,22 +129,10 @@ CASES = [
         ["order = True", "bool"],
     ),
     (
-        "basis-order-zero",
-        lambda: widgets.basis_explorer(order=0, n_ctrl=4),
-        ValueError,
-        ["order = 0"],
-    ),
-    (
         "basis-order-big",
         lambda: widgets.basis_explorer(order=5, n_ctrl=4),
         ValueError,
         ["order = 5", "n_ctrl = 4"],
-    ),
-    (
-        "basis-nctrl-str",
-        lambda: widgets.basis_explorer(n_ctrl="4"),
-        TypeError,
-        ["n_ctrl = '4'"],
     ),
     (
         "basis-nctrl-clipped",
@@ -197,7 +146,6 @@ CASES = [
         ValueError,
         ["kind = 'open'", "clamped"],
     ),
-    ("basis-kind-int", lambda: widgets.basis_explorer(kind=1), TypeError, ["kind = 1"]),
     (
         "basis-interior-len",
         lambda: widgets.basis_explorer(3, 5, "custom", [0.5]),
@@ -209,18 +157,6 @@ CASES = [
         lambda: widgets.basis_explorer(3, 5, "custom", [0.2, NAN]),
         ValueError,
         ["interior[1] = nan"],
-    ),
-    (
-        "basis-interior-none-entry",
-        lambda: widgets.basis_explorer(3, 5, "custom", [0.5, None]),
-        TypeError,
-        ["interior[1]", "None"],
-    ),
-    (
-        "basis-interior-bool",
-        lambda: widgets.basis_explorer(3, 5, "custom", [0.2, True]),
-        TypeError,
-        ["interior[1] = True"],
     ),
     (
         "basis-interior-range",
@@ -245,18 +181,6 @@ CASES = [
         lambda: widgets.basis_explorer(param=" "),
         ValueError,
         ["param = ' '", "empty"],
-    ),
-    (
-        "basis-max-zero",
-        lambda: widgets.basis_explorer(max_ctrl=0),
-        ValueError,
-        ["max_ctrl = 0"],
-    ),
-    (
-        "basis-max-bool",
-        lambda: widgets.basis_explorer(max_ctrl=True),
-        TypeError,
-        ["max_ctrl = True"],
     ),
     (
         "basis-max-huge",
@@ -302,52 +226,10 @@ CASES = [
         ["point = (1,)", "pair"],
     ),
     (
-        "surface-point-long",
-        lambda: widgets.surface_explorer(point=(1, 2, 3)),
-        ValueError,
-        ["point = (1, 2, 3)"],
-    ),
-    (
-        "surface-point-int",
-        lambda: widgets.surface_explorer(point=1),
-        TypeError,
-        ["point = 1", "pair"],
-    ),
-    (
-        "surface-point-str",
-        lambda: widgets.surface_explorer(point="13"),
-        TypeError,
-        ["point = '13'"],
-    ),
-    (
-        "surface-point-float",
-        lambda: widgets.surface_explorer(point=(1.5, 2)),
-        TypeError,
-        ["point[0] = 1.5"],
-    ),
-    (
-        "surface-point-bool",
-        lambda: widgets.surface_explorer(point=(1, True)),
-        TypeError,
-        ["point[1] = True"],
-    ),
-    (
         "surface-point-outside",
         lambda: widgets.surface_explorer(point=(4, 0)),
-        ValueError,
+        NetIndexError,
         ["i = 4", "0 <= i < 4"],
-    ),
-    (
-        "surface-point-negative",
-        lambda: widgets.surface_explorer(point=(0, -1)),
-        ValueError,
-        ["j = -1"],
-    ),
-    (
-        "surface-point-empty",
-        lambda: widgets.surface_explorer(point=()),
-        ValueError,
-        ["point = ()"],
     ),
     (
         "surface-elevation-nan",
@@ -362,28 +244,10 @@ CASES = [
         ["azimuth = '-60'"],
     ),
     (
-        "surface-azimuth-bool",
-        lambda: widgets.surface_explorer(azimuth=False),
-        TypeError,
-        ["azimuth = False"],
-    ),
-    (
-        "surface-n-one",
-        lambda: widgets.surface_explorer(n=1),
-        ValueError,
-        ["n = 1", "n >= 2"],
-    ),
-    (
         "surface-n-huge",
         lambda: widgets.surface_explorer(n=10**7),
         ValueError,
         ["n = 10000000", "n <= 2000"],
-    ),
-    (
-        "surface-n-float",
-        lambda: widgets.surface_explorer(n=33.0),
-        TypeError,
-        ["n = 33.0"],
     ),
     # nurbs_explorer
     (
@@ -393,28 +257,10 @@ CASES = [
         ["net must be a ControlNet", "str"],
     ),
     (
-        "nurbs-point-short",
-        lambda: widgets.nurbs_explorer(point=(1,)),
-        ValueError,
-        ["point = (1,)"],
-    ),
-    (
         "nurbs-point-outside",
         lambda: widgets.nurbs_explorer(point=(1, 9)),
-        ValueError,
+        NetIndexError,
         ["j = 9"],
-    ),
-    (
-        "nurbs-point-float",
-        lambda: widgets.nurbs_explorer(point=(1, 1.0)),
-        TypeError,
-        ["point[1] = 1.0"],
-    ),
-    (
-        "nurbs-weight-bool",
-        lambda: widgets.nurbs_explorer(weight=True),
-        TypeError,
-        ["weight = True"],
     ),
     (
         "nurbs-weight-zero",
@@ -423,28 +269,10 @@ CASES = [
         ["weight = 0.0", "> 0"],
     ),
     (
-        "nurbs-weight-nan",
-        lambda: widgets.nurbs_explorer(weight=NAN),
-        ValueError,
-        ["weight = nan"],
-    ),
-    (
         "nurbs-weight-outside",
         lambda: widgets.nurbs_explorer(weight=100.0),
         ValueError,
         ["weight = 100.0", "weight_range = (0.05, 50.0)"],
-    ),
-    (
-        "nurbs-range-zero",
-        lambda: widgets.nurbs_explorer(weight_range=(0, 50)),
-        ValueError,
-        ["weight_range[0] = 0.0", "> 0"],
-    ),
-    (
-        "nurbs-range-inf",
-        lambda: widgets.nurbs_explorer(weight_range=(0.1, INF)),
-        ValueError,
-        ["weight_range[1] = inf"],
     ),
     (
         "nurbs-range-reversed",
@@ -453,40 +281,16 @@ CASES = [
         ["weight_range = (50.0, 0.1)", "weight_range[0] < weight_range[1]"],
     ),
     (
-        "nurbs-range-equal",
-        lambda: widgets.nurbs_explorer(weight=4, weight_range=(4, 4)),
-        ValueError,
-        ["weight_range = (4.0, 4.0)"],
-    ),
-    (
         "nurbs-range-tiny",
         lambda: widgets.nurbs_explorer(weight_range=(1e-320, 50)),
         ValueError,
         ["weight_range[0] = 1e-320", "ratio"],
     ),
     (
-        "nurbs-range-scalar",
-        lambda: widgets.nurbs_explorer(weight_range=50),
-        TypeError,
-        ["weight_range = 50"],
-    ),
-    (
-        "nurbs-range-bool",
-        lambda: widgets.nurbs_explorer(weight_range=(True, 50)),
-        TypeError,
-        ["weight_range[0] = True"],
-    ),
-    (
         "nurbs-membership",
         lambda: widgets.nurbs_explorer(membership="x"),
         ValueError,
         ["membership = 'x'"],
-    ),
-    (
-        "nurbs-membership-none",
-        lambda: widgets.nurbs_explorer(membership=None),
-        TypeError,
-        ["membership = None"],
     ),
     ("nurbs-n-one", lambda: widgets.nurbs_explorer(n=1), ValueError, ["n = 1"]),
     (
@@ -511,7 +315,6 @@ CASES = [
     ),
     ("fit-y-short", _fit_data(1, _PY[:10]), ValueError, ["y"]),
     ("fit-nu-bool", lambda: _fit(n_u=True), TypeError, ["n_u = True"]),
-    ("fit-nu-float", lambda: _fit(n_u=4.0), TypeError, ["n_u = 4.0"]),
     (
         "fit-nu-outside",
         lambda: _fit(n_u=50),
@@ -519,7 +322,6 @@ CASES = [
         ["n_u = 50", "n_range = (4, 40)"],
     ),
     ("fit-nu-data", lambda: _fit(n_u=30), ValueError, ["200 samples", "n_u"]),
-    ("fit-nrange-zero", lambda: _fit(n_range=(0, 5)), ValueError, ["n_range[0] = 0"]),
     (
         "fit-nrange-reversed",
         lambda: _fit(n_range=(10, 4)),
@@ -527,23 +329,10 @@ CASES = [
         ["n_range = (10, 4)"],
     ),
     (
-        "fit-nrange-float",
-        lambda: _fit(n_range=(4, 40.5)),
-        TypeError,
-        ["n_range[1] = 40.5"],
-    ),
-    (
         "fit-smoothing-neg",
         lambda: _fit(smoothing=-1e-6),
         ValueError,
         ["smoothing = -1e-06"],
-    ),
-    ("fit-smoothing-nan", lambda: _fit(smoothing=NAN), ValueError, ["smoothing = nan"]),
-    (
-        "fit-smoothing-bool",
-        lambda: _fit(smoothing=True),
-        TypeError,
-        ["smoothing = True"],
     ),
     (
         "fit-smoothing-outside",
@@ -552,25 +341,12 @@ CASES = [
         ["smoothing = 1.0", "smoothing_range = (1e-10, 0.01)"],
     ),
     (
-        "fit-srange-zero",
-        lambda: _fit(smoothing_range=(0, 1e-2)),
-        ValueError,
-        ["smoothing_range[0] = 0.0"],
-    ),
-    (
         "fit-srange-reversed",
         lambda: _fit(smoothing_range=(1e-2, 1e-10)),
         ValueError,
         ["smoothing_range = (0.01, 1e-10)"],
     ),
-    (
-        "fit-srange-short",
-        lambda: _fit(smoothing_range=(1e-2,)),
-        ValueError,
-        ["smoothing_range = (0.01,)"],
-    ),
     ("fit-aspect-neg", lambda: _fit(aspect=-1), ValueError, ["aspect = -1.0"]),
-    ("fit-aspect-inf", lambda: _fit(aspect=INF), ValueError, ["aspect = inf"]),
     ("fit-order-short", lambda: _fit(order=(4,)), TypeError, ["order", "(4,)"]),
     ("fit-n-bool", lambda: _fit(n=False), TypeError, ["n = False"]),
     # decision_explorer
@@ -581,28 +357,10 @@ CASES = [
         ["surface must be an NBSplineSurface", "ControlNet"],
     ),
     (
-        "decision-point-short",
-        lambda: widgets.decision_explorer(point=(0,)),
-        ValueError,
-        ["point = (0,)"],
-    ),
-    (
         "decision-point-outside",
         lambda: widgets.decision_explorer(point=(5, 0)),
-        ValueError,
+        NetIndexError,
         ["i = 5"],
-    ),
-    (
-        "decision-point-bool",
-        lambda: widgets.decision_explorer(point=(True, 1)),
-        TypeError,
-        ["point[0] = True"],
-    ),
-    (
-        "decision-point-none",
-        lambda: widgets.decision_explorer(point=None),
-        TypeError,
-        ["point = None"],
     ),
     (
         "decision-key",
@@ -617,12 +375,6 @@ CASES = [
         ["n_regions[0] = 0"],
     ),
     ("decision-n-one", lambda: widgets.decision_explorer(n=1), ValueError, ["n = 1"]),
-    (
-        "decision-n-str",
-        lambda: widgets.decision_explorer(n="41"),
-        TypeError,
-        ["n = '41'"],
-    ),
     # curve_editor
     (
         "curve-polygon-str",
@@ -631,40 +383,16 @@ CASES = [
         ["polygon = 'abc'", "ControlPolygon"],
     ),
     (
-        "curve-polygon-dict",
-        lambda: widgets.curve_editor(polygon={"x": [0, 1]}),
-        TypeError,
-        ["polygon", "dict"],
-    ),
-    (
         "curve-polygon-shape",
         lambda: widgets.curve_editor(polygon=[[0, 1, 2], [1, 2, 3]]),
         ValueError,
         ["polygon has shape (2, 3)", "(n, 2)"],
     ),
     (
-        "curve-polygon-empty",
-        lambda: widgets.curve_editor(polygon=np.zeros((0, 2))),
-        ValueError,
-        ["polygon has shape (0, 2)"],
-    ),
-    (
         "curve-polygon-nan",
         lambda: widgets.curve_editor(polygon=[[0, 0], [1, NAN], [2, 0]]),
         ValueError,
         ["polygon[1, 1] = nan"],
-    ),
-    (
-        "curve-polygon-bool",
-        lambda: widgets.curve_editor(polygon=[[0, 0], [1, True], [2, 0]]),
-        TypeError,
-        ["polygon[1, 1] = True"],
-    ),
-    (
-        "curve-order-zero",
-        lambda: widgets.curve_editor(order=0),
-        ValueError,
-        ["order = 0"],
     ),
     (
         "curve-order-big",
@@ -691,12 +419,6 @@ CASES = [
         ["memberships = 'no'", "True or False"],
     ),
     (
-        "curve-memberships-int",
-        lambda: widgets.curve_editor(memberships=0),
-        TypeError,
-        ["memberships = 0"],
-    ),
-    (
         "curve-n-zero",
         lambda: widgets.curve_editor(n=0),
         ValueError,
@@ -708,12 +430,6 @@ CASES = [
         ValueError,
         ["height = -1", "height >= 200"],
     ),
-    (
-        "curve-height-float",
-        lambda: widgets.curve_editor(height=560.0),
-        TypeError,
-        ["height = 560.0"],
-    ),
     # coast_explorer
     (
         "coast-grid-path",
@@ -722,22 +438,10 @@ CASES = [
         ["grid = 'grid.npz'", "ElevationGrid"],
     ),
     (
-        "coast-grid-array",
-        lambda: widgets.coast_explorer(np.zeros((3, 3))),
-        TypeError,
-        ["grid", "ElevationGrid"],
-    ),
-    (
         "coast-depth-neg",
         lambda: widgets.coast_explorer(_grid(), depth_scale=-5),
         ValueError,
         ["depth_scale = -5.0", "> 0"],
-    ),
-    (
-        "coast-depth-bool",
-        lambda: widgets.coast_explorer(_grid(), depth_scale=True),
-        TypeError,
-        ["depth_scale = True"],
     ),
     (
         "coast-height-inf",
@@ -746,40 +450,16 @@ CASES = [
         ["height_scale = inf"],
     ),
     (
-        "coast-height-str",
-        lambda: widgets.coast_explorer(_grid(), height_scale="20"),
-        TypeError,
-        ["height_scale = '20'"],
-    ),
-    (
         "coast-reach-big",
         lambda: widgets.coast_explorer(_grid(), reach=1.5),
         ValueError,
         ["reach = 1.5", "0 < reach <= 1"],
     ),
     (
-        "coast-reach-zero",
-        lambda: widgets.coast_explorer(_grid(), reach=0),
-        ValueError,
-        ["reach = 0.0"],
-    ),
-    (
-        "coast-reach-nan",
-        lambda: widgets.coast_explorer(_grid(), reach=NAN),
-        ValueError,
-        ["reach = nan"],
-    ),
-    (
         "coast-flag-range",
         lambda: widgets.coast_explorer(_grid(), flag_indeterminacy=-1),
         ValueError,
         ["flag_indeterminacy = -1.0", "[0, 1]"],
-    ),
-    (
-        "coast-flag-none",
-        lambda: widgets.coast_explorer(_grid(), flag_indeterminacy=None),
-        TypeError,
-        ["flag_indeterminacy = None"],
     ),
     (
         "coast-old-field",
@@ -793,12 +473,6 @@ CASES = [
         lambda: widgets.interact_with_picture(1),
         TypeError,
         ["function = 1", "callable"],
-    ),
-    (
-        "picture-function-str",
-        lambda: widgets.interact_with_picture("draw"),
-        TypeError,
-        ["function = 'draw'"],
     ),
 ]
 
@@ -852,6 +526,147 @@ def test_a_good_start_inside_the_checked_ranges_is_kept_exactly():
     assert box.controls["zero"].value is True and box.state.smoothing == 0.0
 
 
+# -- the widgets' own checks (nblib.widgets._controller), every category -------------------------
+NOT_PAIRS = [
+    (1, TypeError, "point = 1 (int); expected a pair of two values"),
+    ("13", TypeError, "point = '13' (str)"),
+    (b"13", TypeError, "point = b'13' (bytes)"),
+    (None, TypeError, "point = None (NoneType)"),
+    ({1, 3}, TypeError, "point = {1, 3} (set)"),
+    ((v for v in (1, 3)), TypeError, "(generator)"),
+    ((), ValueError, "point = () has 0 entries; expected a pair"),
+    ((1,), ValueError, "point = (1,) has 1 entry"),
+    ([1, 2, 3], ValueError, "point = [1, 2, 3] has 3 entries"),
+]
+
+
+@pytest.mark.parametrize("value, exc, text", NOT_PAIRS, ids=repr)
+def test_pairs_refuse_what_is_not_two_values(value, exc, text):
+    refused(lambda: _controller._pair(value, "point"), exc, text)
+
+
+def test_points_are_pairs_of_integers():
+    assert _controller._point((np.int64(1), 3)) == (1, 3)
+    assert _controller._point([0, np.uint8(2)], "p") == (0, 2)
+    for value, text in [
+        ((1.5, 0), "point[0] = 1.5 (float)"),
+        ((1.0, 0), "point[0] = 1.0 (float)"),
+        ((0, True), "point[1] = True is a bool"),
+        ((0, "1"), "point[1] = '1' (str)"),
+        ((None, 0), "point[0] = None"),
+    ]:
+        refused(lambda value=value: _controller._point(value), TypeError, text)
+    refused(lambda: _controller._point((1,)), ValueError, "point = (1,)")
+
+
+def test_slider_ranges():
+    assert _controller._number_range((0, 1), "r") == (0.0, 1.0)
+    assert _controller._number_range([-1.0, 1e300], "r") == (-1.0, 1e300)
+    assert _controller._number_range((0.05, 50), "r", positive=True) == (0.05, 50.0)
+    for value, positive, exc, text in [
+        ((1.0, 0.5), False, ValueError, "r = (1.0, 0.5); expected r[0] < r[1]"),
+        ((4.0, 4.0), False, ValueError, "r = (4.0, 4.0)"),
+        ((0.0, NAN), False, ValueError, "r[1] = nan is not finite"),
+        ((-INF, 1.0), False, ValueError, "r[0] = -inf is not finite"),
+        ((True, 1.0), False, TypeError, "r[0] = True is not a real number"),
+        (("0", 1.0), False, TypeError, "r[0] = '0'"),
+        ((0.0, 1.0), True, ValueError, "r[0] = 0.0; expected a finite number > 0"),
+        ((-1.0, 1.0), True, ValueError, "r[0] = -1.0"),
+        ((1.0, INF), True, ValueError, "r[1] = inf is not finite"),
+        (50, True, TypeError, "r = 50 (int)"),
+    ]:
+        refused(
+            lambda value=value, positive=positive: _controller._number_range(
+                value, "r", positive=positive
+            ),
+            exc,
+            text,
+        )
+
+
+def test_integer_slider_ranges():
+    assert _controller._integer_range((4, 40), "n_range") == (4, 40)
+    assert _controller._integer_range((3, 3), "n_range") == (3, 3)
+    for value, exc, text in [
+        ((10, 4), ValueError, "n_range = (10, 4); expected n_range[0] <= n_range[1]"),
+        ((0, 4), ValueError, "n_range[0] = 0; expected n_range[0] >= 1"),
+        ((4, 40.5), TypeError, "n_range[1] = 40.5 (float)"),
+        ((4.0, 40), TypeError, "n_range[0] = 4.0 (float)"),
+        ((True, 40), TypeError, "n_range[0] = True is a bool"),
+        ((4,), ValueError, "n_range = (4,) has 1 entry"),
+    ]:
+        refused(
+            lambda value=value: _controller._integer_range(value, "n_range"), exc, text
+        )
+    assert _controller._integer_range((0, 2), "r", minimum=0) == (0, 2)
+
+
+def test_flags_labels_counts_instances_and_slider_bounds():
+    assert _controller._flag(np.True_, "memberships") is True
+    for value in ("no", "", 0, 1, 0.0, None, np.array([True])):
+        refused(
+            lambda value=value: _controller._flag(value, "memberships"),
+            TypeError,
+            "memberships = ",
+            "expected True or False",
+        )
+    assert _controller._label("u", "param") == "u"
+    refused(
+        lambda: _controller._label(1, "name"),
+        TypeError,
+        "name = 1 (int); expected a string",
+    )
+    refused(lambda: _controller._label(b"u", "name"), TypeError, "(bytes)")
+    for value in ("", " ", "\t\n"):
+        refused(
+            lambda value=value: _controller._label(value, "param"),
+            ValueError,
+            "is empty; expected a label",
+        )
+    assert _controller._count(2, "n") == 2 and _controller._count(2000, "n") == 2000
+    refused(lambda: _controller._count(1, "n"), ValueError, "n = 1; expected n >= 2")
+    refused(
+        lambda: _controller._count(2001, "n"),
+        ValueError,
+        "n = 2001; expected n <= 2000",
+    )
+    refused(lambda: _controller._count(33.0, "n"), TypeError, "n = 33.0 (float)")
+    refused(lambda: _controller._count(False, "n"), TypeError, "n = False is a bool")
+    grid = _grid()
+    assert _controller._instance(grid, "grid", type(grid), "an ElevationGrid") is grid
+    for value in ("grid.npz", np.zeros(2), None):
+        refused(
+            lambda value=value: _controller._instance(
+                value, "grid", type(grid), "an ElevationGrid"
+            ),
+            TypeError,
+            "grid = ",
+            "expected an ElevationGrid",
+        )
+    assert _controller._inside(50.0, (0.05, 50.0), "weight", "weight_range") == 50.0
+    for value in (100.0, 0.01, NAN):
+        refused(
+            lambda value=value: _controller._inside(
+                value, (0.05, 50.0), "weight", "weight_range"
+            ),
+            ValueError,
+            f"weight = {value!r} is outside weight_range = (0.05, 50.0)",
+        )
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="_checks._describe keeps the newlines of a 2-D array's repr: a two-line message",
+)
+def test_an_array_where_an_object_is_expected_is_named_on_one_line():
+    refused(
+        lambda: widgets.coast_explorer(np.zeros((2, 2))),
+        TypeError,
+        "grid = ",
+        "ElevationGrid",
+    )
+
+
 # -- live controls: a bad value shown, the control set back, the state kept ---------------------------
 def _live_refusal(box, name, bad, needles):
     good_state, good_value = box.state, box.controls[name].value
@@ -879,13 +694,6 @@ LIVE = [
         ["truth = nan"],
     ),
     (
-        "triple-falsity-nan",
-        lambda: widgets.triple_checker(0.5, 0.3, 0.2),
-        "falsity",
-        NAN,
-        ["falsity = nan"],
-    ),
-    (
         "basis-knot-nan",
         lambda: widgets.basis_explorer(3, 5, "custom"),
         "knot_3",
@@ -897,7 +705,11 @@ LIVE = [
         lambda: widgets.basis_explorer(3, 5, "custom"),
         "knot_3",
         0.9,
-        ["interior[1] = 0.67", "smaller than its left neighbour"],
+        [
+            # the custom default of (5, 3) is showcase_interior: (0.5, 0.5)
+            "interior[1] = 0.5",
+            "smaller than its left neighbour interior[0] = 0.9",
+        ],
     ),
     (
         "basis-order-big",
@@ -926,13 +738,6 @@ LIVE = [
         "indeterminacy",
         "True",
         ["indeterminacy[1, 3] = 'True'"],
-    ),
-    (
-        "surface-truth-empty",
-        lambda: widgets.surface_explorer(point=(1, 3)),
-        "truth",
-        "",
-        ["truth[1, 3] = ''"],
     ),
     (
         "nurbs-weight-nan",
@@ -972,13 +777,6 @@ LIVE = [
         ["reach = 1.5"],
     ),
     (
-        "coast-reach-nan",
-        lambda: widgets.coast_explorer(_grid()),
-        "reach",
-        NAN,
-        ["reach = nan"],
-    ),
-    (
         "coast-flag-big",
         lambda: widgets.coast_explorer(_grid()),
         "flag_indeterminacy",
@@ -1008,15 +806,10 @@ def test_the_controls_work_again_after_a_refusal():
 @pytest.mark.parametrize(
     "kind, i, kw, needles",
     [
-        ("truth", 1, {"y": True}, ["truth[1] = True", "bool"]),
         ("truth", 1, {"y": NAN}, ["truth[1] = nan"]),
-        ("falsity", 4, {"y": "0.3"}, ["falsity[4] = '0.3'"]),
         ("point", True, {"x": 1.0}, ["i = True", "bool"]),
-        ("point", 1.0, {"x": 1.0}, ["i = 1.0"]),
         ("point", 5, {"x": 1.0}, ["i = 5", "0 <= i < 5"]),
-        ("point", -1, {"x": 1.0}, ["i = -1"]),
         ("point", 2, {"x": INF}, ["x[2] = inf"]),
-        ("point", 2, {"y": False}, ["y[2] = False"]),
         ("weight", 2, {"y": 0.5}, ["kind = 'weight'", "'point'"]),
         (None, 2, {"y": 0.5}, ["kind = None"]),
     ],
