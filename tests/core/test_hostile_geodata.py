@@ -14,6 +14,7 @@ import tracemalloc
 
 import numpy as np
 import pytest
+from conftest import refused
 
 from nblib import geodata
 from nblib.geodata import (
@@ -37,14 +38,6 @@ def small_grid():
     )
 
 
-def raises(exc, texts, fn, *args, **kwargs):
-    with pytest.raises(exc) as info:
-        fn(*args, **kwargs)
-    for text in texts:
-        assert text in str(info.value), (text, str(info.value))
-    return info
-
-
 # --------------------------------------------------------------------------- silent wrong results
 @pytest.mark.parametrize(
     "lon, lat, texts",
@@ -62,14 +55,10 @@ def raises(exc, texts, fn, *args, **kwargs):
     ],
 )
 def test_project_refuses_degrees_that_are_not_coordinates(lon, lat, texts):
-    raises(
+    refused(
+        lambda: project_lonlat(lon, lat, origin=(0.0, 0.0), true_scale_lat=0.0),
         ValueError,
-        texts,
-        project_lonlat,
-        lon,
-        lat,
-        origin=(0.0, 0.0),
-        true_scale_lat=0.0,
+        *texts,
     )
 
 
@@ -82,11 +71,15 @@ def test_project_refuses_degrees_that_are_not_coordinates(lon, lat, texts):
     ],
 )
 def test_origins_outside_the_globe_are_refused(origin, texts):
-    raises(
-        ValueError, texts, project_lonlat, 0.0, 0.0, origin=origin, true_scale_lat=49.0
+    refused(
+        lambda: project_lonlat(0.0, 0.0, origin=origin, true_scale_lat=49.0),
+        ValueError,
+        *texts,
     )
-    raises(
-        ValueError, texts, unproject_xy, 0.0, 0.0, origin=origin, true_scale_lat=49.0
+    refused(
+        lambda: unproject_xy(0.0, 0.0, origin=origin, true_scale_lat=49.0),
+        ValueError,
+        *texts,
     )
 
 
@@ -111,7 +104,11 @@ def test_origins_outside_the_globe_are_refused(origin, texts):
     ],
 )
 def test_unproject_refuses_points_no_coordinates_project_to(x, y, texts):
-    raises(ValueError, texts, unproject_xy, x, y, origin=ORIGIN, true_scale_lat=49.0)
+    refused(
+        lambda: unproject_xy(x, y, origin=ORIGIN, true_scale_lat=49.0),
+        ValueError,
+        *texts,
+    )
 
 
 def test_unproject_accepts_the_poles_and_half_a_turn_exactly():
@@ -139,25 +136,19 @@ def test_unproject_accepts_the_poles_and_half_a_turn_exactly():
     ],
 )
 def test_radii_a_float_cannot_project_with_are_refused(radius, texts):
-    raises(
+    refused(
+        lambda: project_lonlat(
+            [1.0], [1.0], origin=(0.0, 0.0), true_scale_lat=0.0, radius_km=radius
+        ),
         ValueError,
-        texts,
-        project_lonlat,
-        [1.0],
-        [1.0],
-        origin=(0.0, 0.0),
-        true_scale_lat=0.0,
-        radius_km=radius,
+        *texts,
     )
-    raises(
+    refused(
+        lambda: unproject_xy(
+            [1.0], [1.0], origin=(0.0, 0.0), true_scale_lat=0.0, radius_km=radius
+        ),
         ValueError,
-        texts,
-        unproject_xy,
-        [1.0],
-        [1.0],
-        origin=(0.0, 0.0),
-        true_scale_lat=0.0,
-        radius_km=radius,
+        *texts,
     )
 
 
@@ -182,15 +173,16 @@ def test_extreme_but_valid_radii_give_finite_exact_results(radius):
 
 
 def test_a_true_scale_latitude_next_to_the_pole_with_a_tiny_radius_is_refused():
-    raises(
+    refused(
+        lambda: unproject_xy(
+            1.0,
+            1.0,
+            origin=(0.0, 0.0),
+            true_scale_lat=89.99999999999999,
+            radius_km=1e-292,
+        ),
         ValueError,
-        ["true_scale_lat = 89.99999999999999", "degree of longitude"],
-        unproject_xy,
-        1.0,
-        1.0,
-        origin=(0.0, 0.0),
-        true_scale_lat=89.99999999999999,
-        radius_km=1e-292,
+        *["true_scale_lat = 89.99999999999999", "degree of longitude"],
     )
 
 
@@ -366,7 +358,7 @@ def test_building_an_elevation_grid_directly_is_checked(change, texts):
             "source",
         )
     }
-    raises(ValueError, texts, geodata.ElevationGrid, **{**fields, **change})
+    refused(lambda: geodata.ElevationGrid(**{**fields, **change}), ValueError, *texts)
 
 
 # --------------------------------------------------------------------------- messages name the caller's argument
@@ -409,8 +401,7 @@ def test_building_an_elevation_grid_directly_is_checked(change, texts):
     ],
 )
 def test_the_sea_rule_names_its_own_parameters(kwargs, exc, texts):
-    info = raises(exc, texts, sea_memberships, [[0.0, 1.0]], **kwargs)
-    message = str(info.value)
+    message = refused(lambda: sea_memberships([[0.0, 1.0]], **kwargs), exc, *texts)
     assert "truth_scale" not in message and "falsity_scale" not in message
     assert not message.startswith("level")
 
@@ -435,8 +426,8 @@ def test_the_old_keywords_are_ignored_with_a_warning_that_says_so():
     ],
 )
 def test_the_level_rule_names_its_own_parameters(kwargs, exc, texts):
-    info = raises(exc, texts, level_memberships, [[0.0, 1.0]], **kwargs)
-    assert "depth_scale" not in str(info.value) and "sea_level" not in str(info.value)
+    message = refused(lambda: level_memberships([[0.0, 1.0]], **kwargs), exc, *texts)
+    assert "depth_scale" not in message and "sea_level" not in message
 
 
 @pytest.mark.parametrize(
@@ -507,7 +498,7 @@ def test_the_level_rule_names_its_own_parameters(kwargs, exc, texts):
     ],
 )
 def test_bad_values_are_named_with_their_index(fn, args, exc, texts):
-    raises(exc, texts, fn, *args)
+    refused(lambda: fn(*args), exc, *texts)
 
 
 @pytest.mark.parametrize(
@@ -529,7 +520,7 @@ def test_bad_values_are_named_with_their_index(fn, args, exc, texts):
     ],
 )
 def test_samples_refuses_bad_arguments(kwargs, exc, texts):
-    raises(exc, texts, small_grid().samples, **kwargs)
+    refused(lambda: small_grid().samples(**kwargs), exc, *texts)
 
 
 # --------------------------------------------------------------------------- nothing changed
