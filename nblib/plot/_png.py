@@ -3,11 +3,19 @@
 from __future__ import annotations
 
 import io
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from matplotlib.figure import Figure
+
+if TYPE_CHECKING:
+    from ..surface import NBSplineSurface
 
 __all__ = ["figure_png"]
 
 
-def figure_png(fig, dpi=72):
+def figure_png(fig: Figure, dpi: float = 72) -> bytes:
     """``fig`` as PNG bytes, as the inline backend makes them (``dpi``, tight bounding box).
 
     Examples
@@ -21,17 +29,21 @@ def figure_png(fig, dpi=72):
     return buf.getvalue()
 
 
-def save_paper_figures(surface, names, directory, formats=("png",), dpi=150, n=41):
+def save_paper_figures(
+    surface: NBSplineSurface,
+    names: Mapping[int, str],
+    directory: str | Path,
+    formats: Sequence[str] = ("png",),
+    dpi: float = 150,
+    n: int = 41,
+) -> list[Path]:
     """Draw the paper's Figures 1–4 of ``surface`` into ``directory`` (no pyplot, no window).
 
     ``names`` maps a figure number to a file stem; each figure is written
     once per format, with reproducible metadata (no date, no software line).
     Returns the paths written.
     """
-    from pathlib import Path
-
     import matplotlib
-    from matplotlib.figure import Figure
 
     from .surfaces import paper_figure
 

@@ -8,10 +8,18 @@ outside it stand out.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
+from numpy.typing import ArrayLike
 
 from .. import style
+
+if TYPE_CHECKING:
+    from ..fit import GCVResult
+    from ..surface import NBSplineSurface
 
 __all__ = [
     "plot_section",
@@ -25,13 +33,13 @@ CMAPS = {"truth": "Blues", "indeterminacy": "YlOrBr", "falsity": "Reds"}
 """Sequential colour maps that run towards each membership's colour (for maps of one membership)."""
 
 
-def _axes(ax, figsize=(6, 3.2)):
+def _axes(ax: Axes | None, figsize: tuple[float, float] = (6, 3.2)) -> Axes:
     if ax is None:
         _, ax = plt.subplots(figsize=figsize)
     return ax
 
 
-def unit_band(ax, **options):
+def unit_band(ax: Axes, **options: Any) -> Axes:
     """Shade the valid range 0 <= membership <= 1 on a 2-D axes (returns ``ax``)."""
     ax.axhspan(0.0, 1.0, **{"color": "0.92", "zorder": 0, **options})
     ax.axhline(0.0, color="0.6", lw=0.8, zorder=1)
@@ -40,16 +48,16 @@ def unit_band(ax, **options):
 
 
 def plot_section(
-    surface,
-    field="truth",
-    w=None,
-    ax=None,
-    n=201,
-    control=True,
-    data=None,
-    label=None,
-    **options,
-):
+    surface: NBSplineSurface,
+    field: str = "truth",
+    w: float | None = None,
+    ax: Axes | None = None,
+    n: int = 201,
+    control: bool = True,
+    data: tuple[ArrayLike, ArrayLike] | None = None,
+    label: str | None = None,
+    **options: Any,
+) -> Axes:
     """The curve ``u -> S_field(u, w)`` of a surface at a fixed ``w``, against ``u``.
 
     Parameters
@@ -129,22 +137,22 @@ def plot_section(
     return ax
 
 
-def _axis_label(name, units):
+def _axis_label(name: str, units: str | None) -> str:
     """``"x"`` or ``"x (m)"``."""
     return f"{name} ({units})" if units else name
 
 
 def plot_membership_map(
-    surface,
-    field="truth",
-    ax=None,
-    n=121,
-    colorbar=True,
-    vmin=0.0,
-    vmax=1.0,
-    units=None,
-    **options,
-):
+    surface: NBSplineSurface,
+    field: str = "truth",
+    ax: Axes | None = None,
+    n: int = 121,
+    colorbar: bool = True,
+    vmin: float = 0.0,
+    vmax: float = 1.0,
+    units: str | None = None,
+    **options: Any,
+) -> Axes:
     """A membership surface of a fitted surface as a colour map over ``(x, y)``.
 
     Uses ``x(u, w)`` and ``y(u, w)`` from the surface, so it works for any
@@ -178,16 +186,16 @@ def plot_membership_map(
 
 
 def plot_residual_map(
-    x,
-    y,
-    residual,
-    ax=None,
-    colorbar=True,
-    limit=None,
-    title=None,
-    units=None,
-    **options,
-):
+    x: ArrayLike,
+    y: ArrayLike,
+    residual: ArrayLike,
+    ax: Axes | None = None,
+    colorbar: bool = True,
+    limit: float | None = None,
+    title: str | None = None,
+    units: str | None = None,
+    **options: Any,
+) -> Axes:
     """Residuals ``data - fit`` at the sample positions, coloured on a diverging scale centred at 0.
 
     ``units`` (e.g. ``"m"``) is added to the x and y axis labels.
@@ -221,7 +229,7 @@ def plot_residual_map(
     return ax
 
 
-def plot_gcv(gcv, ax=None, **options):
+def plot_gcv(gcv: GCVResult, ax: Axes | None = None, **options: Any) -> Axes:
     """The generalised cross-validation score against the smoothing value (log-log), best marked.
 
     Examples

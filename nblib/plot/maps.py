@@ -6,15 +6,25 @@ Matplotlib only; the data, the projection and the membership rule are in
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _checks
 from ..geodata import MEMBERSHIP_NAMES, elevation_grid, sea_memberships  # noqa: F401 (doctests)
 
+if TYPE_CHECKING:  # matplotlib itself is imported where it draws
+    from matplotlib.axes import Axes
+    from matplotlib.colors import Colormap
+
+    from ..geodata import ElevationGrid, GridMemberships
+
 __all__ = ["membership_cmap", "plot_heights", "plot_classes", "plot_field", "plot_rule"]
 
 
-def membership_cmap(name):
+def membership_cmap(name: str) -> Colormap:
     """A sequential colormap from white (0) to the membership's colour in :data:`nblib.style.COLORS` (1).
 
     >>> membership_cmap("truth")(1.0)[:3] == tuple(int("004488"[k:k + 2], 16) / 255 for k in (0, 2, 4))
@@ -28,7 +38,7 @@ def membership_cmap(name):
     return LinearSegmentedColormap.from_list(f"nblib-{name}", ["#ffffff", COLORS[name]])
 
 
-def _axes(ax, figsize):
+def _axes(ax: Axes | None, figsize: tuple[float, float]) -> Axes:
     if ax is None:
         import matplotlib.pyplot as plt
 
@@ -36,7 +46,7 @@ def _axes(ax, figsize):
     return ax
 
 
-def _km_labels(ax, grid=None):
+def _km_labels(ax: Axes, grid: ElevationGrid | None = None) -> None:
     if grid is not None:
         lon0, lat0 = grid.origin
         east = (lon0 + 180.0) % 360.0 - 180.0
@@ -50,7 +60,7 @@ def _km_labels(ax, grid=None):
     ax.set_aspect("equal", adjustable="box")
 
 
-def _height_cmap():
+def _height_cmap() -> Colormap:
     """Blues below 0 m, the land half of ``terrain`` above (as many colours each side)."""
     import matplotlib
     from matplotlib.colors import LinearSegmentedColormap
@@ -61,7 +71,13 @@ def _height_cmap():
     return LinearSegmentedColormap.from_list("nblib-heights", np.vstack([sea, land]))
 
 
-def plot_heights(grid, ax=None, coastline=True, colorbar=True, **options):
+def plot_heights(
+    grid: ElevationGrid,
+    ax: Axes | None = None,
+    coastline: bool = True,
+    colorbar: bool = True,
+    **options: Any,
+) -> Axes:
     """The height map of an :class:`ElevationGrid` in km, the 0 m contour in black, with a colorbar.
 
     Land and sea get separate colour ramps around 0 m (``TwoSlopeNorm``).
@@ -100,7 +116,12 @@ def plot_heights(grid, ax=None, coastline=True, colorbar=True, **options):
     return ax
 
 
-def plot_classes(grid, flag_value=-1.0, ax=None, legend=True):
+def plot_classes(
+    grid: ElevationGrid,
+    flag_value: float = -1.0,
+    ax: Axes | None = None,
+    legend: bool = True,
+) -> Axes:
     """Grid points by kind: sea below the flag value, the flag value itself, 0 m, land; with a legend.
 
     A look at a file before a rule reads it: ``topobathy.npz`` holds exactly
@@ -156,19 +177,19 @@ def plot_classes(grid, flag_value=-1.0, ax=None, legend=True):
 
 
 def plot_field(
-    x,
-    y,
-    values,
-    field=None,
-    ax=None,
-    coastline=None,
-    colorbar=True,
-    vmin=None,
-    vmax=None,
-    title=None,
-    label=None,
-    **options,
-):
+    x: ArrayLike,
+    y: ArrayLike,
+    values: ArrayLike,
+    field: str | None = None,
+    ax: Axes | None = None,
+    coastline: ArrayLike | None = None,
+    colorbar: bool = True,
+    vmin: float | None = None,
+    vmax: float | None = None,
+    title: str | None = None,
+    label: str | None = None,
+    **options: Any,
+) -> Axes:
     """A map of ``values[j, i]`` at ``(x[i], y[j])`` (image orientation), with a colorbar.
 
     ``field`` (``"truth"``, ``"indeterminacy"``, ``"falsity"``) picks the
@@ -227,7 +248,12 @@ def plot_field(
     return ax
 
 
-def plot_rule(grid, memberships, axes=None, coastline=True):
+def plot_rule(
+    grid: ElevationGrid,
+    memberships: GridMemberships,
+    axes: Sequence[Axes] | None = None,
+    coastline: bool = True,
+) -> Sequence[Axes]:
     """The three membership maps of a :class:`GridMemberships` over ``grid``, side by side.
 
     ``axes``: three axes to draw on (default: a new 1 x 3 figure).  Returns the axes.
