@@ -37,7 +37,7 @@ example's PNG path, as above -- so both see the same load; the table gives each
 median, the baseline's median over the same run and the ratio.
 
 Usage: ``.venv/bin/python benchmarks/interaction.py [--steps 20] [--json out.json]``
-       ``.venv/bin/python benchmarks/interaction.py --all [--steps 6] [--json out.json]``
+       ``.venv/bin/python benchmarks/interaction.py --all [--steps 6] [--only coast,fit] [--json out.json]``
 """
 
 from __future__ import annotations
@@ -246,15 +246,25 @@ ALL_CASES = [
         "rerun",
         None,
     ),
-    (
+    (  # notebook 07's cell of the sixteen bumps (one figure: the bumps as tiles of one image axes)
         "bump",
-        "g = np.linspace(0, 1, 41)\nN, M = surface.basis(g, g)\nU, W = np.meshgrid(g, g, indexing='ij')\n"
-        "fig, axes = plt.subplots(4, 4, figsize=(12, 11), subplot_kw={'projection': '3d'})\n"
-        "for (i, j), ax in np.ndenumerate(axes):\n"
-        "    bump = ax.plot_surface(U, W, np.outer(N[:, i], M[:, j]), cmap='viridis', vmin=0, vmax=1, linewidth=0)\n"
-        "    ax.set(title=f'$N_{{{i},4}}(u)\\\\,M_{{{j},3}}(w)$', zlim=(0, 1), xlabel='u', ylabel='w')\n"
-        "    ax.view_init(30, -60)\n"
-        "fig.colorbar(bump, ax=axes, shrink=0.5, label='basis value'); plt.show()",
+        "g = np.linspace(0, 1, 41)\nN, M = surface.basis(g, g)\n"
+        "fig, ax = plt.subplots(figsize=(8, 7.4))\n"
+        "for i, j in np.ndindex(4, 4):\n"
+        "    x0, y0 = 1.15 * j, 1.15 * (3 - i)\n"
+        "    bump = ax.imshow(np.outer(N[:, i], M[:, j]).T, origin='lower', extent=(x0, x0 + 1, y0, y0 + 1),\n"
+        "                     cmap='viridis', vmin=0, vmax=1)\n"
+        "    (u0, u1), (w0, w1) = surface.influence(i, j)\n"
+        "    support = plt.Rectangle((x0 + u0, y0 + w0), u1 - u0, w1 - w0, fill=False)\n"
+        "    ax.add_patch(support).set(edgecolor='w', linestyle='--')\n"
+        "ticks = 1.15 * np.arange(4) + 0.5\n"
+        "ax.set_xticks(ticks, [f'j = {j}' for j in range(4)])\n"
+        "ax.set_yticks(ticks, [f'i = {i}' for i in (3, 2, 1, 0)])\n"
+        "ax.set(xlim=(0, 4.45), ylim=(0, 4.45), xlabel='in each tile: u from 0 to 1 (right)')\n"
+        "ax.set_ylabel('w from 0 to 1 (up)')\n"
+        "ax.set_title(r'$N_{i,4}(u)\\,M_{j,3}(w)$ over the parameter square, support dashed')\n"
+        "ax.spines[:].set_visible(False)\n"
+        "fig.colorbar(bump, ax=ax, shrink=0.7, label='basis value (height of the bump)'); plt.show()",
         "rerun",
         None,
     ),
@@ -272,6 +282,10 @@ ALL_INSTRUMENT_JS = """(names) => {
       if (gd.__benchHooked || !gd.on) continue;
       gd.__benchHooked = true;
       gd.on('plotly_afterplot', () => { const n = benchOf(gd); if (n) paint(n); });
+      // a view built by a re-run cell may have drawn before this hook (within 20 ms): its first frame
+      // is then the one painted now (nblib's loader draws without plotly's 'plotlywidget-after-render')
+      const n = benchOf(gd);
+      if (n && gd._fullLayout && gd.querySelector('canvas')) paint(n);
     }
   }, 20);
   // a view drawn for the first time (a re-run cell): plotly's widget announces it
@@ -439,6 +453,8 @@ def main_all(args):
             baseline = ALL_CASES[0]
             for k in range(args.steps):
                 for case in ALL_CASES[1:]:
+                    if args.only and case[0] not in args.only:
+                        continue
                     if case[2] == "rerun" and k >= max(2, args.steps // 2):
                         continue  # cell re-runs are slow: fewer of them
                     try:
@@ -476,6 +492,8 @@ def main_all(args):
     )
     rows = []
     for name, _, action, control in ALL_CASES[1:]:
+        if args.only and name not in args.only:
+            continue
         xs = [x for x in times.get(name, []) if x == x]
         bs = base_times.get(name, [])
         if not xs:
@@ -515,6 +533,12 @@ def main():
         "--all",
         action="store_true",
         help="every explorer, each against the PNG baseline",
+    )
+    ap.add_argument(
+        "--only",
+        type=lambda text: set(text.split(",")),
+        default=None,
+        help="with --all: time only these explorers (comma-separated names, e.g. view07,bump)",
     )
     args = ap.parse_args()
     if args.all:
