@@ -427,19 +427,45 @@ class CurveState(Frozen):
     greville: np.ndarray
 
     @property
-    def degree(self):
+    def degree(self) -> int:
         return self.order - 1
 
     @property
-    def text(self):
+    def shown_range(self) -> tuple[float, float]:
+        """The parameters the editor's membership and basis panels show: ``(lo, hi)``.
+
+        The parameter range ``[t_{order-1}, t_{n_ctrl}]`` together with
+        every Greville abscissa.  With clamped knots that is the parameter
+        range (the first and last abscissae are its ends); with uniform
+        (unclamped) knots the first and last abscissae lie outside it, and
+        the range grows to hold their handles.  The view adds a margin so
+        that a handle at an end is drawn whole.
+
+        Examples
+        --------
+        >>> from nblib.curve import ControlPolygon
+        >>> poly = ControlPolygon([0, 1, 2, 3, 4], [0] * 5, [0.5] * 5, [0.5] * 5, [0.5] * 5)
+        >>> curve_state(poly, 3, "clamped", n=5).shown_range
+        (0.0, 1.0)
+        >>> lo, hi = curve_state(poly, 3, "uniform", n=5).shown_range   # -1/6 and 7/6
+        >>> round(lo, 12), round(hi, 12)
+        (-0.166666666667, 1.166666666667)
+        """
+        lo, hi = float(self.t[0]), float(self.t[-1])
+        return min(lo, float(self.greville.min())), max(hi, float(self.greville.max()))
+
+    @property
+    def text(self) -> str:
         knots = ", ".join(f"{v:g}" for v in self.knots)
         return (
-            f"{len(self.polygon)} control points, order {self.order} (degree {self.degree}), "
+            f"{self.N.shape[1]} control points, order {self.order} (degree {self.degree}), "
             f"{self.knot_kind} knots [{knots}]"
         )
 
 
-def curve_state(polygon, order=3, knots="clamped", n=201):
+def curve_state(
+    polygon: object, order: int = 3, knots: str = "clamped", n: int = 201
+) -> CurveState:
     """Evaluate a neutrosophic B-spline curve for the curve editor (``C_f(t) = sum_i N_i,order(t) P^f_i``).
 
     Parameters

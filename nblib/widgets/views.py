@@ -1108,6 +1108,22 @@ class CurveView:
             2,
             2,
         )
+        # the ends of the parameter range (dotted): with uniform knots the end handles lie beyond them
+        for row in (1, 2):
+            fig.add_trace(
+                go.Scatter(
+                    x=[],
+                    y=[],
+                    mode="lines",
+                    line=dict(color="#999999", width=1, dash="dot"),
+                    showlegend=False,
+                    name="ends of the parameter range",
+                    visible=self.memberships or row == 2,
+                ),
+                row,
+                2,
+            )
+        self.height = int(height)
         # top margin: the panel titles sit below plotly's toolbar (at t=40 it covered the right-hand titles)
         fig.update_layout(
             template="plotly_white",
@@ -1119,7 +1135,9 @@ class CurveView:
             legend=dict(orientation="h", x=0.55, y=-0.06),
         )
         fig.update_yaxes(scaleanchor="x", scaleratio=1, row=1, col=1)
-        fig.update_yaxes(range=[-0.05, 1.05], title_text="membership", row=1, col=2)
+        fig.update_yaxes(
+            range=list(self.value_range()), title_text="membership", row=1, col=2
+        )
         fig.update_yaxes(range=[-0.05, 1.05], row=2, col=2)
         fig.update_xaxes(title_text="t", row=2, col=2)
         self.figure = _figure_widget(fig)
@@ -1130,10 +1148,17 @@ class CurveView:
         self.selected = None
         self._busy = False
         self._callbacks = []
+        self._sent = {}  # trace index -> {"x": array, "y": array} as last sent to the browser
         self.figure.layout.on_change(self._shapes_changed, "shapes")
 
+    HANDLE_PX = 8
+    """Half a handle's width in pixels, with its white rim and one pixel more: what a margin must hold."""
+    T_MARGIN = 0.06
+    """Margin of the parameter axes, as a fraction of the span shown (at least 8 pixels from 380 pixels of
+    figure width up): a handle at the first or last Greville abscissa is drawn whole."""
+
     # shape k: 0..n-1 plane points, then n per membership (truth, indeterminacy, falsity)
-    def handle_index(self, kind, i):
+    def handle_index(self, kind: str, i: int) -> int:
         """Index in ``layout.shapes`` of the handle of point ``i`` (``kind``: ``"point"`` or a membership)."""
         return (
             i
@@ -1141,77 +1166,141 @@ class CurveView:
             else self.n_ctrl * (1 + MEMBERSHIP_NAMES.index(kind)) + i
         )
 
-    def _handles(self, state):
+    def value_range(self) -> tuple[float, float]:
+        """The membership axis: ``[0, 1]`` and a margin that holds a whole handle at 0 and at 1.
+
+        The margin is at least 0.06 and grows for a low view, where a
+        handle's pixels are a larger share of the panel.
+        """
+        # the figure's top and bottom margins; one right-hand panel (vertical spacing 0.12)
+        plot_px = self.height - (_TOOLBAR_T + 30) - 30
+        panel_px = max(plot_px * (1 - 0.12) / 2, 1.0)
+        need = self.HANDLE_PX / max(panel_px - 2 * self.HANDLE_PX, 1.0)
+        margin = max(0.06, need)
+        return (-margin, 1.0 + margin)
+
+    def t_range(self, state) -> tuple[float, float]:
+        """The parameter axis of the membership and basis panels for ``state`` (a ``CurveState``).
+
+        ``state.shown_range`` (the parameter range and every Greville
+        abscissa, so with uniform knots the end handles too) widened by
+        :attr:`T_MARGIN` on each side.
+        """
+        lo, hi = state.shown_range
+        pad = self.T_MARGIN * (hi - lo)
+        return (lo - pad, hi + pad)
+
+    def anchors(self, state) -> list[tuple[float, float]]:
+        """Where each handle of ``state`` belongs, in the order of ``layout.shapes``: ``(x, y)`` in data units.
+
+        A plane handle at its control point ``(x_i, y_i)``; a membership
+        handle at ``(greville_i, value_i)`` -- the Greville abscissa of the
+        knot vector in use.
+        """
         poly = state.polygon
-        shapes = [
-            _handle("x", "y", poly.x[i], poly.y[i], "#333333")
-            for i in range(self.n_ctrl)
-        ]
+        out = [(float(poly.x[i]), float(poly.y[i])) for i in range(self.n_ctrl)]
         if self.memberships:
+            g = state.greville
             for f in MEMBERSHIP_NAMES:
+                v = poly.field(f)
+                out += [(float(g[i]), float(v[i])) for i in range(self.n_ctrl)]
+        return out
+
+    def _handles(self, state):
+        at = self.anchors(state)
+        shapes = [_handle("x", "y", *at[i], "#333333") for i in range(self.n_ctrl)]
+        if self.memberships:
+            for k, f in enumerate(MEMBERSHIP_NAMES):
                 shapes += [
-                    _handle(
-                        "x2",
-                        "y2",
-                        state.greville[i],
-                        poly.field(f)[i],
-                        style.COLORS[f],
-                        kind=f,
-                    )
-                    for i in range(self.n_ctrl)
+                    _handle("x2", "y2", *xy, style.COLORS[f], kind=f)
+                    for xy in at[self.n_ctrl * (1 + k) : self.n_ctrl * (2 + k)]
                 ]
         return shapes
 
-    def draw(self, state, selected=None):
-        """Show ``state`` (a :class:`nblib.explore.CurveState`): traces and handles, in one update."""
+    def _traces(self, state):
+        """``{trace index: (x, y)}`` of everything drawn for ``state``."""
+        poly, v, t, n = state.polygon, state.values, state.t, self.n_ctrl
+        out = {0: (poly.x, poly.y), 1: (v["x"], v["y"])}
+        for k, f in enumerate(MEMBERSHIP_NAMES):
+            out[2 + 2 * k] = (state.greville, poly.field(f))
+            out[3 + 2 * k] = (t, v[f])
+        for i in range(n):
+            out[8 + i] = (t, state.N[:, i])
+        if self.selected is not None:
+            out[8 + n] = (t, state.N[:, self.selected])
+        lo, hi, nan = float(t[0]), float(t[-1]), float("nan")
+        for trace, (a, b) in ((9 + n, self.value_range()), (10 + n, (-0.05, 1.05))):
+            out[trace] = ([lo, lo, nan, hi, hi], [a, b, nan, a, b])
+        return out
+
+    def draw(self, state, selected: int | None = None) -> None:
+        """Show ``state`` (a :class:`nblib.explore.CurveState`): what changed, in one update.
+
+        Only the arrays that differ from what the browser holds are sent
+        (after a drag of a point: the polygon, the curve and the thick
+        basis function), and only the handles that are not where they
+        belong (a membership handle snaps back to its Greville abscissa; a
+        refused drag jumps back); the axes are set only when their range
+        changes (order, knots).  Traces are never rebuilt.
+        """
         self.state = state
         self.selected = selected if selected is not None else self.selected
-
-        def arr(a):
-            return np.ascontiguousarray(
-                a, dtype=float
-            )  # binary buffers, not lists (see set_layer)
-
-        poly, v, t = (
-            state.polygon,
-            {k: arr(a) for k, a in state.values.items()},
-            arr(state.t),
-        )
-        data = self.figure.data
+        data, layout = self.figure.data, self.figure.layout
         self._busy = True
         try:
             with self.figure.batch_update():
-                data[0].update(x=arr(poly.x), y=arr(poly.y))
-                data[1].update(x=v["x"], y=v["y"])
-                for k, f in enumerate(MEMBERSHIP_NAMES):
-                    data[2 + 2 * k].update(x=arr(state.greville), y=arr(poly.field(f)))
-                    data[3 + 2 * k].update(x=t, y=v[f])
-                for i in range(self.n_ctrl):
-                    data[8 + i].update(x=t, y=arr(state.N[:, i]))
-                if self.selected is not None:
-                    data[8 + self.n_ctrl].update(x=t, y=arr(state.N[:, self.selected]))
-                self.figure.layout.shapes = self._handles(state)
-                self.figure.layout.xaxis2.range = self.figure.layout.xaxis3.range = [
-                    float(t[0]),
-                    float(t[-1]),
+                for k, (x, y) in self._traces(state).items():
+                    # binary buffers, not lists (see set_layer)
+                    new = {"x": np.asarray(x, float), "y": np.asarray(y, float)}
+                    old = self._sent.get(k, {})
+                    changed = {
+                        a: np.ascontiguousarray(b)
+                        for a, b in new.items()
+                        if a not in old or not np.array_equal(old[a], b, equal_nan=True)
+                    }
+                    if changed:
+                        data[k].update(**changed)
+                        self._sent[k] = new
+                want, shown = self.anchors(state), self._shown_anchors()
+                moved = [
+                    k for k, xy in enumerate(want) if k >= len(shown) or xy != shown[k]
                 ]
+                # many moved (new handles, order, knots): all at once; a few (a snap back, a refusal): those
+                if len(shown) != len(want) or len(moved) > 3:
+                    layout.shapes = self._handles(state)
+                for k in moved if len(moved) <= 3 else ():
+                    layout.shapes[k].update(xanchor=want[k][0], yanchor=want[k][1])
+                t_range = list(self.t_range(state))
+                for axis in (layout.xaxis2, layout.xaxis3):
+                    if axis.range is None or list(axis.range) != t_range:
+                        axis.range = t_range
                 # no figure title: state.text is the editor's status line (it was shown twice)
         finally:
             self._busy = False
 
-    def on_move(self, callback):
+    def on_move(self, callback) -> None:
         """``callback(kind, i, x, y)`` after a handle is dragged (``kind``: ``"point"`` or a membership)."""
         self._callbacks.append(callback)
+
+    def _shown_anchors(self):
+        """``(xanchor, yanchor)`` of every shape as the figure holds them (the browser's drags included).
+
+        Read from the figure's own layout dictionary: plotly's property
+        objects cost about 0.2 ms per read, 40 reads a drag."""
+        return [
+            (shape.get("xanchor"), shape.get("yanchor"))
+            for shape in self.figure._layout.get("shapes", ())
+        ]
 
     def _shapes_changed(self, layout, shapes):
         if self._busy or self.state is None:
             return
-        expected = self._handles(self.state)
-        for k, (shape, want) in enumerate(zip(shapes, expected)):
-            x, y = shape.xanchor, shape.yanchor
+        for k, ((x, y), (want_x, want_y)) in enumerate(
+            zip(self._shown_anchors(), self.anchors(self.state))
+        ):
             if x is None or y is None:
                 continue
-            if abs(x - want["xanchor"]) > 1e-12 or abs(y - want["yanchor"]) > 1e-12:
+            if abs(x - want_x) > 1e-12 or abs(y - want_y) > 1e-12:
                 kind = (
                     "point"
                     if k < self.n_ctrl
@@ -1222,29 +1311,41 @@ class CurveView:
                     cb(kind, i, float(x), float(y))
                 return
 
-    def static_png(self, dpi=72):
-        """The view as a PNG (matplotlib, :func:`nblib.plot.plot_curve_state`)."""
+    def static_png(self, dpi: int = 72) -> bytes:
+        """The view as a PNG (matplotlib, :func:`nblib.plot.plot_curve_state`), with the live view's axes.
+
+        The membership and basis panels span :meth:`t_range` and the
+        membership axis :meth:`value_range`, so the end handles are drawn
+        whole; dotted lines mark the ends of the parameter range.
+        """
         from matplotlib.figure import Figure
 
         from ..plot import plot_curve_state
 
         fig = Figure(figsize=(11, 4.8))
-        plot_curve_state(
+        _, mem, bas = plot_curve_state(
             self.state, fig=fig, selected=self.selected, memberships=self.memberships
         )
+        t_range, ends = self.t_range(self.state), (self.state.t[0], self.state.t[-1])
+        mem.set(xlim=t_range, ylim=self.value_range())
+        bas.set(xlim=t_range)
+        for ax in (mem, bas) if self.memberships else (bas,):
+            for end in ends:
+                ax.axvline(end, color="0.6", lw=0.8, ls=":", zorder=0)
         return figure_png(fig, dpi=dpi)
 
 
 # --------------------------------------------------------------------------- 2-D: a basis (notebook 03)
-def _plotly_dash(dash, width):
+def _plotly_dash(dash: object, width: float) -> str:
     """A matplotlib line style of :data:`nblib.style.SERIES` as plotly's ``line.dash``.
 
     >>> _plotly_dash("-.", 2), _plotly_dash((0, (5, 1, 1, 1)), 2)
     ('dashdot', '10px,2px,2px,2px')
     """
-    if isinstance(dash, str):
-        return _DASH.get(dash, "solid")
-    return ",".join(f"{v * width:g}px" for v in dash[1])
+    # matplotlib's (offset, (on, off, ...)), in line widths
+    if isinstance(dash, (tuple, list)):
+        return ",".join(f"{v * width:g}px" for v in dash[1])
+    return _DASH.get(str(dash), "solid")
 
 
 class BasisView:
