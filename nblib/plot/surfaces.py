@@ -14,18 +14,33 @@ collection uses one colour-blind-safe palette everywhere instead.)
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
+from typing import TYPE_CHECKING, Any, Literal, cast
+
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.axes import Axes
 from matplotlib.colors import to_rgba
+from matplotlib.figure import Figure
 from matplotlib.legend_handler import HandlerTuple
 from matplotlib.lines import Line2D
 from matplotlib.ticker import MaxNLocator
 from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
+from mpl_toolkits.mplot3d.axes3d import Axes3D
+from numpy.typing import ArrayLike, NDArray
 
 from .. import style
 from ..basis import basis_matrix
 from ..knots import parameter_range
 from ..neutrosophic import MEMBERSHIP_NAMES
+
+if TYPE_CHECKING:
+    from ..curve import ControlPolygon
+    from ..explore import CurveState, ExplorerState
+    from ..knots import KnotsLike
+    from ..neutrosophic import ControlNet
+    from ..surface import NBSplineSurface, SurfaceGrid
+    from ..triples import TripleReport
 
 __all__ = [
     "axes3d",
@@ -47,12 +62,12 @@ FIGURE_FIELDS = {
 }
 
 
-def _defaults(options, **defaults):
+def _defaults(options: dict[str, Any], **defaults: Any) -> dict[str, Any]:
     """Caller's options win over our defaults."""
     return {**defaults, **options}
 
 
-def axes3d(ax=None, figsize=(6, 5)):
+def axes3d(ax: Axes3D | None = None, figsize: tuple[float, float] = (6, 5)) -> Axes3D:
     """A 3-D axes: ``ax`` itself if given, else one on a new figure.
 
     Examples
@@ -65,10 +80,17 @@ def axes3d(ax=None, figsize=(6, 5)):
     if ax is not None:
         return ax
     fig = plt.figure(figsize=figsize)
-    return fig.add_subplot(projection="3d")
+    return cast(Axes3D, fig.add_subplot(projection="3d"))
 
 
-def plot_net(net, field="truth", ax=None, points=True, polygon=True, **options):
+def plot_net(
+    net: ControlNet,
+    field: str = "truth",
+    ax: Axes3D | None = None,
+    points: bool = True,
+    polygon: bool = True,
+    **options: Any,
+) -> Axes3D:
     """Control points ``(x_ij, y_ij, P_ij)`` in the membership's colour, joined by the grey control polygon.
 
     Parameters
@@ -126,7 +148,7 @@ def plot_net(net, field="truth", ax=None, points=True, polygon=True, **options):
     return ax
 
 
-def _net_handles(fields):
+def _net_handles(fields: Iterable[str]) -> tuple[list[Any], list[str]]:
     """Legend entries for the control points (one marker per membership, in its colour) and the grey net."""
     dots = tuple(
         Line2D(
@@ -146,7 +168,9 @@ def _net_handles(fields):
     ]
 
 
-def _surface_legend(ax, fields, colors, show_net):
+def _surface_legend(
+    ax: Axes, fields: Sequence[str], colors: Sequence[str], show_net: bool
+) -> None:
     """One legend entry per surface (a thick line in its colour), then the net's entries."""
     handles = [Line2D([], [], color=c, lw=6, alpha=0.7) for c in colors]
     labels = [style.LABELS.get(f, f) for f in fields]
@@ -163,22 +187,22 @@ def _surface_legend(ax, fields, colors, show_net):
     )
 
 
-def _tidy_ticks(ax):
+def _tidy_ticks(ax: Axes) -> None:
     """At most five ticks on x and y: the 3-D axes otherwise run labels together ("-15-10")."""
     ax.xaxis.set_major_locator(MaxNLocator(5, steps=[1, 2, 5, 10]))
     ax.yaxis.set_major_locator(MaxNLocator(5, steps=[1, 2, 5, 10]))
 
 
 def plot_surface(
-    surface,
-    field="truth",
-    ax=None,
-    n=41,
-    grid=None,
-    show_net=True,
-    legend=False,
-    **options,
-):
+    surface: NBSplineSurface,
+    field: str = "truth",
+    ax: Axes3D | None = None,
+    n: int = 41,
+    grid: SurfaceGrid | None = None,
+    show_net: bool = True,
+    legend: bool = False,
+    **options: Any,
+) -> Axes3D:
     """One membership surface over ``(x(u, w), y(u, w))``, with its control net.
 
     Parameters
@@ -240,15 +264,15 @@ def plot_surface(
 
 
 def plot_memberships(
-    surface,
-    ax=None,
-    fields=MEMBERSHIP_NAMES,
-    n=41,
-    grid=None,
-    show_net=True,
-    legend=True,
-    **options,
-):
+    surface: NBSplineSurface,
+    ax: Axes3D | None = None,
+    fields: Sequence[str] = MEMBERSHIP_NAMES,
+    n: int = 41,
+    grid: SurfaceGrid | None = None,
+    show_net: bool = True,
+    legend: bool = True,
+    **options: Any,
+) -> Axes3D:
     """Several membership surfaces on one axes (the paper's Figure 4).
 
     Examples
@@ -278,8 +302,15 @@ def plot_memberships(
 
 
 def plot_basis(
-    knots, order, ax=None, n=401, derivative=0, name="N", param="u", **options
-):
+    knots: KnotsLike,
+    order: int,
+    ax: Axes | None = None,
+    n: int = 401,
+    derivative: int = 0,
+    name: str = "N",
+    param: str = "u",
+    **options: Any,
+) -> Axes:
     """All basis functions ``N_{i,order}`` (or a derivative) over the parameter range.
 
     Knots are marked on the axis.
@@ -293,7 +324,8 @@ def plot_basis(
     """
     if ax is None:
         _, ax = plt.subplots(figsize=(6, 3))
-    t = np.linspace(*parameter_range(knots, order), n)
+    lo, hi = parameter_range(knots, order)
+    t = np.linspace(lo, hi, n)
     B = basis_matrix(t, knots, order, derivative)
     prime = "'" * derivative
     for i in range(B.shape[1]):
@@ -321,7 +353,13 @@ def plot_basis(
     return ax
 
 
-def paper_figure(number, surface, ax=None, n=41, **options):
+def paper_figure(
+    number: Literal[1, 2, 3, 4],
+    surface: NBSplineSurface,
+    ax: Axes3D | None = None,
+    n: int = 41,
+    **options: Any,
+) -> Axes3D:
     """Reproduce the paper's Figure 1 (truth), 2 (falsity), 3 (indeterminacy) or 4 (all three).
 
     Examples
@@ -364,7 +402,7 @@ _FROM_PLOTLY_DASH = {
 }
 
 
-def _segments(x, y, z):
+def _segments(x: ArrayLike, y: ArrayLike, z: ArrayLike) -> list[NDArray[np.float64]]:
     """Split NaN-broken 1-D coordinates into a list of (k, 3) polylines."""
     pts = np.column_stack(
         [np.asarray(x, float), np.asarray(y, float), np.asarray(z, float)]
@@ -380,15 +418,17 @@ def _segments(x, y, z):
 
 
 def plot_layers(
-    layers,
-    ax=None,
-    elevation=25,
-    azimuth=-60,
-    zlabel="membership degree",
-    zrange=(0.0, 1.0),
-    title="",
-    net_legend=True,
-):
+    layers: Iterable[
+        Any
+    ],  # nblib.widgets.views.Layer (the plot layer does not import widgets)
+    ax: Axes3D | None = None,
+    elevation: float = 25,
+    azimuth: float = -60,
+    zlabel: str = "membership degree",
+    zrange: tuple[float, float] | None = (0.0, 1.0),
+    title: str = "",
+    net_legend: bool = True,
+) -> Axes3D:
     """Draw the layers of a live view (:class:`nblib.widgets.views.Layer`) with matplotlib.
 
     This is the stored picture of a :class:`nblib.widgets.views.MembershipView`:
@@ -521,7 +561,13 @@ def plot_layers(
 
 
 # --------------------------------------------------------------------------- the explorers' static pictures
-def plot_triple_cube(report=None, ax=None, regions=True, elev=18, azim=-130):
+def plot_triple_cube(
+    report: TripleReport | None = None,
+    ax: Axes3D | None = None,
+    regions: bool = True,
+    elev: float = 18,
+    azim: float = -130,
+) -> Axes3D:
     """The (T, I, F) unit cube with the intuitionistic triangle, the fuzzy segment and a triple.
 
     Parameters
@@ -613,7 +659,14 @@ def plot_triple_cube(report=None, ax=None, regions=True, elev=18, azim=-130):
     return ax
 
 
-def plot_explorer(state, ax=None, n=33, elevation=25, azimuth=-60, highlight=True):
+def plot_explorer(
+    state: ExplorerState,
+    ax: Axes3D | None = None,
+    n: int = 33,
+    elevation: float = 25,
+    azimuth: float = -60,
+    highlight: bool = True,
+) -> Axes3D:
     """Draw an :class:`ExplorerState`: the memberships, their nets, and the influenced patch.
 
     Faces of the surface inside ``state.influence`` are drawn opaque and
@@ -746,7 +799,12 @@ def plot_explorer(state, ax=None, n=33, elevation=25, azimuth=-60, highlight=Tru
     return ax
 
 
-def plot_curve_state(state, fig=None, selected=None, memberships=True):
+def plot_curve_state(
+    state: CurveState,
+    fig: Figure | None = None,
+    selected: int | None = None,
+    memberships: bool = True,
+) -> list[Axes]:
     """The curve editor's picture: the plane, the memberships along the curve, the basis (matplotlib).
 
     ``state`` is a :class:`nblib.explore.CurveState`.  Returns the list of
@@ -772,7 +830,10 @@ def plot_curve_state(state, fig=None, selected=None, memberships=True):
         fig.add_subplot(grid[0, 1]),
         fig.add_subplot(grid[1, 1]),
     )
-    poly, v, t = state.polygon, state.values, state.t
+    poly: ControlPolygon = cast(
+        Any, state.polygon
+    )  # CurveState.polygon is typed object
+    v, t = state.values, state.t
     plane.plot(poly.x, poly.y, color=style.NET_COLOR, lw=1.2)
     plane.plot(poly.x, poly.y, "o", color="0.2", ms=7, mec="white")
     plane.plot(v["x"], v["y"], color="k", lw=2.5, label="curve")
