@@ -135,13 +135,13 @@ def basis_explorer(
         view=view,
     )
 
-    def knot_values(values):
+    def knot_values(values: dict[str, float]) -> tuple[float, ...]:
         keys = sorted(
             (k for k in values if k.startswith("knot_")), key=lambda k: int(k[5:])
         )
         return tuple(values[k] for k in keys)
 
-    def compute(order, n_ctrl, kind, **knots):
+    def compute(order: int, n_ctrl: int, kind: str, **knots: float) -> BasisState:
         if kind != "custom":
             return basis_state(order, n_ctrl, kind, max_ctrl=max_ctrl)
         inner = knot_values(knots) or custom["interior"]
@@ -149,11 +149,11 @@ def basis_explorer(
             inner = showcase_interior(n_ctrl, order)
         return basis_state(order, n_ctrl, "custom", inner, max_ctrl=max_ctrl)
 
-    def render(s):
+    def render(s: BasisState) -> None:
         view.draw(s)
         status.value = html.escape(s.text)
 
-    def sliders_for(s):
+    def sliders_for(s: BasisState) -> None:
         """One slider per interior knot of a custom set-up (rebuilt only when their number changes)."""
         wanted = _inner(s) if s.kind == "custom" else ()
         have = [k for k in ctl.controls if k.startswith("knot_")]
@@ -163,7 +163,9 @@ def basis_explorer(
             )
             return
         for k in have:
-            ctl.unwatch(k).close()
+            old = ctl.unwatch(k)
+            if old is not None:
+                old.close()
         sliders = []
         for a, v in enumerate(wanted, start=s.order):
             w = widgets.FloatSlider(
@@ -179,7 +181,7 @@ def basis_explorer(
             sliders.append(w)
         knot_box.children = tuple(sliders)
 
-    def accepted(s):
+    def accepted(s: BasisState) -> None:
         box.state = s
         if s.kind == "custom":
             custom["interior"] = _inner(s)

@@ -9,9 +9,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import style
-from ..explore import (
-    decision_state,
-)
+from ..explore import DecisionState, decision_state
 from ._controller import (
     _box,
     _Controller,
@@ -171,7 +169,9 @@ def decision_explorer(
     )
     crisp = {"score": score, "accuracy": accuracy}
 
-    def compute(point, indeterminacy, key):
+    def compute(
+        point: tuple[int, int], indeterminacy: float, key: str
+    ) -> DecisionState:
         i, j = point
         value = (
             float(base.net.indeterminacy[i, j])
@@ -180,14 +180,14 @@ def decision_explorer(
         )
         return decision_state(base, i, j, value, key, n_regions)
 
-    def render(state):
+    def render(state: DecisionState) -> None:
         from .views import net_lines
 
         s, key = state.surface, state.key
         surf, points, lines, _ = KEYS[key]
         g = score_surface(s, *s.params(n))
         net = s.net
-        c = crisp[key](net.truth, net.indeterminacy, net.falsity)
+        c = np.asarray(crisp[key](net.truth, net.indeterminacy, net.falsity))
         i, j = state.point
         best = state.ranking.best
         outline = region_outline(s, best.u_range, best.w_range, key)
@@ -207,12 +207,12 @@ def decision_explorer(
             )
         status.value = html.escape(state.text)
 
-    def accepted(state):
+    def accepted(state: DecisionState) -> None:
         box.state = state
         i, j = state.point
         ctl.set_quietly({"indeterminacy": float(state.net.indeterminacy[i, j])})
 
-    def show_key(key):
+    def show_key(key: str) -> None:
         """Only the key's layers visible (the other key's leave the legend too)."""
         for layer, trace in zip(view.layers, view.figure.data):
             if layer.group in KEYS:
