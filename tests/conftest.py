@@ -11,6 +11,7 @@ this directory on ``sys.path``; there is no ``tests/__init__.py``).
 from __future__ import annotations
 
 import os
+import sys
 import tempfile
 from fractions import Fraction
 
@@ -19,7 +20,11 @@ import pytest
 from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 
-from nblib import ControlNet
+# The test run writes nothing into the checkout: no bytecode caches of what is
+# imported from here on (nblib and the test modules, so nblib is imported lazily
+# below). Only this file's own cache, tests/__pycache__/conftest.*.pyc, is written
+# before it runs; PYTHONDONTWRITEBYTECODE=1 in the environment avoids that one too.
+sys.dont_write_bytecode = True
 
 # Hypothesis caches the constants it finds in the code under test in
 # .hypothesis/constants of the working directory, whatever the database setting
@@ -57,7 +62,7 @@ def state_of(obj):
     polygons) by that text; surfaces and curves by their parts; containers
     entry by entry; anything else by ``repr``.
     """
-    from nblib import ControlPolygon, NBSplineCurve, NBSplineSurface
+    from nblib import ControlNet, ControlPolygon, NBSplineCurve, NBSplineSurface
 
     if isinstance(obj, NBSplineCurve):
         return (
@@ -188,6 +193,8 @@ def control_nets(
     draw, n_u=None, n_w=None, max_points=6, coords=coord, memberships=unit
 ):
     """Hypothesis strategy: a ControlNet of shape ``(n_u, n_w)`` (drawn when None)."""
+    from nblib import ControlNet
+
     n_u = draw(st.integers(1, max_points)) if n_u is None else n_u
     n_w = draw(st.integers(1, max_points)) if n_w is None else n_w
 
@@ -211,6 +218,8 @@ def control_nets(
 
 def simple_net(n_u=4, n_w=4, seed=0):
     """A deterministic valid net for the error tests."""
+    from nblib import ControlNet
+
     rng = np.random.default_rng(seed)
     return ControlNet(
         x=rng.normal(size=(n_u, n_w)),
