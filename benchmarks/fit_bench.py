@@ -251,12 +251,12 @@ def capture_systems(data, kwargs):
     systems = []
     original = fit_module._bounded_solve
 
-    def spy(H, b, L=None, start=None):
+    def spy(H, b, L=None, start=None, **options):
         # the fit hands over a dense factor only when it made one (it factorises banded):
         # the bvls baseline gets the dense Cholesky factor, computed here, outside its time
         factor = np.linalg.cholesky(H) if L is None else L
         systems.append((H.copy(), b.copy(), factor, start.copy()))
-        return original(H, b, L=L, start=start)
+        return original(H, b, L=L, start=start, **options)
 
     fit_module._bounded_solve = spy
     try:

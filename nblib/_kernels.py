@@ -31,6 +31,8 @@ Examples
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from . import _checks
@@ -46,19 +48,19 @@ __all__ = [
 ]
 
 
-def range_fast(t, order):
+def range_fast(t: np.ndarray, order: int) -> tuple[float, float]:
     """Parameter range of a checked float knot array (no validation)."""
     return float(t[order - 1]), float(t[t.size - order])
 
 
-def check_in_range(t, knots, order, name):
+def check_in_range(t: np.ndarray, knots: np.ndarray, order: int, name: str) -> None:
     lo, hi = range_fast(knots, order)
     _checks.in_range(
         t, lo, hi, name, f" = [knots[{order - 1}], knots[{len(knots) - order}]]"
     )
 
 
-def find_spans_fast(t, knots, order):
+def find_spans_fast(t: np.ndarray, knots: np.ndarray, order: int) -> np.ndarray:
     """:func:`nblib.basis.find_spans` on a checked float knot array and in-range float parameters (no checks)."""
     n_ctrl = knots.size - order
     spans = np.searchsorted(knots, t, side="right") - 1
@@ -100,7 +102,9 @@ def _cox_de_boor(t, knots, order, stop_order):
     return table
 
 
-def basis_matrix_fast(t, knots, order, derivative=0):
+def basis_matrix_fast(
+    t: np.ndarray, knots: np.ndarray, order: int, derivative: int = 0
+) -> np.ndarray:
     """:func:`nblib.basis.basis_matrix` on checked arrays: float64 knots from ``validate_knots``,
     float64 parameters inside the range, an int derivative order (no checks)."""
     table = _cox_de_boor(t, knots, order, order - derivative)
@@ -116,13 +120,17 @@ def basis_matrix_fast(t, knots, order, derivative=0):
     return b
 
 
-def nonzero_basis_fast(t, knots, order):
+def nonzero_basis_fast(
+    t: np.ndarray, knots: np.ndarray, order: int
+) -> tuple[np.ndarray, np.ndarray]:
     """:func:`nblib.basis.nonzero_basis` on checked arrays (no checks): ``(spans, values)``."""
     spans = find_spans_fast(t, knots, order)
     return spans, span_values(t, knots, spans, order)
 
 
-def span_values(t, knots, spans, order):
+def span_values(
+    t: np.ndarray, knots: np.ndarray, spans: np.ndarray, order: int
+) -> np.ndarray:
     """The loop of :func:`nblib.basis.nonzero_basis` on checked float arrays (no validation).
 
     Each column is a contiguous 1-D array (strided columns of a 2-D array were
@@ -130,8 +138,8 @@ def span_values(t, knots, spans, order):
     bitwise the same values.
     """
     cols = [np.ones(t.size)]
-    left = [None] * order
-    right = [None] * order
+    left: list[Any] = [None] * order  # entries 1 .. order - 1 are set below
+    right: list[Any] = [None] * order
     for j in range(1, order):
         left[j] = t - knots[spans + 1 - j]
         right[j] = knots[spans + j] - t
@@ -145,7 +153,9 @@ def span_values(t, knots, spans, order):
     return np.stack(cols, axis=1)
 
 
-def span_band(t, knots, spans, order, derivative):
+def span_band(
+    t: np.ndarray, knots: np.ndarray, spans: np.ndarray, order: int, derivative: int
+) -> np.ndarray:
     """Band ``(len(t), order)`` of ``basis_matrix(t, knots, order, derivative)`` on ``spans``.
 
     Row ``a`` holds the columns ``spans[a] - order + 1 .. spans[a]`` of the dense

@@ -51,10 +51,13 @@ pads them with zero control values).
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from fractions import Fraction
 from math import comb
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _checks
 from ._frozen import readonly
@@ -76,7 +79,7 @@ TINY = np.finfo(float).tiny
 _HUGE = 1e300  # control values beyond this are scaled by a power of two before the arithmetic
 
 
-def weights(weights, shape):
+def weights(weights: ArrayLike | None, shape: tuple[int, ...]) -> np.ndarray | None:
     """Checked positive weights of this ``shape`` (frozen), or ``None`` if all equal.
 
     The checks are :func:`nblib._checks.weights` (finite, ``> 0``, a ratio
@@ -91,7 +94,7 @@ def weights(weights, shape):
     return readonly(arr)
 
 
-def params(values, name, lo, hi):
+def params(values: ArrayLike, name: str, lo: float, hi: float) -> np.ndarray:
     """Parameters as a new 1-D float array inside ``[lo, hi]`` (NaN refused)."""
     scalar = np.ndim(values) == 0 and not isinstance(values, (str, bytes))
     t = _checks.reals(values, name, ndim=1, finite=False)
@@ -99,7 +102,7 @@ def params(values, name, lo, hi):
     return t
 
 
-def check_finite(values, where, reason):
+def check_finite(values: Iterable[np.ndarray], where: str, reason: str) -> None:
     """Finite control values must give finite results: raise (naming the field) instead of returning inf/NaN.
 
     ``values`` holds one array per field in the order of ``FIELDS``; ``reason``
@@ -113,7 +116,9 @@ def check_finite(values, where, reason):
 
 
 # -- span-local evaluation -------------------------------------------------------------
-def evaluate(t, knots, order, control):
+def evaluate(
+    t: np.ndarray, knots: np.ndarray, order: int, control: np.ndarray
+) -> np.ndarray:
     """``(d, len(t))`` values ``sum_i N_i(t) control[i, c]`` (unchecked fast path).
 
     ``knots`` is a checked float array, ``t`` float parameters inside the
@@ -137,7 +142,7 @@ def evaluate(t, knots, order, control):
     return out
 
 
-def scale_exponent(control):
+def scale_exponent(control: np.ndarray) -> int:
     """``e`` such that ``ldexp(control, -e)`` has ``max |.| <= 1`` when ``max |control| > 1e300``, else 0.
 
     Scaling by a power of two is exact; it keeps sums and differences of
@@ -148,7 +153,9 @@ def scale_exponent(control):
     return int(np.frexp(top)[1]) if top > _HUGE else 0
 
 
-def derivative_control(knots, order, control, d):
+def derivative_control(
+    knots: np.ndarray, order: int, control: np.ndarray, d: int
+) -> tuple[np.ndarray, int, np.ndarray]:
     """``(knots, order, control)`` of the ``d``-th derivative (float arrays, unchecked).
 
     One step: ``Q_i = (k-1) (P_{i+1} - P_i) / (t_{i+k} - t_{i+1})`` on
@@ -169,7 +176,13 @@ def derivative_control(knots, order, control, d):
 
 
 # -- refinement and elevation, all knots at once -----------------------------------------
-def blossom_control(knots, degree, control, new_knots, new_degree):
+def blossom_control(
+    knots: np.ndarray,
+    degree: int,
+    control: np.ndarray,
+    new_knots: np.ndarray,
+    new_degree: int,
+) -> np.ndarray:
     """Control values on ``new_knots`` of degree ``new_degree`` (unchecked; clamped knots).
 
     ``knots`` and ``new_knots`` are float arrays or object arrays of
@@ -190,16 +203,16 @@ def blossom_control(knots, degree, control, new_knots, new_degree):
     mu = np.clip(mu, p, last)
     j = np.arange(n_new)
     # level 0: the order points P_{mu-p} .. P_mu, shape (n_new, p + 1, d)
-    levels = [control[(mu - p)[:, None] + np.arange(p + 1)]] + [None] * p
-    lo = [None] + [
+    levels: list[Any] = [control[(mu - p)[:, None] + np.arange(p + 1)]] + [None] * p
+    lo: list[Any] = [None] + [
         knots[(mu - p + r)[:, None] + np.arange(p + 1 - r)][:, :, None]
         for r in range(1, p + 1)
     ]
-    hi = [None] + [
+    hi: list[Any] = [None] + [
         knots[(mu + 1)[:, None] + np.arange(p + 1 - r)][:, :, None]
         for r in range(1, p + 1)
     ]
-    width = [None] + [hi[r] - lo[r] for r in range(1, p + 1)]
+    width: list[Any] = [None] + [hi[r] - lo[r] for r in range(1, p + 1)]
     # the arguments tau_{j+q} .. tau_{j+1}: the farthest goes to the widest level (Oslo's order,
     # whose ratios stay in [0, 1] for knot insertion)
     for done, k in enumerate(range(q, 0, -1)):

@@ -60,11 +60,13 @@ from __future__ import annotations
 import numbers
 import sys
 import time
+from collections.abc import Callable
 from contextlib import contextmanager
 from dataclasses import KW_ONLY
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _checks
 from ._frozen import Frozen, frozen
@@ -141,7 +143,7 @@ class FittedSurface(NBSplineSurface):
     unconstrained: Any
     active: Any
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         checked = {
             "bbox": tuple(tuple(float(v) for v in pair) for pair in self.bbox),
             "n_points": _checks.integer(self.n_points, "n_points", minimum=1),
@@ -155,7 +157,9 @@ class FittedSurface(NBSplineSurface):
             object.__setattr__(self, name, value)
         super().__post_init__()  # the surface's checks, then every field frozen
 
-    def predict(self, x, y, chunk_size=100_000):
+    def predict(
+        self, x: ArrayLike, y: ArrayLike, chunk_size: int = 100_000
+    ) -> MembershipPoints:
         """The three memberships at scattered points ``(x[a], y[a])`` inside :attr:`bbox`.
 
         Returns a :class:`~nblib.surface.MembershipPoints` (``values.truth`` or
@@ -181,7 +185,7 @@ class FittedSurface(NBSplineSurface):
                 out[name][sl] = vals[:, m]
         return MembershipPoints(x=x, y=y, **out)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return (
             f"FittedSurface(net {self.net.shape}, order_u={self.order_u}, order_w={self.order_w}, "
             f"{self.n_points} points, smoothing={self.smoothing:.3g}, "
@@ -192,7 +196,7 @@ class FittedSurface(NBSplineSurface):
 # ---------------------------------------------------------------- input checks
 
 
-def _as_vector(values, name):
+def _as_vector(values: ArrayLike, name: str) -> np.ndarray:
     """A 1-D float64 array; a float64 array is used as it is (no copy of millions of samples)."""
     if isinstance(values, np.ndarray) and values.dtype.kind in "iuf":
         if values.ndim != 1:
@@ -416,7 +420,13 @@ def _gram_1d(knots, order, derivative):
     return (B * wts[:, None]).T @ B
 
 
-def roughness_matrix(knots_u, order_u, knots_w, order_w, penalty="curvature"):
+def roughness_matrix(
+    knots_u: ArrayLike,
+    order_u: int,
+    knots_w: ArrayLike,
+    order_w: int,
+    penalty: str = "curvature",
+) -> np.ndarray:
     r"""The roughness ``c^T R c`` of a tensor-product spline, on its parameter box mapped to the unit square.
 
     ``penalty="curvature"``: :math:`\iint S_{uu}^2 + 2 S_{uw}^2 + S_{ww}^2`
@@ -497,7 +507,7 @@ def _small_dense_blas():
         yield
 
 
-def _banded_rss(gram, R, rhs, zz, candidates):
+def _banded_rss(gram, R, rhs, zz, candidates, width=None):
     """``RSS / N = zz - c^T rhs - lambda c^T R c`` per candidate and right-hand side, ``c`` solving
     ``(G + lambda R) c = rhs`` by banded Cholesky; ``None`` without scipy or if a factorisation fails."""
     try:
@@ -505,7 +515,7 @@ def _banded_rss(gram, R, rhs, zz, candidates):
     except ImportError:
         return None
 
-    gram_band, R_band = _lower_bands(gram, R)
+    gram_band, R_band = _lower_bands(gram, R, width=width)
     C = np.empty((candidates.size,) + rhs.shape)
     for i, lam in enumerate(candidates):
         try:
@@ -520,6 +530,16 @@ def _banded_rss(gram, R, rhs, zz, candidates):
     )
     cRc = np.einsum("kif,ikf->kf", C, RC)  # one matrix product for every candidate
     return zz[None, :] - np.einsum("kif,if->kf", C, rhs) - candidates[:, None] * cRc
+
+
+def _normal_bandwidth(n_u, n_w, order_u, order_w):
+    """A bound on the lower bandwidth of ``G`` and ``R`` for control values ``c[i * n_w + j]``.
+
+    Two basis functions overlap only if ``|i - i'| < order_u`` and
+    ``|j - j'| < order_w``, so ``G`` and ``R`` vanish beyond
+    ``(order_u - 1) * n_w + order_w - 1`` (no scan of the matrices).
+    """
+    return min((order_u - 1) * n_w + order_w - 1, n_u * n_w - 1)
 
 
 def _bandwidth(A):
@@ -595,7 +615,7 @@ def _cho_solve(L, B):
     return _solve_lower(L, _solve_lower(L, B), transpose=True)
 
 
-def _factor_spd(H, what):
+def _factor_spd(H, what, width=None):
     """Cholesky factor of the normal matrix ``H``: ``("band", factor)`` in LAPACK's lower
     band storage when scipy is installed and ``H`` is banded (a tensor-product
     spline's normal matrix has bandwidth ``(order_u - 1) * n_w + order_w - 1``:
@@ -608,7 +628,7 @@ def _factor_spd(H, what):
     except ImportError:
         cholesky_banded = None
     kind, factor = "dense", None
-    width = _bandwidth(H)
+    width = _bandwidth(H) if width is None else width
     if cholesky_banded is not None and 4 * (width + 1) <= H.shape[0]:
         try:
             kind = "band"
@@ -679,7 +699,7 @@ _KKT_TOL = 1e-12  # gradient tolerance, relative to max_i (sum_j |H_ij| + |b_i|)
 _SNAP = 1e-12  # a free value this close to a bound is rounding: it is put on the bound
 
 
-def _bounded_solve(H, b, L=None, start=None):
+def _bounded_solve(H, b, L=None, start=None, width=None):
     r"""Minimise ``0.5 c^T H c - b^T c`` subject to ``0 <= c <= 1`` (``H`` symmetric positive definite).
 
     The same problem as the bounded least squares ``min ||L^T c - L^{-1} b||^2``
@@ -711,7 +731,7 @@ def _bounded_solve(H, b, L=None, start=None):
     band was used: banded Cholesky of ``H`` and of the free blocks, banded
     ``H c``, and GCV's eigenvalues in one generalized LAPACK call).
     """
-    c = _active_set_solve(H, b, start)
+    c = _active_set_solve(H, b, start, width=width)
     if c is not None:
         return c
     from scipy.optimize import lsq_linear
@@ -731,7 +751,7 @@ def _snap(c):
     return c
 
 
-def _active_set_solve(H, b, start=None, max_iter=100):
+def _active_set_solve(H, b, start=None, max_iter=100, width=None):
     r"""The box-constrained minimiser by primal-dual active-set iterations, or ``None`` if not certified.
 
     Hintermueller, Ito & Kunisch (2003), for ``0 <= c <= 1``: guess which
@@ -755,7 +775,7 @@ def _active_set_solve(H, b, start=None, max_iter=100):
     if start is None:
         start = np.linalg.solve(H, b)
     tol = _KKT_TOL * float(np.abs(H).sum(axis=1).max() + np.abs(b).max())
-    width = _bandwidth(H)
+    width = _bandwidth(H) if width is None else width
     product = _symmetric_product(H, width)
     lo, hi = start < 0.0, start > 1.0
     seen = set()
@@ -818,7 +838,7 @@ def _generalized_eigenvalues(R, gram):
     return np.maximum(s, 0.0)
 
 
-def _gcv(gram, rhs, zz, R, n, candidates):
+def _gcv(gram, rhs, zz, R, n, candidates, width=None):
     """GCV scores of the unconstrained smoother for every candidate smoothing value.
 
     When ``G`` is positive definite this uses the Demmler-Reinsch basis: with
@@ -834,7 +854,7 @@ def _gcv(gram, rhs, zz, R, n, candidates):
     candidate is factorised separately.
     """
     candidates = np.asarray(candidates, dtype=np.float64)
-    rss = _banded_rss(gram, R, rhs, zz, candidates)
+    rss = _banded_rss(gram, R, rhs, zz, candidates, width)
     s = None if rss is None else _generalized_eigenvalues(R, gram)
     if s is not None:
         d = 1.0 / (1.0 + candidates[:, None] * s[None, :])
@@ -893,22 +913,22 @@ def _gcv(gram, rhs, zz, R, n, candidates):
 
 
 def fit_surface(
-    x,
-    y,
-    truth,
-    indeterminacy,
-    falsity,
-    n_ctrl=(8, 8),
-    order=(4, 4),
-    smoothing=0.0,
+    x: ArrayLike,
+    y: ArrayLike,
+    truth: ArrayLike,
+    indeterminacy: ArrayLike,
+    falsity: ArrayLike,
+    n_ctrl: int | tuple[int, int] = (8, 8),
+    order: int | tuple[int, int] = (4, 4),
+    smoothing: float | str = 0.0,
     *,
-    knots="clamped",
-    penalty="curvature",
-    smoothing_candidates=None,
-    chunk_size=100_000,
-    progress=None,
-    keep_residuals=True,
-):
+    knots: str | tuple[ArrayLike, ArrayLike] = "clamped",
+    penalty: str = "curvature",
+    smoothing_candidates: ArrayLike | None = None,
+    chunk_size: int = 100_000,
+    progress: bool | Callable[[str, int, int], object] | None = None,
+    keep_residuals: bool = True,
+) -> FittedSurface:
     r"""Fit a neutrosophic B-spline surface to scattered samples by bounded least squares.
 
     Parameters
@@ -981,7 +1001,7 @@ def fit_surface(
             f"{n} samples cannot determine n_u * n_w = {n_u} * {n_w} = {n_u * n_w} control values; "
             f"expected at least as many samples as control points (use a smaller n_ctrl)"
         )
-    bbox = []
+    pairs = []
     for name in ("x", "y"):
         lo, hi = float(np.min(arrays[name])), float(np.max(arrays[name]))
         if not lo < hi:
@@ -999,8 +1019,8 @@ def fit_surface(
                 f"{name} spans [{lo!r}, {hi!r}]: its width {width!r} is {'too large' if width > 1 else 'too small'} "
                 f"for float knots; rescale {name} (e.g. to [0, 1])"
             )
-        bbox.append((lo, hi))
-    bbox = tuple(bbox)
+        pairs.append((lo, hi))
+    bbox = tuple(pairs)
     if isinstance(smoothing, str):
         if smoothing != "gcv":
             raise ValueError(
@@ -1022,6 +1042,7 @@ def fit_surface(
                 "smoothing_candidates must be a non-empty list of finite numbers >= 0"
             )
     knots_u, knots_w = _resolve_knots(knots, n_u, n_w, order_u, order_w, bbox)
+    width = _normal_bandwidth(n_u, n_w, order_u, order_w)
     report = _progress_reporter(progress, n)
     with _small_dense_blas():  # accumulate, choose the smoothing, solve, residuals
         gram, rhs, zz = _accumulate(
@@ -1029,8 +1050,8 @@ def fit_surface(
         )
 
         gcv = None
-        R = None
-        if smoothing == "gcv" or smoothing > 0:
+        R: Any = None
+        if isinstance(smoothing, str) or smoothing > 0:  # a string is "gcv" (checked)
             R = roughness_matrix(knots_u, order_u, knots_w, order_w, penalty)
         if smoothing == "gcv":
             if smoothing_candidates is None:
@@ -1038,7 +1059,7 @@ def fit_surface(
                 candidates = ref * np.logspace(-9, 1, 31)
             else:
                 candidates = smoothing_candidates  # checked by fit_surface
-            gcv = _gcv(gram, rhs, zz, R, n, candidates)
+            gcv = _gcv(gram, rhs, zz, R, n, candidates, width)
             lam = gcv.best
         else:
             lam = float(smoothing)
@@ -1059,7 +1080,7 @@ def fit_surface(
             H = gram
         else:
             H = gram + lam * R
-        fac = _factor_spd(H, f"n_ctrl = ({n_u}, {n_w}), smoothing = {lam:.3g}")
+        fac = _factor_spd(H, f"n_ctrl = ({n_u}, {n_w}), smoothing = {lam:.3g}", width)
         free_solution = _solve_factor(fac, rhs)  # one factorisation, three right sides
         L = (
             fac[1] if fac[0] == "dense" else None
@@ -1072,7 +1093,7 @@ def fit_surface(
             if np.all((c0 >= 0) & (c0 <= 1)):
                 c = c0
             else:
-                c = _bounded_solve(H, rhs[:, m], L=L, start=c0)
+                c = _bounded_solve(H, rhs[:, m], L=L, start=c0, width=width)
             control[name] = c.reshape(n_u, n_w)
             active[name] = int(np.sum(((c == 0.0) | (c == 1.0)) & (c != c0)))
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _checks, _spline
 from ._frozen import Frozen, frozen
@@ -51,7 +52,7 @@ __all__ = [
 MEMBERSHIPS = FIELDS  # every field of the net is evaluated the same way
 
 
-def tensor_product(N, P, M):
+def tensor_product(N: Any, P: Any, M: Any) -> Any:
     """``N @ P @ M.T``: the one definition of equation (16), numeric or symbolic.
 
     Works for numpy arrays and for sympy matrices alike (the symbolic path in
@@ -83,7 +84,7 @@ class MatrixForm(Frozen):
     weights: np.ndarray | None = None
 
     @property
-    def value(self):
+    def value(self) -> np.ndarray:
         """The surface values on the grid."""
         if self.weights is None:
             return tensor_product(self.N, self.P, self.M)
@@ -139,7 +140,7 @@ class NBSplineSurface(Frozen):
     knots_w: Any = None
     weights: Any = None
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         net = self.net
         if not isinstance(net, ControlNet):
             raise TypeError(f"net must be a ControlNet, got {type(net).__name__}")
@@ -158,32 +159,34 @@ class NBSplineSurface(Frozen):
         super().__post_init__()  # freezes the arrays
 
     @property
-    def degree_u(self):
+    def degree_u(self) -> int:
         """Degree in u, ``order_u - 1``."""
         return self.order_u - 1
 
     @property
-    def degree_w(self):
+    def degree_w(self) -> int:
         """Degree in w, ``order_w - 1``."""
         return self.order_w - 1
 
     @property
-    def range_u(self):
+    def range_u(self) -> tuple[float, float]:
         """Parameter range in u on which the basis sums to one."""
         return range_fast(self.knots_u, self.order_u)
 
     @property
-    def range_w(self):
+    def range_w(self) -> tuple[float, float]:
         """Parameter range in w."""
         return range_fast(self.knots_w, self.order_w)
 
-    def with_net(self, net):
+    def with_net(self, net: ControlNet) -> NBSplineSurface:
         """The same surface definition (orders, knots, weights) on another net."""
         return NBSplineSurface(
             net, self.order_u, self.order_w, self.knots_u, self.knots_w, self.weights
         )
 
-    def params(self, n_u=41, n_w=None):
+    def params(
+        self, n_u: int = 41, n_w: int | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Equally spaced parameters over both ranges, ``(u, w)``."""
         n_u = _checks.integer(n_u, "n_u", minimum=1, maximum=_checks.MAX_CTRL)
         n_w = (
@@ -202,7 +205,9 @@ class NBSplineSurface(Frozen):
                     f"{name} = {d}; expected 0 <= {name} <= degree_{name[1]} = {order - 1}"
                 )
 
-    def basis(self, u, w, du=0, dw=0):
+    def basis(
+        self, u: ArrayLike, w: ArrayLike, du: int = 0, dw: int = 0
+    ) -> tuple[np.ndarray, np.ndarray]:
         """The basis matrices ``(N, M)`` at ``u`` and ``w`` (derivative orders ``du``, ``dw``)."""
         self._check_derivatives(du, dw)
         u, w = self._checked_params(u, w)
@@ -210,13 +215,17 @@ class NBSplineSurface(Frozen):
         M = basis_matrix_fast(w, self.knots_w, self.order_w, int(dw))
         return N, M
 
-    def _checked_params(self, u, w):
+    def _checked_params(
+        self, u: ArrayLike, w: ArrayLike
+    ) -> tuple[np.ndarray, np.ndarray]:
         """``u``, ``w`` as float arrays inside the ranges (the knots were checked at construction)."""
         return _spline.params(u, "u", *self.range_u), _spline.params(
             w, "w", *self.range_w
         )
 
-    def matrix_form(self, u, w, field="truth"):
+    def matrix_form(
+        self, u: ArrayLike, w: ArrayLike, field: str = "truth"
+    ) -> MatrixForm:
         """``N``, ``P``, ``M`` of equation (16) for one field, on the grid ``u x w``.
 
         Examples
@@ -236,7 +245,9 @@ class NBSplineSurface(Frozen):
             weights=self.weights,
         )
 
-    def evaluate(self, u, w, du=0, dw=0):
+    def evaluate(
+        self, u: ArrayLike, w: ArrayLike, du: int = 0, dw: int = 0
+    ) -> SurfaceGrid:
         """All five fields on the tensor grid ``u x w``.
 
         Parameters
@@ -272,7 +283,7 @@ class NBSplineSurface(Frozen):
             _check_finite(out, "evaluate")
         return SurfaceGrid._adopt(u=u, w=w, **dict(zip(FIELDS, out)))
 
-    def evaluate_at(self, u, w):
+    def evaluate_at(self, u: ArrayLike, w: ArrayLike) -> SurfacePoints:
         """All five fields at paired parameters ``(u[a], w[a])``, a :class:`SurfacePoints`.
 
         Arrays of shape ``(len(u),)``, read as ``values.truth`` or ``values["truth"]``.
@@ -323,7 +334,9 @@ class NBSplineSurface(Frozen):
         )  # scale-free quotient; keeps W*P finite for huge weights
         return np.stack([w * p for p in fields] + [w])
 
-    def influence(self, i, j):
+    def influence(
+        self, i: int, j: int
+    ) -> tuple[tuple[float, float], tuple[float, float]]:
         """Parameter rectangle ``((u0, u1), (w0, w1))`` where control point ``P_ij`` acts.
 
         Outside it the surface does not depend on ``P_ij`` (local support).
@@ -340,7 +353,7 @@ class NBSplineSurface(Frozen):
             self.knots_w, self.order_w, j
         )
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         kind = "rational " if self.weights is not None else ""
         return (
             f"NBSplineSurface({kind}net {self.net.shape}, order_u={self.order_u}, order_w={self.order_w}, "
@@ -368,7 +381,9 @@ class NBSplineSurface(Frozen):
             new.weights,
         )
 
-    def insert_knot(self, value, direction="u", times=1):
+    def insert_knot(
+        self, value: float, direction: str = "u", times: int = 1
+    ) -> NBSplineSurface:
         """The same surface with the knot ``value`` inserted ``times`` times in ``direction`` ("u" or "w").
 
         Boehm's algorithm on every row of the net (rational: in homogeneous
@@ -406,7 +421,7 @@ class NBSplineSurface(Frozen):
             ),
         )
 
-    def elevate_degree(self, direction="u", times=1):
+    def elevate_degree(self, direction: str = "u", times: int = 1) -> NBSplineSurface:
         """The same surface with ``order_u`` (or ``order_w``) raised by ``times``.
 
         Each distinct knot of that direction is repeated ``times`` more often;
@@ -435,7 +450,7 @@ class NBSplineSurface(Frozen):
             order_raise=times,
         )
 
-    def isocurve(self, u=None, w=None):
+    def isocurve(self, u: float | None = None, w: float | None = None) -> NBSplineCurve:
         """The curve on the surface at a fixed ``u`` (a curve in w) or a fixed ``w`` (a curve in u).
 
         Give exactly one of ``u``, ``w``.  At fixed ``u`` the control polygon
@@ -455,7 +470,9 @@ class NBSplineSurface(Frozen):
         return isocurve(self, u=u, w=w)
 
 
-def isocurve(surface, u=None, w=None):
+def isocurve(
+    surface: NBSplineSurface, u: float | None = None, w: float | None = None
+) -> NBSplineCurve:
     r"""The curve on a surface at a fixed ``u`` (a curve in w) or a fixed ``w`` (a curve in u).
 
     At fixed ``u`` the surface is :math:`\sum_j \big(\sum_i N_i(u) P_{ij}\big) M_j(w)`:

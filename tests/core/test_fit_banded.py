@@ -21,6 +21,7 @@ from nblib.fit import (
     _factor_spd,
     _free_solve,
     _generalized_eigenvalues,
+    _normal_bandwidth,
     _solve_factor,
     _symmetric_product,
     fit_surface,
@@ -126,6 +127,27 @@ def test_generalized_eigenvalues_equal_numpy_demmler_reinsch():
     )
     G[5, :] = G[:, 5] = 0.0  # a data gap: G singular, the caller takes its own path
     assert _generalized_eigenvalues(R, G) is None
+
+
+@pytest.mark.parametrize(
+    "n_u,n_w,order_u,order_w",
+    [(9, 7, 4, 4), (6, 11, 3, 5), (12, 4, 2, 3), (5, 5, 5, 5)],
+)
+def test_normal_bandwidth_bounds_the_matrices(n_u, n_w, order_u, order_w):
+    # G from a dense design matrix (independent Cox-de Boor path) and R: nothing beyond the bound,
+    # and the bound is reached (it is the bandwidth, not only a bound, for data everywhere)
+    rng = np.random.default_rng(n_u * n_w)
+    x, y = rng.uniform(0, 1, 4000), rng.uniform(0, 1, 4000)
+    ku, kw = nblib.clamped_knots(n_u, order_u), nblib.clamped_knots(n_w, order_w)
+    A = np.einsum(
+        "ai,aj->aij", basis_matrix(x, ku, order_u), basis_matrix(y, kw, order_w)
+    ).reshape(x.size, -1)
+    G = A.T @ A
+    penalty = "curvature" if min(order_u, order_w) >= 3 else "gradient"
+    R = roughness_matrix(ku, order_u, kw, order_w, penalty)
+    width = _normal_bandwidth(n_u, n_w, order_u, order_w)
+    assert _bandwidth(G) == width
+    assert _bandwidth(R) <= width
 
 
 def test_fit_of_notebook_13_at_24x10_matches_bvls_through_the_band():
