@@ -261,7 +261,7 @@ class InterpolatedSurface(Frozen):
 
     weights = None  # never rational
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if not isinstance(self.control, ControlGrid):
             raise TypeError(
                 f"control must be a ControlGrid, got {type(self.control).__name__}"

@@ -350,7 +350,7 @@ _KIND_MAKERS = {"clamped": clamped_knots, "uniform": uniform_knots}
 
 
 def knots_of_kind(
-    kind: KnotKind,
+    kind: str,
     n_ctrl: int,
     order: int,
     domain: Sequence[float] = (0.0, 1.0),

@@ -47,7 +47,7 @@ arithmetic is exact.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any, ClassVar, Literal
 
@@ -143,7 +143,14 @@ def _check_real(value: Any, name: str) -> Any:
     return value
 
 
-def _prepare(knots, order, control, weights, extra=(), exact_extra=True):
+def _prepare(
+    knots: Any,
+    order: int,
+    control: Any,
+    weights: ArrayLike | None,
+    extra: Iterable[Any] = (),
+    exact_extra: bool = True,
+) -> tuple[list[Any], int, NDArray[Any], bool, bool, _Form]:
     """Checked working copies: ``(knots, order, ctrl2d, squeeze, exact, has_weights)``.
 
     ``ctrl2d`` is ``(n_ctrl, d)``; with weights it is the homogeneous ``(w P, w)``.
@@ -214,11 +221,18 @@ def _prepare(knots, order, control, weights, extra=(), exact_extra=True):
 class _Form(tuple):
     """How the working control values relate to the caller's: ``(rational, exponent)``."""
 
-    def __new__(cls, rational, exponent=0):
+    def __new__(cls, rational: bool, exponent: int = 0) -> _Form:
         return super().__new__(cls, (bool(rational), int(exponent)))
 
 
-def _finish(knots, ctrl, squeeze, exact, form, convex=True):
+def _finish(
+    knots: Any,
+    ctrl: NDArray[Any],
+    squeeze: bool,
+    exact: bool,
+    form: _Form | bool,
+    convex: bool = True,
+) -> Refinement:
     """Back from working form: knots array, control (de-homogenised, unscaled), weights; all frozen.
 
     ``convex``: the new values are convex combinations of the old ones, so
@@ -247,7 +261,9 @@ def _finish(knots, ctrl, squeeze, exact, form, convex=True):
     return Refinement(knots=knots, control=ctrl, weights=weights)
 
 
-def _insert_once(knots, degree, ctrl, value):
+def _insert_once(
+    knots: Any, degree: int, ctrl: NDArray[Any], value: Any
+) -> tuple[list[Any], NDArray[Any]]:
     """Boehm's insertion of ``value`` once (no checks); ``ctrl`` is ``(n_ctrl, d)``."""
     n_ctrl = ctrl.shape[0]
     new = np.empty((n_ctrl + 1, ctrl.shape[1]), dtype=ctrl.dtype)
@@ -265,12 +281,14 @@ def _insert_once(knots, degree, ctrl, value):
     return knots[:position] + [value] + knots[position:], new
 
 
-def _show(value):
+def _show(value: Any) -> str:
     """A number for a message: ``1/2`` for a Fraction, ``0.5`` for a float."""
     return str(value) if isinstance(value, Fraction) else repr(float(value))
 
 
-def _check_parameter(knots, order, value, times, name="t"):
+def _check_parameter(
+    knots: Sequence[Any], order: int, value: Any, times: int, name: str = "t"
+) -> None:
     lo, hi = knots[order - 1], knots[len(knots) - order]
     if not lo <= value <= hi:
         raise ValueError(
@@ -338,7 +356,15 @@ def insert_knot(
     return _insert_knot(knots, order, control, t, times, weights, "t")
 
 
-def _insert_knot(knots, order, control, t, times, weights, name):
+def _insert_knot(
+    knots: KnotsLike,
+    order: int,
+    control: ArrayLike,
+    t: float | Fraction,
+    times: int,
+    weights: ArrayLike | None,
+    name: str,
+) -> Refinement:
     """:func:`insert_knot` with the caller's name for ``t`` in the messages."""
     times = _check_int(times, "times", 1)
     _check_real(t, name)
@@ -352,7 +378,9 @@ def _insert_knot(knots, order, control, t, times, weights, name):
     return _finish(knots, ctrl, squeeze, exact, has_w)
 
 
-def _pad(knots, order, ctrl, exact):
+def _pad(
+    knots: Any, order: int, ctrl: NDArray[Any], exact: bool
+) -> tuple[list[Any], NDArray[Any], int, int]:
     """Clamp-pad the ends with zero control values (the spline is unchanged): ``(knots, ctrl, left, right)``."""
     knots = list(knots)
     left = order - multiplicity(knots[:order], knots[0])
@@ -369,13 +397,13 @@ def _pad(knots, order, ctrl, exact):
     return knots, ctrl, left, right
 
 
-def _as_knot_array(knots, exact):
+def _as_knot_array(knots: Any, exact: bool) -> NDArray[Any]:
     return (
         np.array(knots, dtype=object) if exact else np.asarray(knots, dtype=np.float64)
     )
 
 
-def _checked_values(values):
+def _checked_values(values: Any) -> NDArray[np.float64]:
     """The caller's ``values`` checked, as a float array (one clear error per bad entry)."""
     if isinstance(values, (str, bytes)) or not hasattr(values, "__len__"):
         raise TypeError(
@@ -457,7 +485,7 @@ def refine(
     return _finish(merged, out, squeeze, exact, has_w)
 
 
-def _check_multiplicities(merged, old, new, order):
+def _check_multiplicities(merged: NDArray[Any], old: Any, new: Any, order: int) -> None:
     """Refuse a value whose multiplicity in the merged knots would exceed ``order`` (caller's index)."""
     counts: dict[Any, int] = {}
     if merged.dtype == object:
@@ -478,7 +506,9 @@ def _check_multiplicities(merged, old, new, order):
             )
 
 
-def _clamp_once(knots, order, ctrl):
+def _clamp_once(
+    knots: Any, order: int, ctrl: NDArray[Any]
+) -> tuple[list[Any], NDArray[Any]]:
     """Working-form clamping: the range ends to multiplicity ``order``, the outer knots dropped."""
     lo, hi = knots[order - 1], knots[len(knots) - order]
     for end in (lo, hi):

@@ -147,7 +147,9 @@ def _fraction(value: sympy.Rational) -> Fraction:
     return Fraction(int(value.p), int(value.q))
 
 
-def _span_coefficients(t, s, order):
+def _span_coefficients(
+    t: Sequence[Fraction], s: int, order: int
+) -> list[list[Fraction]]:
     """The ``order`` non-zero basis polynomials on span ``s`` as coefficient lists.
 
     Triangular Cox--de Boor on exact :class:`~fractions.Fraction` knots ``t``;
@@ -176,7 +178,9 @@ def _span_coefficients(t, s, order):
     return polys  # N_{s-order+1}, ..., N_s
 
 
-def _pieces_coefficients(knots, order):
+def _pieces_coefficients(
+    knots: Sequence[Any], order: int
+) -> list[tuple[int, Interval, list[list[Fraction]]]]:
     """``[(span, (t_s, t_{s+1}) exact, [order coefficient lists])]`` over the non-empty spans."""
     t = exact_knots(knots, order)
     tf = [_fraction(v) for v in t]
@@ -188,7 +192,7 @@ def _pieces_coefficients(knots, order):
     ]
 
 
-def _support_pieces(knots, order):
+def _support_pieces(knots: Sequence[Any], order: int) -> list[Any]:
     """Like :func:`_pieces_coefficients` but over every non-empty span of the knot vector.
 
     On an unclamped knot vector the supports reach beyond the parameter range
@@ -220,7 +224,7 @@ def _support_pieces(knots, order):
     return out
 
 
-def _poly(coeffs, x):
+def _poly(coeffs: Sequence[Fraction], x: sympy.Symbol) -> sympy.Poly:
     """Ascending Fraction coefficients as a ``sympy.Poly`` over QQ."""
     QQ = sympy.QQ
     return sympy.Poly.from_list(
@@ -540,7 +544,7 @@ def _fraction_array(values: ArrayLike, name: str) -> NDArray[np.object_]:
     return out
 
 
-def _poly2(C, u, w):
+def _poly2(C: NDArray[np.object_], u: sympy.Symbol, w: sympy.Symbol) -> sympy.Expr:
     """``sum C[p, q] u**p w**q`` (exact) as an expanded sympy expression."""
     QQ = sympy.QQ
     terms = {

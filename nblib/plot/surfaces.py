@@ -15,7 +15,7 @@ collection uses one colour-blind-safe palette everywhere instead.)
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from typing import TYPE_CHECKING, Any, Literal, cast
+from typing import TYPE_CHECKING, Any, cast
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -354,7 +354,7 @@ def plot_basis(
 
 
 def paper_figure(
-    number: Literal[1, 2, 3, 4],
+    number: int,
     surface: NBSplineSurface,
     ax: Axes3D | None = None,
     n: int = 41,
