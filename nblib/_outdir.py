@@ -1,27 +1,28 @@
-"""Output folders the project's tools may write: never a user's data, never the sources.
+"""Output folders nblib's writers may write: never a user's data, never the sources.
 
-Every tool that writes a folder (``tools/build_book.py --out``,
-``tools/nbtool.py student --out``) goes through :func:`replace_dir`:
+Every command that writes a folder (``python -m nblib figures --out``,
+``tools/build_book.py --out``, ``tools/nbtool.py student --out``) goes through
+:func:`replace_dir` -- one set of rules, here in the package because the
+installed command cannot import ``tools/``:
 
-* ``--out`` must not be a symbolic link or a file, must not be one of the
-  sources (the repository root, ``notebooks/``, ``nblib/``, ``tools/``,
-  ``tests/``, ``book/``, ``benchmarks/``, ``binder/``, ``.git``) or lie inside
-  one, and must not be ``$HOME``, ``/`` or a folder that contains any of these;
+* ``--out`` must not be a symbolic link or a file, must not be the package
+  or, in a checkout, one of the sources (the repository root, ``notebooks/``,
+  ``nblib/``, ``tools/``, ``tests/``, ``book/``, ``benchmarks/``, ``binder/``,
+  ``.git``) or lie inside one, and must not be ``$HOME``, ``/`` or a folder
+  that contains any of these;
 * an existing folder is used only when it is empty or is an earlier output of
-  the same tool, untouched since: the tool leaves a marker file
-  ``.nblib-build`` (JSON: the tool's name and every file and folder it made,
-  with each file's size and SHA-256), and a folder holding anything else (a
-  file added, changed, or a marker of another tool) is refused;
+  the same command, untouched since: each leaves a marker file
+  ``.nblib-build`` (JSON: the command's name and every file and folder it
+  made, with each file's size and SHA-256), and a folder holding anything else
+  (a file added, changed, or a marker of another command) is refused;
 * the new output is built in a temporary folder *beside* ``--out`` and put in
   place by two renames (old aside, new in), so an interrupted or failed run
   leaves the previous output as it was.  A run killed between the two
   renames leaves the old output as ``.NAME.TOOL-old-*`` beside it.
 
 Refusals raise :class:`OutDirError` (a ``ValueError``) with one line that
-names the option, the path and what was expected; the tools print it and exit
-with status 2.  ``nblib/cli.py`` (``python -m nblib figures``) follows the
-same rules with its own copy, since the installed package cannot import
-``tools/``.
+names the option, the path and what was expected; the commands print it and
+exit with status 2.
 
 Examples
 --------
@@ -34,7 +35,7 @@ Examples
 >>> replace_dir(base / "mine", "demo", lambda tmp: None)
 Traceback (most recent call last):
 ...
-_outdir.OutDirError: --out ... holds 1 entry (thesis.tex) that demo did not make; choose a new or empty folder
+nblib._outdir.OutDirError: --out ... holds 1 entry (thesis.tex) that demo did not make; choose a new or empty folder
 """
 
 from __future__ import annotations
@@ -48,7 +49,11 @@ import tempfile
 from pathlib import Path
 
 MARKER = ".nblib-build"
-ROOT = Path(__file__).resolve().parent.parent
+PACKAGE = Path(__file__).resolve().parent
+# the repository when the package runs from a checkout (the tools always do); None when installed
+ROOT: Path | None = (
+    PACKAGE.parent if (PACKAGE.parent / "pyproject.toml").is_file() else None
+)
 SOURCES = (
     "notebooks",
     "nblib",
@@ -108,10 +113,17 @@ def _umask():
     return mask
 
 
-def _protected(root=None):
-    root = ROOT if root is None else root
-    paths = [root] + [root / name for name in SOURCES] + [Path.home(), Path("/")]
+def _sources(root):
+    """The folders never written nor written into: the package, and a checkout's sources."""
+    paths = [PACKAGE] + ([] if root is None else [root / name for name in SOURCES])
     return [p.resolve() for p in paths]
+
+
+def _protected(root):
+    """The folders never written and never contained in an output: the sources, the checkout,
+    ``$HOME`` and ``/``."""
+    paths = ([] if root is None else [root]) + [Path.home(), Path("/")]
+    return _sources(root) + [p.resolve() for p in paths]
 
 
 def _describe(names, total):
@@ -145,13 +157,14 @@ def check_out(out, tool, option="--out", root=None):
         )
     resolved = plain.resolve()
     root = ROOT if root is None else Path(root)
-    sources = [p.resolve() for p in [root / name for name in SOURCES]]
-    for source in _protected(root):
-        if resolved == source:
-            raise OutDirError(
-                f"{option} {text!r} is {source} itself, a source or home folder; "
-                f"expected a new folder such as site/ or student/"
-            )
+    sources = _sources(root)
+    protected = _protected(root)
+    if resolved in protected:
+        raise OutDirError(
+            f"{option} {text!r} is {resolved} itself, a source or home folder; "
+            f"expected a new folder such as site/, student/ or figures-out/"
+        )
+    for source in protected:
         if source != Path("/") and source.is_relative_to(resolved):
             raise OutDirError(
                 f"{option} {text!r} contains {source}; expected a new folder of its own"

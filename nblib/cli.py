@@ -12,8 +12,7 @@ every file written with its size and SHA-256), never a file or a symbolic
 link, never the package's own folder or the checkout holding it, ``$HOME`` or
 ``/``.  The files are written into a temporary folder beside ``DIR`` and
 swapped in, so a failed run leaves ``DIR`` as it was.  (The same rules as
-``tools/_outdir.py`` in the repository, whose tools the installed package
-cannot import.)
+every tool of the repository that writes a folder: ``nblib._outdir``.)
 
 Examples
 --------
@@ -26,18 +25,13 @@ Examples
 from __future__ import annotations
 
 import argparse
-import hashlib
-import json
 import os
-import secrets
-import shutil
 import sys
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Literal
 
-from . import _checks
+from . import _checks, _outdir
 
 FIGURE_NAMES = {
     1: "figure-1-truth",
@@ -188,20 +182,11 @@ def write_figures(
     formats = tuple(_checks.choice(f, "formats", FORMATS) for f in formats)
     names = [f"{name}.{fmt}" for name in FIGURE_NAMES.values() for fmt in formats]
     names += ["example-net.csv", "example-net.json"]
-    out, created = _prepare_out(out)
     net = paper_example(variant)
     surface = NBSplineSurface(net, **EXAMPLE_ORDERS)
     metadata = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
-    staging = old = None
-    try:
-        staging = Path(
-            tempfile.mkdtemp(prefix=f".{out.name}.nblib-figures-new-", dir=out.parent)
-        )
-        mask = os.umask(0o022)
-        os.umask(mask)
-        os.chmod(
-            staging, 0o777 & ~mask
-        )  # a folder as mkdir makes it, not mkdtemp's 0700
+
+    def fill(staging: Path) -> None:
         with matplotlib.rc_context(
             {"svg.hashsalt": "nblib-figures", "svg.fonttype": "path"}
         ):
@@ -222,168 +207,12 @@ def write_figures(
             ("example-net.json", net.to_json() + "\n"),
         ):
             (staging / name).write_text(text, encoding="utf-8", newline="\n")
-        record = {"tool": OUT_TOOL, "dirs": [], "files": _inventory(staging)}
-        (staging / OUT_MARKER).write_text(
-            json.dumps(record, indent=0, sort_keys=True) + "\n", encoding="utf-8"
-        )
-        _check_out(out)  # nothing of the user's appeared there meanwhile
-        if out.exists():  # every file is complete: swap the folders
-            old = out.parent / f".{out.name}.nblib-figures-old-{secrets.token_hex(4)}"
-            os.rename(out, old)
-        os.rename(staging, out)
-        staging = None
-    except BaseException as exc:
-        if old is not None and old.exists() and not out.exists():
-            os.rename(old, out)
-            old = None
-        if staging is not None:
-            shutil.rmtree(staging, ignore_errors=True)
-        for directory in reversed(created):
-            shutil.rmtree(directory, ignore_errors=True)
-        if isinstance(exc, OSError):
-            raise ValueError(
-                f"--out {str(out)!r}: cannot write: {exc.strerror or exc}"
-            ) from None
-        raise
-    if old is not None:
-        shutil.rmtree(old, ignore_errors=True)
-    return [out / name for name in names]
+
+    folder = _outdir.replace_dir(out, OUT_TOOL, fill)
+    return [folder / name for name in names]
 
 
-OUT_MARKER = ".nblib-build"
 OUT_TOOL = "nblib figures"
-
-
-def _inventory(folder: Path) -> dict[str, list[int | str]]:
-    """``{name: [size, sha256]}`` of the files in ``folder`` (flat; a link or sub-folder is listed as foreign)."""
-    files: dict[str, list[int | str]] = {}
-    for path in sorted(folder.iterdir()):
-        if path.name == OUT_MARKER:
-            continue
-        if path.is_symlink() or not path.is_file():
-            files[path.name] = [-1, "not a file"]
-        else:
-            files[path.name] = [
-                path.stat().st_size,
-                hashlib.sha256(path.read_bytes()).hexdigest(),
-            ]
-    return files
-
-
-def _protected() -> tuple[list[Path], list[Path]]:
-    """``(folders never written nor contained, folders never written into)``."""
-    package = Path(__file__).resolve().parent
-    sources = [package]
-    if (
-        package.parent / "pyproject.toml"
-    ).exists():  # a checkout: the repository and its sources
-        sources += [
-            package.parent / n for n in ("notebooks", "tools", "tests", "book", ".git")
-        ]
-        never = [package.parent]
-    else:
-        never = []
-    return [p.resolve() for p in never + sources + [Path.home(), Path("/")]], [
-        p.resolve() for p in sources
-    ]
-
-
-def _check_out(out: Path) -> None:
-    """Refuse (ValueError) an ``out`` this command must not write; nothing is changed."""
-    protected, sources = _protected()
-    for folder in protected:
-        if out == folder:
-            raise ValueError(
-                f"--out {str(out)!r} is a source or home folder; expected a new folder such as "
-                f"figures-out/"
-            )
-        if folder != Path("/") and folder.is_relative_to(out):
-            raise ValueError(
-                f"--out {str(out)!r} contains {folder}; expected a new folder of its own"
-            )
-    for folder in sources:
-        if out.is_relative_to(folder):
-            raise ValueError(
-                f"--out {str(out)!r} is inside the sources ({folder}); expected a folder outside them"
-            )
-    if not out.is_dir():
-        return
-    entries = sorted(p.name for p in out.iterdir())
-    if not entries:
-        return
-    foreign = [e for e in entries if e != OUT_MARKER]
-    marker = out / OUT_MARKER
-    if OUT_MARKER not in entries or marker.is_symlink() or not marker.is_file():
-        shown = ", ".join(foreign[:3]) + (", ..." if len(foreign) > 3 else "")
-        raise ValueError(
-            f"--out {str(out)!r} holds {len(foreign)} entr{'y' if len(foreign) == 1 else 'ies'} "
-            f"({shown}) that {OUT_TOOL} did not write; choose a new or empty folder"
-        )
-    try:
-        record = json.loads(marker.read_text(encoding="utf-8"))
-        made_by, files = record["tool"], record["files"]
-    except (ValueError, KeyError, TypeError, OSError):
-        raise ValueError(
-            f"--out {str(out)!r}: its {OUT_MARKER} is unreadable; choose a new or empty folder"
-        ) from None
-    if made_by != OUT_TOOL:
-        raise ValueError(
-            f"--out {str(out)!r} was made by {made_by}, not by {OUT_TOOL}; choose another folder"
-        )
-    changed = sorted(
-        name for name, meta in _inventory(out).items() if files.get(name) != meta
-    )
-    if changed:
-        shown = ", ".join(changed[:3]) + (", ..." if len(changed) > 3 else "")
-        raise ValueError(
-            f"--out {str(out)!r} holds {len(changed)} entr{'y' if len(changed) == 1 else 'ies'} "
-            f"({shown}) added or changed since {OUT_TOOL} wrote it; choose another folder"
-        )
-
-
-def _prepare_out(out: object) -> tuple[Path, list[Path]]:
-    """``(out as a resolved Path, folders created)``; a clear ValueError when ``out`` cannot be used."""
-    if not isinstance(out, (str, os.PathLike)):
-        raise TypeError(f"out must be a path (str or Path), got {type(out).__name__}")
-    text = os.fspath(out)
-    if text.strip() == "":
-        raise ValueError("--out is empty; expected a directory")
-    plain = Path(text.rstrip("/") or "/")
-    if plain.is_symlink():
-        raise ValueError(
-            f"--out {text!r} is a symbolic link; give the real folder (a link is never followed)"
-        )
-    if plain.exists() and not plain.is_dir():
-        raise ValueError(f"--out {text!r} exists and is not a directory")
-    missing = []
-    parent = plain
-    while not parent.exists():
-        missing.append(parent)
-        parent = parent.parent
-    if not parent.is_dir():
-        raise ValueError(
-            f"--out {text!r} is below {str(parent)!r}, which is a file, not a directory"
-        )
-    if not os.access(parent, os.W_OK | os.X_OK):
-        raise ValueError(
-            f"--out {text!r}: the directory {str(parent)!r} is not writable"
-        )
-    resolved = plain.resolve()
-    _check_out(resolved)
-    created = []
-    try:
-        for directory in reversed(
-            missing[1:]
-        ):  # the parents; out itself comes by the swap
-            directory.mkdir()
-            created.append(directory)
-    except OSError as exc:
-        for directory in reversed(created):
-            shutil.rmtree(directory, ignore_errors=True)
-        raise ValueError(
-            f"--out {text!r}: cannot create the directory: {exc.strerror or exc}"
-        ) from None
-    return resolved, created
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -28,7 +28,7 @@ Sphinx with ``book/conf.py``.  Stored outputs are rendered as they are;
 nothing is executed and no page loads anything from the network.
 
 ``--out`` is never a user's folder: it must be new, empty or an earlier
-output of this tool, never the sources, a file or a link (``tools/_outdir.py``);
+output of this tool, never the sources, a file or a link (``nblib/_outdir.py``);
 the site is built beside it and swapped in, so an interrupted build loses
 nothing.
 
@@ -56,8 +56,9 @@ import nbformat
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tools"))
-import _outdir  # noqa: E402  (safe output folders)
 import nbtool  # noqa: E402  (the collection and its titles, in reading order; the student conversion)
+
+from nblib import _outdir  # noqa: E402  (safe output folders)
 
 EDITIONS = ("student", "instructor")
 DEFAULT_OUT = {"student": ROOT / "site", "instructor": ROOT / "site-instructor"}

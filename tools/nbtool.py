@@ -14,7 +14,7 @@ widget state and keeps answer cells expanded.  ``student`` writes copies
 without solutions and with the exercise cells' outputs cleared.
 
 ``student --out DIR`` never writes into the sources or into a folder holding
-anything it did not make (see ``tools/_outdir.py``): DIR must be new, empty or
+anything it did not make (see ``nblib/_outdir.py``): DIR must be new, empty or
 an earlier ``student`` output, and is replaced by a swap, so a failed run
 leaves it as it was.  A path that is missing, a folder or not a notebook is
 refused before anything runs: one line on stderr, exit status 2.
@@ -31,7 +31,7 @@ import nbformat
 
 if str(Path(__file__).resolve().parent) not in sys.path:
     sys.path.insert(0, str(Path(__file__).resolve().parent))
-import _outdir  # noqa: E402  (safe output folders, shared with build_book.py)
+from nblib import _outdir  # noqa: E402  (safe output folders, shared with build_book.py and nblib figures)
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"

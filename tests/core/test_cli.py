@@ -174,7 +174,7 @@ def test_out_is_an_existing_file(tmp_path, capsys):
     target = tmp_path / "taken"
     target.write_text("keep me")
     err = _main_error(capsys, "--out", str(target))
-    assert "exists and is not a directory" in err
+    assert "exists and is not a folder" in err
     assert target.read_text() == "keep me"
 
 
@@ -182,7 +182,7 @@ def test_out_is_an_existing_file(tmp_path, capsys):
 def test_out_below_a_file(tmp_path, capsys, below):
     (tmp_path / "file").write_text("x")
     err = _main_error(capsys, "--out", str(tmp_path / "file" / below))
-    assert "which is a file, not a directory" in err
+    assert "which is a file, not a folder" in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["file"]
 
 
@@ -222,14 +222,14 @@ def test_a_write_failing_midway_leaves_nothing(tmp_path, capsys, monkeypatch):
 def test_a_directory_in_the_way_of_a_file(tmp_path, capsys):
     (tmp_path / "figure-1-truth.png").mkdir()
     err = _main_error(capsys, "--out", str(tmp_path))
-    assert "holds 1 entry (figure-1-truth.png) that nblib figures did not write" in err
+    assert "holds 1 entry (figure-1-truth.png) that nblib figures did not make" in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["figure-1-truth.png"]
 
 
 def test_a_users_file_of_the_same_name_is_not_overwritten(tmp_path, capsys):
     (tmp_path / "example-net.csv").write_text("my own net")
     err = _main_error(capsys, "--out", str(tmp_path))
-    assert "example-net.csv" in err and "did not write" in err
+    assert "example-net.csv" in err and "did not make" in err
     assert [p.name for p in tmp_path.iterdir()] == ["example-net.csv"]
     assert (tmp_path / "example-net.csv").read_text() == "my own net"
 

@@ -43,7 +43,7 @@ def _load(name):
 
 
 build_book = _load("build_book")
-import _outdir as outdir  # noqa: E402  (the module build_book and nbtool use, so its OutDirError is theirs)
+from nblib import _outdir as outdir  # noqa: E402  (the module build_book, nbtool and nblib figures use)
 
 
 def tree(path, skip=()):
