@@ -88,7 +88,7 @@ class _CoastPicture:
             : len(self.names)
         ]  # the maps; their colorbars come after them
         self.meshes = [ax.collections[0] for ax in self.axes]
-        self.canvas.draw()  # the constrained layout settles the axes' positions ...
+        fig.draw_without_rendering()  # the constrained layout settles the axes' positions ...
         fig.set_layout_engine("none")  # ... which then stay
         self._crop_to_content()
         for mesh in self.meshes:
