@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import html
+from typing import TYPE_CHECKING, Any
 
 import ipywidgets as widgets
 import numpy as np
@@ -25,10 +26,17 @@ from ._controller import (
 )
 from .views import CurveView
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    from ..curve import ControlPolygon, NBSplineCurve
+    from ..explore import CurveState
+    from .views import LiveBox
+
 MIN_HEIGHT, MAX_HEIGHT = 200, 4000  # pixels of the view
 
 
-def _example_polygon():
+def _example_polygon() -> ControlPolygon:
     from ..curve import ControlPolygon
 
     return ControlPolygon(
@@ -40,7 +48,9 @@ def _example_polygon():
     )
 
 
-def _as_polygon(polygon):
+def _as_polygon(
+    polygon: ControlPolygon | NBSplineCurve | ArrayLike | None,
+) -> ControlPolygon:
     """A ControlPolygon from a ControlPolygon, an NBSplineCurve, or an (n, 2) array of points."""
     from ..curve import ControlPolygon, NBSplineCurve
 
@@ -66,8 +76,13 @@ def _as_polygon(polygon):
 
 
 def curve_editor(
-    polygon=None, order=3, knots="clamped", memberships=True, n=201, height=560
-):
+    polygon: ControlPolygon | NBSplineCurve | ArrayLike | None = None,
+    order: int = 3,
+    knots: str = "clamped",
+    memberships: bool = True,
+    n: int = 201,
+    height: int = 560,
+) -> LiveBox:
     """Drag the control points of a neutrosophic B-spline curve; the curve and its basis follow (notebook 05).
 
     The view (:class:`nblib.widgets.views.CurveView`, plotly) has three panels:
@@ -169,12 +184,12 @@ def curve_editor(
         png=view.static_png,
         view=view,
     )
-    current = {"polygon": poly, "selected": None}
+    current: dict[str, Any] = {"polygon": poly, "selected": None}
 
-    def compute(order, knots):
+    def compute(order: int, knots: str) -> CurveState:
         return curve_state(current["polygon"], order, knots, n)
 
-    def render(state):
+    def render(state: CurveState) -> None:
         view.draw(state, selected=current["selected"])
         status.value = html.escape(state.text)
 
@@ -182,7 +197,7 @@ def curve_editor(
         controls, compute, render, message, on_accept=lambda s: setattr(box, "state", s)
     )
 
-    def move(kind, i, x=None, y=None):
+    def move(kind: str, i: int, x: float | None = None, y: float | None = None) -> bool:
         """Move a handle as a drag does; True if accepted (else the message says why, nothing changes)."""
         state = ctl.state
         try:
