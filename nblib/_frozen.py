@@ -67,15 +67,16 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast, overload
 import numpy as np
 from numpy.typing import ArrayLike, DTypeLike, NDArray
 
+_T = TypeVar("_T", bound=type)
+_D = TypeVar("_D")
+
 if TYPE_CHECKING:  # tells the type checker that @frozen makes dataclasses (PEP 681)
     from typing_extensions import dataclass_transform
 else:
 
-    def dataclass_transform(**kwargs):
+    def dataclass_transform(**kwargs: Any) -> Callable[[_D], _D]:
         return lambda decorator: decorator
 
-
-_T = TypeVar("_T", bound=type)
 
 __all__ = ["Frozen", "frozen", "freeze", "readonly", "adopt", "is_frozen_array"]
 
