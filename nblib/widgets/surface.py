@@ -279,6 +279,7 @@ def surface_explorer(
         ctl.update()
 
     reset.on_click(on_reset)
+
     def on_net_toggle(on):
         ctl.set_quietly({"net": on})
         ctl.good.update(net=on)
