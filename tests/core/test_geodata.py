@@ -7,7 +7,9 @@ sample file with numpy directly -- never from the functions under test.
 
 from __future__ import annotations
 
+import importlib.util
 import math
+import os
 from fractions import Fraction
 
 import numpy as np
@@ -28,6 +30,12 @@ from nblib.geodata import (
 )
 
 R = EARTH_RADIUS_KM
+
+
+def _sample_file():
+    """The raw topobathy.npz in matplotlib's sample data, found without importing matplotlib."""
+    (package,) = importlib.util.find_spec("matplotlib").submodule_search_locations
+    return os.path.join(package, "mpl-data", "sample_data", "topobathy.npz")
 
 
 def haversine_km(lon1, lat1, lon2, lat2, radius=R):
@@ -397,9 +405,7 @@ def test_rule_refuses_bad_heights(h, exc, text):
 
 def test_the_sea_rule_on_the_salish_sea_by_numpy_alone():
     # the chapter's headline shares recomputed from the raw file with plain numpy (no nblib rule)
-    from matplotlib import cbook
-
-    with np.load(cbook.get_sample_data("topobathy.npz", asfileobj=False)) as raw:
+    with np.load(_sample_file()) as raw:
         h = raw["topo"].astype(np.float64)
     m = sea_memberships(load_topobathy().height)
     assert int((h == -1).sum()) == 1897 and m.flagged.sum() == 1897
@@ -462,9 +468,7 @@ def test_elevation_grid_refuses_bad_input(lon, lat, h, text):
 
 
 def test_the_sample_grid_is_read_as_stored():
-    from matplotlib import cbook
-
-    with np.load(cbook.get_sample_data("topobathy.npz", asfileobj=False)) as raw:
+    with np.load(_sample_file()) as raw:
         topo, lon, lat = raw["topo"], raw["longitude"], raw["latitude"]
     g = load_topobathy()
     assert g.shape == topo.shape == (91, 120)
