@@ -1033,7 +1033,10 @@ class CurveView:
             go.Scatter(
                 x=[],
                 y=[],
-                mode="lines",
+                # invisible markers the size of a handle: the plane's autorange leaves room for
+                # the handles at its edges (a bare line gets no padding: P_0 sat half outside)
+                mode="lines+markers",
+                marker=dict(size=2 * self.HANDLE_PX, color="rgba(0,0,0,0)"),
                 line=dict(color=grey, width=1.5),
                 name="control polygon",
             ),
@@ -1051,20 +1054,22 @@ class CurveView:
             1,
             1,
         )
+        # the three memberships' control polygons in one trace (gaps between them): a trace fewer
+        # is a little less work for plotly on every redraw, and for the deltas it sends back
+        fig.add_trace(
+            go.Scatter(
+                x=[],
+                y=[],
+                mode="lines",
+                line=dict(color=grey, width=1),
+                showlegend=False,
+                name="membership control values",
+                visible=self.memberships,
+            ),
+            1,
+            2,
+        )
         for f in MEMBERSHIP_NAMES:
-            fig.add_trace(
-                go.Scatter(
-                    x=[],
-                    y=[],
-                    mode="lines",
-                    line=dict(color=grey, width=1),
-                    showlegend=False,
-                    name=f"{f} control values",
-                    visible=self.memberships,
-                ),
-                1,
-                2,
-            )
             fig.add_trace(
                 go.Scatter(
                     x=[],
@@ -1109,20 +1114,19 @@ class CurveView:
             2,
         )
         # the ends of the parameter range (dotted): with uniform knots the end handles lie beyond them
-        for row in (1, 2):
-            fig.add_trace(
-                go.Scatter(
-                    x=[],
-                    y=[],
-                    mode="lines",
-                    line=dict(color="#999999", width=1, dash="dot"),
-                    showlegend=False,
-                    name="ends of the parameter range",
-                    visible=self.memberships or row == 2,
-                ),
-                row,
-                2,
-            )
+        fig.add_trace(
+            go.Scatter(
+                x=[],
+                y=[],
+                mode="lines",
+                line=dict(color="#999999", width=1, dash="dot"),
+                showlegend=False,
+                name="ends of the parameter range",
+                visible=self.memberships,
+            ),
+            1,
+            2,
+        )
         self.height = int(height)
         # top margin: the panel titles sit below plotly's toolbar (at t=40 it covered the right-hand titles)
         fig.update_layout(
@@ -1220,17 +1224,26 @@ class CurveView:
     def _traces(self, state):
         """``{trace index: (x, y)}`` of everything drawn for ``state``."""
         poly, v, t, n = state.polygon, state.values, state.t, self.n_ctrl
-        out = {0: (poly.x, poly.y), 1: (v["x"], v["y"])}
+        nan = np.full(1, np.nan)
+        g = state.greville
+        out = {
+            0: (poly.x, poly.y),
+            1: (v["x"], v["y"]),
+            2: (
+                np.concatenate([g, nan, g, nan, g]),
+                np.concatenate(
+                    [poly.truth, nan, poly.indeterminacy, nan, poly.falsity]
+                ),
+            ),
+        }
         for k, f in enumerate(MEMBERSHIP_NAMES):
-            out[2 + 2 * k] = (state.greville, poly.field(f))
-            out[3 + 2 * k] = (t, v[f])
+            out[3 + k] = (t, v[f])
         for i in range(n):
-            out[8 + i] = (t, state.N[:, i])
+            out[6 + i] = (t, state.N[:, i])
         if self.selected is not None:
-            out[8 + n] = (t, state.N[:, self.selected])
-        lo, hi, nan = float(t[0]), float(t[-1]), float("nan")
-        for trace, (a, b) in ((9 + n, self.value_range()), (10 + n, (-0.05, 1.05))):
-            out[trace] = ([lo, lo, nan, hi, hi], [a, b, nan, a, b])
+            out[6 + n] = (t, state.N[:, self.selected])
+        (lo, hi), (a, b) = (float(t[0]), float(t[-1])), self.value_range()
+        out[7 + n] = ([lo, lo, np.nan, hi, hi], [a, b, np.nan, a, b])
         return out
 
     def draw(self, state, selected: int | None = None) -> None:
@@ -1316,7 +1329,7 @@ class CurveView:
 
         The membership and basis panels span :meth:`t_range` and the
         membership axis :meth:`value_range`, so the end handles are drawn
-        whole; dotted lines mark the ends of the parameter range.
+        whole; dotted lines mark the ends of the parameter range there.
         """
         from matplotlib.figure import Figure
 
@@ -1329,9 +1342,8 @@ class CurveView:
         t_range, ends = self.t_range(self.state), (self.state.t[0], self.state.t[-1])
         mem.set(xlim=t_range, ylim=self.value_range())
         bas.set(xlim=t_range)
-        for ax in (mem, bas) if self.memberships else (bas,):
-            for end in ends:
-                ax.axvline(end, color="0.6", lw=0.8, ls=":", zorder=0)
+        for end in ends if self.memberships else ():
+            mem.axvline(end, color="0.6", lw=0.8, ls=":", zorder=0)
         return figure_png(fig, dpi=dpi)
 
 

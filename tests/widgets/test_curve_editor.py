@@ -212,7 +212,7 @@ def test_a_dragged_membership_handle_snaps_to_its_greville_abscissa():
         f"shapes.{k}.yanchor": 0.6123,  # the value kept, to 4 decimals
     }
     names = {box.view.figure.data[k].name for k in update["style_traces"]}
-    assert names == {"truth control values", "truth T", "N of the moved point"}
+    assert names == {"membership control values", "truth T", "N of the moved point"}
 
 
 def test_a_refused_drag_puts_the_handle_back():
@@ -230,3 +230,17 @@ def test_a_refused_drag_puts_the_handle_back():
         f"shapes.{k}.xanchor": pytest.approx(5 / 6, abs=1e-15),  # (t_4 + t_5) / 2
         f"shapes.{k}.yanchor": 0.6,  # the example's F of P_3
     }
+
+
+def test_the_membership_control_polygons_stand_on_the_greville_abscissae():
+    box = curve_editor(order=3, knots="uniform")
+    trace = box.view.figure.data[_trace_index(box, "membership control values")]
+    g = [float(w) for w in greville_by_hand(knots_by_hand("uniform", N_CTRL, 3), 3)]
+    poly = box.state.polygon
+    x, y = list(trace.x), list(trace.y)
+    # three polygons, one per membership, separated by a gap (NaN): truth, indeterminacy, falsity
+    for k, f in enumerate(MEMBERSHIP_NAMES):
+        part = slice(k * (N_CTRL + 1), k * (N_CTRL + 1) + N_CTRL)
+        assert x[part] == pytest.approx(g, abs=1e-12)
+        assert y[part] == [float(v) for v in poly.field(f)]
+    assert all(v != v for v in (x[N_CTRL], x[2 * N_CTRL + 1]))  # the gaps
