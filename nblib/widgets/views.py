@@ -657,7 +657,8 @@ class MembershipView:
         ax = self.static_axes(fig.add_subplot(projection="3d"))
         fig.subplots_adjust(left=0.08, right=0.8, bottom=0.02, top=0.98)
         legend = ax.get_legend()
-        if legend is not None:  # beside the scene, never over it (it covered a surface seen from above)
+        # beside the scene, never over it (inside the axes it covered a surface seen from above)
+        if legend is not None:
             pairs = [
                 (handle, text.get_text())
                 for handle, text in zip(legend.legend_handles, legend.get_texts())
