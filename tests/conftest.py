@@ -22,9 +22,11 @@ from hypothesis import strategies as st
 
 # The test run writes nothing into the checkout: no bytecode caches of what is
 # imported from here on (nblib and the test modules, so nblib is imported lazily
-# below). Only this file's own cache, tests/__pycache__/conftest.*.pyc, is written
-# before it runs; PYTHONDONTWRITEBYTECODE=1 in the environment avoids that one too.
+# below), nor of what the tests' subprocesses import (`python -m nblib`, tools/).
+# Only this file's own cache, tests/__pycache__/conftest.*.pyc, is written before
+# it runs; PYTHONDONTWRITEBYTECODE=1 in the environment avoids that one too.
 sys.dont_write_bytecode = True
+os.environ.setdefault("PYTHONDONTWRITEBYTECODE", "1")
 
 # Hypothesis caches the constants it finds in the code under test in
 # .hypothesis/constants of the working directory, whatever the database setting
