@@ -215,6 +215,32 @@ def blossom_control(
         last -= 1
     mu = np.clip(mu, p, last)
     j = np.arange(n_new)
+    # blocks of new control points: the work is per point, so the temporaries stay a
+    # block long (refining 32,000 knots at once no longer costs more than twice 16,000)
+    blocks = [
+        _blossom_rows(knots, p, q, control, tau, mu[a:b], j[a:b])
+        for a, b in _row_blocks(n_new, _BLOSSOM_BLOCK)
+    ]
+    out = blocks[0] if len(blocks) == 1 else np.concatenate(blocks)
+    count = comb(q, p)
+    if count != 1:
+        out = out * Fraction(1, count) if exact else out / count
+    return out
+
+
+_BLOSSOM_BLOCK = 4096  # new control points per block of blossom_control
+
+
+def _row_blocks(n, size):
+    """``(a, b)`` slices of ``range(n)`` of at most ``size`` (one empty block for ``n = 0``)."""
+    if n == 0:
+        return [(0, 0)]
+    return [(a, min(a + size, n)) for a in range(0, n, size)]
+
+
+def _blossom_rows(knots, p, q, control, tau, mu, j):
+    """The degree-``q`` blossoms of :func:`blossom_control` for the new control points ``j``
+    (their spans ``mu``), before the division by ``C(q, p)``."""
     # level 0: the order points P_{mu-p} .. P_mu, shape (n_new, p + 1, d)
     levels: list[Any] = [control[(mu - p)[:, None] + np.arange(p + 1)]] + [None] * p
     lo: list[Any] = [None] + [
@@ -237,8 +263,4 @@ def blossom_control(
             prev = levels[r - 1]
             step = ((hi[r] - u) * prev[:, :-1] + (u - lo[r]) * prev[:, 1:]) / width[r]
             levels[r] = step if levels[r] is None else levels[r] + step
-    out = levels[p][:, 0]
-    count = comb(q, p)
-    if count != 1:
-        out = out * Fraction(1, count) if exact else out / count
-    return out
+    return levels[p][:, 0]

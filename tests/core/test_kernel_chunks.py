@@ -80,3 +80,39 @@ def test_curve_evaluate_matches_scipy_bspline(n):
         assert got[f].shape == (n,)
         scale = max(1.0, float(np.abs(polygon.as_array()[:, a]).max()))
         np.testing.assert_allclose(got[f], ref[:, a], rtol=0, atol=1e-13 * scale)
+
+
+def _curve(rng, n_ctrl, order):
+    polygon = ControlPolygon(
+        x=np.cumsum(rng.uniform(0.5, 1.5, n_ctrl)),
+        y=rng.normal(0, 1, n_ctrl),
+        truth=rng.uniform(0, 1, n_ctrl),
+        indeterminacy=rng.uniform(0, 1, n_ctrl),
+        falsity=rng.uniform(0, 1, n_ctrl),
+    )
+    return NBSplineCurve(polygon, order, random_knots(rng, n_ctrl, order))
+
+
+def _assert_same_curve(new, old, t):
+    ref = interpolate.BSpline(old.knots, old.polygon.as_array(), old.order - 1)(t)
+    got = new.evaluate(t)
+    for a, f in enumerate(FIELDS):
+        scale = max(1.0, float(np.abs(old.polygon.as_array()[:, a]).max()))
+        np.testing.assert_allclose(got[f], ref[:, a], rtol=0, atol=1e-11 * scale)
+
+
+def test_refine_with_several_blocks_of_new_control_points_keeps_the_curve():
+    rng = np.random.default_rng(5)
+    curve = _curve(rng, 60, 4)
+    new_knots = np.sort(rng.uniform(0, 1, 3 * _spline._BLOSSOM_BLOCK + 5))
+    finer = curve.refine(new_knots)
+    assert len(finer.polygon) == 60 + new_knots.size
+    _assert_same_curve(finer, curve, np.linspace(0, 1, 301))
+
+
+def test_elevate_with_several_blocks_of_new_control_points_keeps_the_curve():
+    rng = np.random.default_rng(6)
+    curve = _curve(rng, _spline._BLOSSOM_BLOCK + 100, 3)
+    higher = curve.elevate_degree()
+    assert higher.order == 4 and len(higher.polygon) > _spline._BLOSSOM_BLOCK
+    _assert_same_curve(higher, curve, np.linspace(0, 1, 301))
