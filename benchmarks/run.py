@@ -705,7 +705,7 @@ def bench_curves(report):
     cb = _bench_module("curve_bench")
     from scipy.interpolate import BSpline  # noqa: F401  (curve_bench's reference)
 
-    rep = 3
+    rep = 3 if ARGS.quick else 7
     load = _load()
     curve = cb.make_curve(1000, 4)
     t = np.sort(np.random.default_rng(1).uniform(0, 1, 20_000))
@@ -722,30 +722,53 @@ def bench_curves(report):
         f"peak {peak / out_bytes:.1f}x the output; max diff {diff:.1e} (load {load:.1f})",
         flush=True,
     )
-    refine = []
     base = cb.make_curve(200, 4)
     rng = np.random.default_rng(3)
     sizes = (1000, 2000) if ARGS.quick else (1000, 2000, 16_000, 32_000, 100_000)
-    for size in sizes:
-        load = _load()
-        values = rng.uniform(0.0, 1.0, size)
-        sec, new = cb.best(lambda values=values: base.refine(values), rep)
-        refine.append((size, sec, cb.check_same(base, new), load))
+    load = _load()
+    knot_sets = [rng.uniform(0.0, 1.0, size) for size in sizes]
+    calls = [(lambda values=values: base.refine(values)) for values in knot_sets]
+    secs, news = _best_interleaved(calls, rep)
+    refine = [
+        (size, sec, cb.check_same(base, new), load)
+        for size, sec, new in zip(sizes, secs, news)
+    ]
+    for size, sec, *_ in refine:
         print(
             f"  curves refine {size:,} new knots: {fmt_ms(sec)} (load {load:.1f})",
             flush=True,
         )
-    elevate = []
-    for size in (500, 1000, 2000) if ARGS.quick else (500, 1000, 2000, 8000, 16_000):
-        load = _load()
-        c = cb.make_curve(size, 4)
-        sec, new = cb.best(lambda c=c: c.elevate_degree(), rep)
-        elevate.append((size, sec, cb.check_same(c, new), load))
+    sizes = (500, 1000, 2000) if ARGS.quick else (500, 1000, 2000, 8000, 16_000)
+    load = _load()
+    curves = [cb.make_curve(size, 4) for size in sizes]
+    secs, news = _best_interleaved([c.elevate_degree for c in curves], rep)
+    elevate = [
+        (size, sec, cb.check_same(c, new), load)
+        for size, c, sec, new in zip(sizes, curves, secs, news)
+    ]
+    for size, sec, *_ in elevate:
         print(
             f"  curves elevate {size:,} control points: {fmt_ms(sec)} (load {load:.1f})",
             flush=True,
         )
     report.curves(evaluate, refine, elevate)
+
+
+def _best_interleaved(calls, rounds):
+    """Best CPU time of each call over ``rounds`` rounds that run every call once (so a busy
+    moment of the machine hits every size of a doubling series alike), and each call's result."""
+    best = [float("inf")] * len(calls)
+    results = [None] * len(calls)
+    for r in range(rounds):
+        for i, call in enumerate(calls):
+            gc.collect()
+            t0 = time.process_time()
+            out = call()
+            best[i] = min(best[i], time.process_time() - t0)
+            if r == 0:
+                results[i] = out
+            del out
+    return best, results
 
 
 def bench_sea(report):
@@ -1119,7 +1142,8 @@ class Report:
         lines = [
             "### Curves (cases of `benchmarks/curve_bench.py`)",
             "",
-            "CPU time, best of repeats (evaluate: 20, nblib and scipy alternating; others: 3). Evaluate: "
+            "CPU time, best of repeats (evaluate: 20, nblib and scipy alternating; refine and elevate: 7 rounds, "
+            "each running every size of the series once). Evaluate: "
             "`NBSplineCurve.evaluate` of the five fields of a 1,000-point order-4 curve at 20,000 sorted "
             "parameters against `scipy.interpolate.BSpline` with the five fields as coefficient columns; peak: "
             "tracemalloc peak of the nblib call over the output's bytes (5 x 20,000 float64).",
