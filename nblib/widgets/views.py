@@ -303,7 +303,8 @@ class Layer:
                     x=self.x,
                     y=self.y,
                     z=self.z,
-                    surfacecolor=self.z,
+                    # coloured by z: plotly's default without a surfacecolor, which would be a second
+                    # copy of z in every update (the decision explorer's key I: half the surface's bytes)
                     colorscale=self.cmap,
                     cmin=lo,
                     cmax=hi,
@@ -493,23 +494,20 @@ class MembershipView:
         # contiguous copies: plotly sends them as binary buffers (a strided view goes as a list, and the
         # browser's reply about it then trips plotly's Python side)
         new = [np.ascontiguousarray(a, dtype=float) for a in (x, y, z)]
-        if all(
-            a.shape == b.shape and np.array_equal(a, b, equal_nan=True)
-            for a, b in zip(new, (layer.x, layer.y, layer.z))
-        ):
+        # only the arrays that changed (plotly's own comparison re-sends any array holding a NaN,
+        # e.g. the breaks of a net's polyline, whose x and y stay put while a membership moves)
+        changed = {
+            name: a
+            for name, a, b in zip("xyz", new, (layer.x, layer.y, layer.z))
+            if not (a.shape == b.shape and np.array_equal(a, b, equal_nan=True))
+        }
+        if not changed:
             return  # nothing to send
         layer.x, layer.y, layer.z = new
-        k = self.layers.index(layer)
-        trace = self.figure.data[k]
-        if layer.kind == "surface":
-            if layer.cmap:
-                trace.update(x=layer.x, y=layer.y, z=layer.z, surfacecolor=layer.z)
-            else:
-                trace.update(
-                    x=layer.x, y=layer.y, z=layer.z, surfacecolor=np.zeros_like(layer.z)
-                )
-        else:
-            trace.update(x=layer.x, y=layer.y, z=layer.z)
+        trace = self.figure.data[self.layers.index(layer)]
+        if layer.kind == "surface" and not layer.cmap and "z" in changed:
+            changed["surfacecolor"] = np.zeros_like(layer.z)  # one colour (cmap: by z)
+        trace.update(**changed)
 
     def batch(self) -> AbstractContextManager[Any]:
         """Context manager: every change inside it reaches the browser as one update (one redraw)."""
