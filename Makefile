@@ -67,6 +67,9 @@ lab: venv-teach
 lab-instructor: venv-teach
 	$(VENV)/bin/jupyter lab --notebook-dir=notebooks $(ROOT_FLAG) $(LAB_ARGS)
 
+# the test runs write nothing into the checkout (no __pycache__ beside the sources)
+test unit: export PYTHONDONTWRITEBYTECODE = 1
+
 # everything: the doctests, tests/ (all of it, browser included) and every notebook under nbval.
 # Scheduling: one xdist group per file (per chapter for the exercise replays; tests/conftest.py),
 # handed out in the order named here, slowest first, so both workers finish together.
