@@ -38,6 +38,7 @@ median, the baseline's median over the same run and the ratio.
 
 Usage: ``.venv/bin/python benchmarks/interaction.py [--steps 20] [--json out.json]``
        ``.venv/bin/python benchmarks/interaction.py --all [--steps 6] [--only coast,fit] [--json out.json]``
+       ``.venv/bin/python benchmarks/interaction.py --kernel [--steps 20] [--only coast,fit]`` (no browser)
 """
 
 from __future__ import annotations
@@ -523,6 +524,94 @@ def main_all(args):
     return 1 if problems else 0
 
 
+def main_kernel(args):
+    """Kernel side only (no browser): one control change of each explorer, median of ``--steps`` calls.
+
+    The callback runs as in a kernel, picture included (the coast maps' PNG is made, as in
+    JupyterLab); the baseline is the same change of the worked example's PNG path (matplotlib
+    3-D figure to PNG), timed interleaved with each explorer's calls, so load hits both alike.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import numpy as np
+    from matplotlib.figure import Figure
+
+    from nblib import NBSplineSurface, paper_example
+    from nblib.plot import figure_png
+    from nblib.widgets import (
+        coast_explorer,
+        explorer_state,
+        fit_explorer,
+        nurbs_explorer,
+        plot_explorer,
+        surface_explorer,
+    )
+    from nblib.widgets.views import LiveBox, MembershipView
+
+    net = paper_example()
+    surface = NBSplineSurface(net, 4, 3)
+    rng = np.random.default_rng(1)
+    fx, fy = rng.random(2000), rng.random(2000)
+    ft = 0.5 + 0.4 * np.sin(3 * fx) * np.cos(2 * fy)
+
+    def png_path(k):
+        fig = Figure(figsize=(7.2, 5.6))
+        state = explorer_state(net, 4, 3, "clamped", "truth", k % 4, 3)
+        figure_png(plot_explorer(state, ax=fig.add_subplot(projection="3d")).figure)
+
+    def setter(box, key, values, then=None):
+        def step(k):
+            box.controls[key].value = values[k % len(values)]
+            if then is not None:
+                then(box)
+
+        return step
+
+    def view07(k):
+        view = MembershipView(fields=("truth",), title="truth surface")
+        view.set_surface(surface)
+        LiveBox([view.figure], png=view.static_png)._repr_mimebundle_()
+
+    cases = {
+        "surface point i": lambda: setter(surface_explorer(net), "i", [2, 1]),
+        "surface order_w": lambda: setter(surface_explorer(net), "order_w", [2, 3]),
+        "coast depth scale": lambda: setter(
+            coast_explorer(),
+            "depth_scale",
+            [210.0, 200.0],
+            lambda b: b.plot._nblib_png(),
+        ),
+        "fit net n_u": lambda: setter(
+            fit_explorer(fx, fy, ft, 0.2 + 0.1 * fx, 1 - ft), "n_u", [17, 16]
+        ),
+        "nurbs weight": lambda: setter(nurbs_explorer(), "weight", [4.5, 4.0]),
+        "view07 build": lambda: view07,
+    }
+    print(f"kernel side, load average {os.getloadavg()[0]:.1f}; median of {args.steps}")
+    print("| explorer | action | median ms | PNG baseline ms | ratio |")
+    print("|---|---|---|---|---|")
+    for name, make in cases.items():
+        if args.only and name.split()[0] not in args.only:
+            continue
+        f = make()
+        f(0)
+        png_path(0)
+        xs, bs = [], []
+        for k in range(args.steps):
+            for g, out in (
+                ((f, xs), (png_path, bs)) if k % 2 else ((png_path, bs), (f, xs))
+            ):
+                t = time.perf_counter()
+                g(k)
+                out.append(time.perf_counter() - t)
+        m, b = statistics.median(xs) * 1000, statistics.median(bs) * 1000
+        who, _, what = name.partition(" ")
+        print(f"| {who} | {what} | {m:.1f} | {b:.1f} | {m / b:.3f} |", flush=True)
+    print(f"load average at the end {os.getloadavg()[0]:.1f}")
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument(
@@ -540,7 +629,14 @@ def main():
         default=None,
         help="with --all: time only these explorers (comma-separated names, e.g. view07,bump)",
     )
+    ap.add_argument(
+        "--kernel",
+        action="store_true",
+        help="no browser: the kernel side of each explorer's change, against the PNG path",
+    )
     args = ap.parse_args()
+    if args.kernel:
+        return main_kernel(args)
     if args.all:
         return main_all(args)
 

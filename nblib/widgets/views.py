@@ -651,9 +651,10 @@ class MembershipView:
         """The stored picture as a matplotlib ``Figure``: :meth:`static_axes` with the legend beside the scene."""
         from matplotlib.figure import Figure
 
-        fig = Figure(figsize=(9.4, 5.4))
+        # the scene about as large as before, the legend beside it
+        fig = Figure(figsize=(8.6, 5.4))
         ax = self.static_axes(fig.add_subplot(projection="3d"))
-        fig.subplots_adjust(left=0.08, right=0.8, bottom=0.02, top=0.98)
+        fig.subplots_adjust(left=0.04, right=0.72, bottom=0.02, top=0.98)
         legend = ax.get_legend()
         # beside the scene, never over it (inside the axes it covered a surface seen from above)
         if legend is not None:
