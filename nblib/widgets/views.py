@@ -669,7 +669,7 @@ class MembershipView:
                 handles,
                 labels,
                 loc="center left",
-                bbox_to_anchor=(0.77, 0.5),
+                bbox_to_anchor=(0.76, 0.5),
                 fontsize="small",
             )
         return fig
