@@ -237,6 +237,31 @@ def F(num, den=1):
     return Fraction(num, den)
 
 
+# -- the repository's tools --------------------------------------------------
+REPO = __import__("pathlib").Path(__file__).resolve().parents[1]
+
+
+def load_tool(name):
+    """``tools/<name>.py`` (a script, not a package) as a module, loaded once per process.
+
+    It is registered in ``sys.modules`` under its name, so a tool that imports another by
+    name (``build_book`` imports ``nbtool``) and the tests share one instance.
+    """
+    import importlib.util
+
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.spec_from_file_location(name, REPO / "tools" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    try:
+        spec.loader.exec_module(module)
+    except BaseException:
+        del sys.modules[name]
+        raise
+    return module
+
+
 # -- scheduling --------------------------------------------------------------
 # `make test` runs ``pytest -n 2 --dist loadgroup --no-loadscope-reorder`` with the
 # slowest folders named first (browser, notebooks), so the two workers start on the

@@ -25,7 +25,6 @@ stylesheet: no sidebars, code wrapped, the chapter's title in the file.
 from __future__ import annotations
 
 import html.parser
-import importlib.util
 import re
 import shutil
 import subprocess
@@ -36,18 +35,14 @@ from pathlib import Path
 from urllib.parse import unquote, urldefrag, urlsplit
 
 import pytest
+from conftest import load_tool
 from e2e_harness import CHROMIUM, CHROMIUM_ARGS, REPO, check_tools
 
 pytestmark = pytest.mark.browser
 
 
 def _load_builder():
-    spec = importlib.util.spec_from_file_location(
-        "build_book", REPO / "tools" / "build_book.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_tool("build_book")
 
 
 class _Quiet(SimpleHTTPRequestHandler):

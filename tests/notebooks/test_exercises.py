@@ -40,7 +40,6 @@ predicates and values.
 from __future__ import annotations
 
 import ast
-import importlib.util
 import os
 import re
 import sys
@@ -50,6 +49,7 @@ from pathlib import Path
 import nbformat
 import numpy as np
 import pytest
+from conftest import load_tool
 
 from nblib import selfcheck
 from nblib.selfcheck import NotYet, check, exact, expect, fingerprint
@@ -61,16 +61,7 @@ LINE_RE = re.compile(r"^(.*?): (right|not yet)(?: \((.*)\))?$")
 PENDING = set()
 
 
-def _load_nbtool():
-    spec = importlib.util.spec_from_file_location(
-        "nbtool", ROOT / "tools" / "nbtool.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-nbtool = _load_nbtool()
+nbtool = load_tool("nbtool")
 CHAPTERS = [p for p in nbtool.collection() if not p.name.startswith("00-")]
 
 

@@ -12,26 +12,17 @@
 
 from __future__ import annotations
 
-import importlib.util
 import re
 from pathlib import Path
 
 import nbformat
 import pytest
+from conftest import load_tool
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _load_nbtool():
-    spec = importlib.util.spec_from_file_location(
-        "nbtool", ROOT / "tools" / "nbtool.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-nbtool = _load_nbtool()
+nbtool = load_tool("nbtool")
 NOTEBOOKS = nbtool.collection()
 IDS = [p.name for p in NOTEBOOKS]
 

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import doctest
 import hashlib
-import importlib.util
 import json
 import os
 import subprocess
@@ -28,21 +27,13 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import load_tool
 
 REPO = Path(__file__).resolve().parents[2]
 TOOLS = REPO / "tools"
 
 
-def _load(name):
-    if str(TOOLS) not in sys.path:
-        sys.path.insert(0, str(TOOLS))
-    spec = importlib.util.spec_from_file_location(name, TOOLS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-build_book = _load("build_book")
+build_book = load_tool("build_book")
 from nblib import _outdir as outdir  # noqa: E402  (the module build_book, nbtool and nblib figures use)
 
 
