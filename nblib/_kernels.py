@@ -31,6 +31,7 @@ Examples
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
@@ -44,6 +45,7 @@ __all__ = [
     "basis_matrix_fast",
     "nonzero_basis_fast",
     "span_values",
+    "span_value_chunks",
     "span_band",
 ]
 
@@ -166,11 +168,26 @@ def span_values(
 def _span_values_chunked(
     t: np.ndarray, knots: np.ndarray, spans: np.ndarray, order: int
 ) -> np.ndarray:
-    """:func:`span_values` for many parameters: the same operations in the same order on chunks of
-    ``_SPAN_CHUNK`` parameters, written into buffers allocated once (no temporaries per step)."""
+    """:func:`span_values` for many parameters, from :func:`span_value_chunks`."""
+    out = np.empty((t.size, order))
+    for c0, c1, cols in span_value_chunks(t, knots, spans, order, _SPAN_CHUNK):
+        for r in range(order):
+            out[c0:c1, r] = cols[r]
+    return out
+
+
+def span_value_chunks(
+    t: np.ndarray, knots: np.ndarray, spans: np.ndarray, order: int, size: int
+) -> Iterator[tuple[int, int, list[np.ndarray]]]:
+    """:func:`span_values` chunk by chunk: ``(c0, c1, cols)`` with ``cols[r][a] = values[c0 + a, r]``.
+
+    The same operations in the same order as :func:`span_values` (bitwise the
+    same values), on ``size`` parameters at a time, written into buffers
+    allocated once and reused: ``cols`` is overwritten by the next chunk, so a
+    caller uses it before asking for the next one (it stays in cache).
+    """
     n = t.size
-    out = np.empty((n, order))
-    size = min(_SPAN_CHUNK, n)
+    size = max(min(size, n), 1)
     left = [np.empty(size) for _ in range(order)]
     right = [np.empty(size) for _ in range(order)]
     cols = [np.empty(size) for _ in range(order)]
@@ -199,9 +216,7 @@ def _span_values_chunked(
                 np.add(sv, cr, out=cr)  # saved + right[r + 1] * temp
                 np.multiply(left[j - r][:m], tp, out=sv)
             cols[j][:m] = sv
-        for r in range(order):
-            out[c0:c1, r] = cols[r][:m]
-    return out
+        yield c0, c1, [col[:m] for col in cols]
 
 
 def span_band(

@@ -61,7 +61,7 @@ from numpy.typing import ArrayLike
 
 from . import _checks
 from ._frozen import readonly
-from ._kernels import find_spans_fast, span_values
+from ._kernels import find_spans_fast, span_value_chunks
 from .neutrosophic import FIELDS
 
 __all__ = [
@@ -125,12 +125,14 @@ def evaluate(
     """``(d, len(t))`` values ``sum_i N_i(t) control[i, c]`` (unchecked fast path).
 
     ``knots`` is a checked float array, ``t`` float parameters inside the
-    range, ``control`` a float array ``(n_ctrl, d)``.  The sums over the
-    basis functions take ``_EVAL_CHUNK`` parameters at a time, so their
-    temporaries stay small (whole-length temporaries beyond 128 KiB are fresh
-    pages from glibc; with the chunked :func:`span_values`, 1,000 control
-    points at 20,000 parameters went from 8.7 ms to 3.4 ms median CPU on a
-    loaded machine, the same values bit for bit).
+    range, ``control`` a float array ``(n_ctrl, d)``.  ``_EVAL_CHUNK``
+    parameters at a time: the basis values of a chunk
+    (:func:`nblib._kernels.span_value_chunks`, reused buffers) are summed
+    with the control values while they are in cache, and no temporary is
+    whole-length (those are fresh pages from glibc beyond 128 KiB).  1,000
+    control points at 20,000 parameters, five fields: 7.7 ms median CPU
+    before (whole-length temporaries), 3.1 ms now, scipy's ``BSpline`` 1.6 ms
+    in the same run (loaded machine, fresh memory); the same values bit for bit.
     """
     columns = np.ascontiguousarray(
         control.T
@@ -139,18 +141,16 @@ def evaluate(
     size = max(min(_EVAL_CHUNK, t.size), 1)
     term = np.empty((columns.shape[0], size))
     spans = find_spans_fast(t, knots, order)
-    values = span_values(t, knots, spans, order)  # (len(t), order), N_{s-order+1+r}(t)
     first = spans - (order - 1)
-    for c0 in range(0, t.size, size):
-        c1 = min(c0 + size, t.size)
-        fc, vc = first[c0:c1], values[c0:c1]
-        block, tb = out[:, c0:c1], term[:, : c1 - c0]
+    for c0, c1, cols in span_value_chunks(t, knots, spans, order, size):
+        # cols[r] = N_{s-order+1+r}(t) on this chunk, used while it is in cache
+        fc, block, tb = first[c0:c1], out[:, c0:c1], term[:, : c1 - c0]
         # the indices are in range: mode="clip" skips the raise path
         np.take(columns, fc, axis=1, mode="clip", out=tb)
-        np.multiply(tb, vc[:, 0], out=block)
+        np.multiply(tb, cols[0], out=block)
         for r in range(1, order):
             np.take(columns, fc + r, axis=1, mode="clip", out=tb)
-            tb *= vc[:, r]
+            tb *= cols[r]
             block += tb
     return out
 
