@@ -658,7 +658,9 @@ def bench_fit(report):
         s, systems = fb.capture_systems(data, kwargs)
         active = sum(s.active[m] for m in nblib.MEMBERSHIP_NAMES)
         fit_t, _ = fb.time_fit(data, kwargs, 1 if ARGS.quick else 5)
-        bvls_t, ref = fb.time_solver(fb.SOLVERS["bvls"][0], systems, 1)
+        bvls_t, ref = fb.time_solver(
+            fb.SOLVERS["bvls"][0], systems, 1 if ARGS.quick else 2
+        )
         aset_t, got = fb.time_solver(
             fb.SOLVERS["active-set"][0], systems, 1 if ARGS.quick else 3
         )
@@ -1088,7 +1090,7 @@ class Report:
         lines = [
             "### Bounded fit, many active bounds (cases of `benchmarks/fit_bench.py`)",
             "",
-            "CPU seconds, whole fit best of 5, active-set solves best of 3 (bvls: 1 run). *bvls alone*: "
+            "CPU seconds, best of repeats: whole fit 5, active-set solves 3, bvls 2. *bvls alone*: "
             "`scipy.optimize.lsq_linear(method='bvls')` on the "
             "same normal equations the fit solves (captured from the fit); the ratio is the whole `fit_surface` "
             "call over that. Objective and KKT: the library's active-set results against bvls's.",
