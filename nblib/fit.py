@@ -400,7 +400,10 @@ def _accumulate(arrays, n, knots_u, knots_w, order_u, order_w, n_u, n_w, chunk, 
         cols = _cell_columns(key // n_spans_w, key % n_spans_w, order_u, order_w, n_w)
         gram[np.ix_(cols, cols)] += g
         rhs[cols] += cell_rhs[key]
-    return gram / n, rhs / n, zz / n
+    gram /= (
+        n  # in place: a matrix of (n_u n_w)^2 is fresh memory every time it is copied
+    )
+    return gram, rhs / n, zz / n
 
 
 # ---------------------------------------------------------------- roughness
@@ -470,14 +473,30 @@ def roughness_matrix(
         unit.append(((kn - lo) / (hi - lo), order))
     (tu, ou), (tw, ow) = unit
     if penalty == "curvature":
-        return (
-            np.kron(_gram_1d(tu, ou, 2), _gram_1d(tw, ow, 0))
-            + 2 * np.kron(_gram_1d(tu, ou, 1), _gram_1d(tw, ow, 1))
-            + np.kron(_gram_1d(tu, ou, 0), _gram_1d(tw, ow, 2))
-        )
-    return np.kron(_gram_1d(tu, ou, 1), _gram_1d(tw, ow, 0)) + np.kron(
-        _gram_1d(tu, ou, 0), _gram_1d(tw, ow, 1)
+        terms = [(2, 0, 1.0), (1, 1, 2.0), (0, 2, 1.0)]
+    else:
+        terms = [(1, 0, 1.0), (0, 1, 1.0)]
+    return _kron_sum(
+        [(_gram_1d(tu, ou, du), _gram_1d(tw, ow, dw), c) for du, dw, c in terms]
     )
+
+
+def _kron_sum(terms):
+    """``sum_k c_k kron(A_k, B_k)``, the same values as ``np.kron`` and ``+`` in that order,
+    written into one output and one scratch array (no temporary per term)."""
+    n_u, n_w = terms[0][0].shape[0], terms[0][1].shape[0]
+    out = np.empty(
+        (n_u, n_w, n_u, n_w)
+    )  # out[i, j, k, l] = kron(A, B)[i n_w + j, k n_w + l]
+    scratch = np.empty_like(out) if len(terms) > 1 else out
+    for index, (A, B, c) in enumerate(terms):
+        target = out if index == 0 else scratch
+        np.multiply(A[:, None, :, None], B[None, :, None, :], out=target)
+        if c != 1.0:
+            np.multiply(c, target, out=target)
+        if index:
+            out += scratch
+    return out.reshape(n_u * n_w, n_u * n_w)
 
 
 # ---------------------------------------------------------------- solvers
@@ -774,7 +793,7 @@ def _active_set_solve(H, b, start=None, max_iter=100, width=None):
     """
     if start is None:
         start = np.linalg.solve(H, b)
-    tol = _KKT_TOL * float(np.abs(H).sum(axis=1).max() + np.abs(b).max())
+    tol = _KKT_TOL * float(_largest_abs_row_sum(H) + np.abs(b).max())
     width = _bandwidth(H) if width is None else width
     product = _symmetric_product(H, width)
     lo, hi = start < 0.0, start > 1.0
@@ -803,6 +822,14 @@ def _active_set_solve(H, b, start=None, max_iter=100, width=None):
         return None
     c = _snap(c)
     return c if _kkt_holds(H, b, c, tol) else None
+
+
+def _largest_abs_row_sum(H, rows=16):
+    """``max_i sum_j |H_ij|``, a few rows at a time (no temporary of the size of ``H``)."""
+    best = 0.0
+    for a in range(0, H.shape[0], rows):
+        best = max(best, float(np.abs(H[a : a + rows]).sum(axis=1).max(initial=0.0)))
+    return best
 
 
 def _kkt_holds(H, b, c, tol):
@@ -1079,7 +1106,8 @@ def fit_surface(
                 )
             H = gram
         else:
-            H = gram + lam * R
+            H = lam * R
+            H += gram  # = gram + lam * R, without a second temporary
         fac = _factor_spd(H, f"n_ctrl = ({n_u}, {n_w}), smoothing = {lam:.3g}", width)
         free_solution = _solve_factor(fac, rhs)  # one factorisation, three right sides
         L = (
