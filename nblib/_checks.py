@@ -49,6 +49,12 @@ goes into the message, e.g. ``knots_u[3]``):
     scalar argument is named ``name``, an entry of a sequence ``name[a]``.
 ``mapping(value, name)``
     ``value`` if it is a mapping (``dict`` and the like).
+``flag(value, name)``
+    ``bool(value)`` for ``True``/``False`` (numpy bools too); anything else,
+    ``0``, ``1`` and ``"no"`` included, is a ``TypeError``.
+``instance(value, name, kinds, expected)``
+    ``value`` if it is an instance of ``kinds`` (a type or a tuple of types);
+    ``expected`` says in words what was expected.
 ``text(value, name)`` / ``unique_keys(pairs)``
     JSON/CSV input: a bounded ``str`` (UTF-8 bytes decoded, BOM dropped) /
     the ``json.loads`` hook that refuses repeated keys.
@@ -106,6 +112,8 @@ __all__ = [
     "weights",
     "in_range",
     "mapping",
+    "flag",
+    "instance",
     "text",
     "unique_keys",
 ]
@@ -127,7 +135,12 @@ def _is_bool(value: object) -> bool:
 
 
 def _describe(value: object) -> str:
-    text = repr(value)
+    """``repr(value)`` on one line (whitespace runs, e.g. line breaks, become one space), at most 80 characters.
+
+    >>> _describe(np.eye(2))
+    'array([[1., 0.], [0., 1.]])'
+    """
+    text = " ".join(repr(value).split())
     if len(text) > 80:
         text = text[:77] + "..."
     return text
@@ -307,6 +320,44 @@ def mapping(value: object, name: str) -> Mapping[Any, Any]:
     if not isinstance(value, Mapping):
         raise TypeError(
             f"{name} must be a mapping (e.g. a dict), got {type(value).__name__}"
+        )
+    return value
+
+
+def flag(value: object, name: str) -> bool:
+    """``bool(value)`` for a bool (``True``, ``False``, numpy bools): the one "expected True or False" check.
+
+    Examples
+    --------
+    >>> flag(np.True_, "legend")
+    True
+    >>> flag("no", "legend")
+    Traceback (most recent call last):
+    ...
+    TypeError: legend = 'no' (str); expected True or False
+    """
+    if not _is_bool(value):
+        raise TypeError(
+            f"{name} = {_describe(value)} ({type(value).__name__}); expected True or False"
+        )
+    return bool(value)
+
+
+def instance(
+    value: Any, name: str, kinds: type | tuple[type, ...], expected: str
+) -> Any:
+    """``value`` if it is an instance of ``kinds``; else a ``TypeError`` saying ``expected``.
+
+    Examples
+    --------
+    >>> instance(2.5, "ax", (list, type(None)), "a matplotlib axes or None")
+    Traceback (most recent call last):
+    ...
+    TypeError: ax = 2.5 (float); expected a matplotlib axes or None
+    """
+    if not isinstance(value, kinds):
+        raise TypeError(
+            f"{name} = {_describe(value)} ({type(value).__name__}); expected {expected}"
         )
     return value
 

@@ -15,11 +15,12 @@ import numpy as np
 from matplotlib.axes import Axes
 from numpy.typing import ArrayLike
 
-from .. import style
+from .. import _checks, style
+from ..neutrosophic import FIELDS
+from ..surface import NBSplineSurface
 
 if TYPE_CHECKING:
     from ..fit import GCVResult
-    from ..surface import NBSplineSurface
 
 __all__ = [
     "plot_section",
@@ -33,6 +34,21 @@ CMAPS = {"truth": "Blues", "indeterminacy": "YlOrBr", "falsity": "Reds"}
 """Sequential colour maps that run towards each membership's colour (for maps of one membership)."""
 
 
+def _check_ax(ax: object) -> None:
+    _checks.instance(ax, "ax", (Axes, type(None)), "a matplotlib axes or None")
+
+
+def _check_text(value: object, name: str) -> None:
+    _checks.instance(value, name, (str, type(None)), "a string or None")
+
+
+def _check_surface(surface: object, field: str, n: int) -> int:
+    """The checks every surface helper makes: the surface, the field, the grid size (returned as an int)."""
+    _checks.instance(surface, "surface", NBSplineSurface, "an NBSplineSurface")
+    _checks.choice(field, "field", FIELDS)
+    return _checks.integer(n, "n", minimum=2)
+
+
 def _axes(ax: Axes | None, figsize: tuple[float, float] = (6, 3.2)) -> Axes:
     if ax is None:
         _, ax = plt.subplots(figsize=figsize)
@@ -40,7 +56,16 @@ def _axes(ax: Axes | None, figsize: tuple[float, float] = (6, 3.2)) -> Axes:
 
 
 def unit_band(ax: Axes, **options: Any) -> Axes:
-    """Shade the valid range 0 <= membership <= 1 on a 2-D axes (returns ``ax``)."""
+    """Shade the valid range 0 <= membership <= 1 on a 2-D axes (returns ``ax``).
+
+    Examples
+    --------
+    >>> _, ax = plt.subplots()
+    >>> len(unit_band(ax).lines)          # the lines at 0 and 1 around the band
+    2
+    >>> plt.close(ax.figure)
+    """
+    _checks.instance(ax, "ax", Axes, "a matplotlib axes")
     ax.axhspan(0.0, 1.0, **{"color": "0.92", "zorder": 0, **options})
     ax.axhline(0.0, color="0.6", lw=0.8, zorder=1)
     ax.axhline(1.0, color="0.6", lw=0.8, zorder=1)
@@ -94,9 +119,21 @@ def plot_section(
     """
     from ..knots import greville
 
+    n = _check_surface(surface, field, n)
+    if w is not None:
+        w = _checks.real(w, "w")
+        _checks.in_range(np.array([w]), *surface.range_w, "w", scalar=True)
+    _checks.flag(control, "control")
+    if data is not None:
+        _checks.instance(data, "data", (list, tuple), "a pair (u, values) or None")
+        _checks.integer(len(data), "len(data)", minimum=2, maximum=2)
+        du = _checks.reals(data[0], "data[0]")
+        dv = _checks.reals(data[1], "data[1]", shape=du.shape)
+    _check_text(label, "label")
+    _check_ax(ax)
     ax = _axes(ax)
     lo, hi = surface.range_u
-    w = surface.range_w[0] if w is None else float(w)
+    w = surface.range_w[0] if w is None else w
     u = np.linspace(lo, hi, n)
     values = surface.evaluate(u, [w])[field][:, 0]
     color = options.pop("color", style.COLORS.get(field, "k"))
@@ -130,7 +167,6 @@ def plot_section(
             label=f"control values and polygon (column {j})",
         )
     if data is not None:
-        du, dv = data
         ax.plot(du, dv, "o", color="k", ms=5, label="data", zorder=5)
     ax.set_xlabel("u")
     ax.set_ylabel(field)
@@ -167,6 +203,12 @@ def plot_membership_map(
     'falsity'
     >>> plt.close(ax.figure)
     """
+    n = _check_surface(surface, field, n)
+    _checks.flag(colorbar, "colorbar")
+    vmin = _checks.real(vmin, "vmin")
+    vmax = _checks.real(vmax, "vmax", minimum=vmin)
+    _check_text(units, "units")
+    _check_ax(ax)
     ax = _axes(ax, figsize=(5.5, 4))
     g = surface.evaluate(*surface.params(n))
     cmap = options.pop("cmap", CMAPS.get(field, "viridis"))
@@ -210,9 +252,17 @@ def plot_residual_map(
     ('x', 'x (m)')
     >>> plt.close(ax.figure)
     """
+    x = _checks.reals(x, "x")
+    y = _checks.reals(y, "y", shape=x.shape)
+    residual = _checks.reals(residual, "residual", shape=x.shape)
+    _checks.flag(colorbar, "colorbar")
+    if limit is not None:
+        limit = _checks.positive(limit, "limit")
+    _check_text(title, "title")
+    _check_text(units, "units")
+    _check_ax(ax)
     ax = _axes(ax, figsize=(5.5, 4))
-    residual = np.asarray(residual)
-    limit = float(np.abs(residual).max()) if limit is None else float(limit)
+    limit = float(np.abs(residual).max(initial=0.0)) if limit is None else limit
     limit = limit if limit > 0 else 1.0
     sc = ax.scatter(
         x,
@@ -241,6 +291,12 @@ def plot_gcv(gcv: GCVResult, ax: Axes | None = None, **options: Any) -> Axes:
     'log'
     >>> plt.close("all")
     """
+    from ..fit import GCVResult
+
+    _checks.instance(
+        gcv, "gcv", GCVResult, "a GCVResult (the gcv of a fit_surface result)"
+    )
+    _check_ax(ax)
     ax = _axes(ax)
     ok = np.isfinite(gcv.scores) & (gcv.candidates > 0)
     ax.loglog(

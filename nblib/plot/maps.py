@@ -13,13 +13,17 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _checks
-from ..geodata import MEMBERSHIP_NAMES, elevation_grid, sea_memberships  # noqa: F401 (doctests)
+from ..geodata import (  # noqa: F401 (elevation_grid, sea_memberships: doctests)
+    MEMBERSHIP_NAMES,
+    ElevationGrid,
+    GridMemberships,
+    elevation_grid,
+    sea_memberships,
+)
 
 if TYPE_CHECKING:  # matplotlib itself is imported where it draws
     from matplotlib.axes import Axes
     from matplotlib.colors import Colormap
-
-    from ..geodata import ElevationGrid, GridMemberships
 
 __all__ = ["membership_cmap", "plot_heights", "plot_classes", "plot_field", "plot_rule"]
 
@@ -36,6 +40,20 @@ def membership_cmap(name: str) -> Colormap:
 
     name = _checks.choice(name, "name", MEMBERSHIP_NAMES)
     return LinearSegmentedColormap.from_list(f"nblib-{name}", ["#ffffff", COLORS[name]])
+
+
+def _check_ax(ax: object) -> None:
+    from matplotlib.axes import Axes
+
+    _checks.instance(ax, "ax", (Axes, type(None)), "a matplotlib axes or None")
+
+
+def _check_grid(grid: object) -> None:
+    _checks.instance(grid, "grid", ElevationGrid, "an ElevationGrid")
+
+
+def _check_text(value: object, name: str) -> None:
+    _checks.instance(value, name, (str, type(None)), "a string or None")
 
 
 def _axes(ax: Axes | None, figsize: tuple[float, float]) -> Axes:
@@ -92,6 +110,10 @@ def plot_heights(
     """
     from matplotlib.colors import TwoSlopeNorm
 
+    _check_grid(grid)
+    _checks.flag(coastline, "coastline")
+    _checks.flag(colorbar, "colorbar")
+    _check_ax(ax)
     ax = _axes(ax, (7, 4.6))
     h = grid.height
     lo, hi = float(h.min()), float(h.max())
@@ -141,9 +163,12 @@ def plot_classes(
     from matplotlib.colors import BoundaryNorm, ListedColormap
     from matplotlib.patches import Patch
 
+    _check_grid(grid)
+    flag = _checks.real(flag_value, "flag_value")
+    _checks.flag(legend, "legend")
+    _check_ax(ax)
     ax = _axes(ax, (7, 4.6))
     h = grid.height
-    flag = _checks.real(flag_value, "flag_value")
     kinds = np.select([h == flag, h == 0, h < 0, h > 0], [1, 2, 0, 3])
     colours = ["#1f4e8c", "#8fd3e8", "#000000", "#e8d8a8"]
     ax.pcolormesh(
@@ -216,9 +241,22 @@ def plot_field(
     values = _checks.reals(
         values, "values", ndim=2, shape=(y.size, x.size), finite=False
     )  # NaN: blank cells
-    ax = _axes(ax, (6, 4.2))
     if field is not None:
         field = _checks.choice(field, "field", MEMBERSHIP_NAMES)
+    if coastline is not None:
+        coastline = _checks.reals(
+            coastline, "coastline", ndim=2, shape=values.shape, finite=False
+        )
+    _checks.flag(colorbar, "colorbar")
+    if vmin is not None:
+        vmin = _checks.real(vmin, "vmin")
+    if vmax is not None:
+        vmax = _checks.real(vmax, "vmax", minimum=vmin)
+    _check_text(title, "title")
+    _check_text(label, "label")
+    _check_ax(ax)
+    ax = _axes(ax, (6, 4.2))
+    if field is not None:
         options.setdefault("cmap", membership_cmap(field))
         vmin = 0.0 if vmin is None else vmin
         vmax = 1.0 if vmax is None else vmax
@@ -236,7 +274,7 @@ def plot_field(
         },
     )
     if coastline is not None:
-        c = np.asarray(coastline, dtype=float)
+        c = np.asarray(coastline)
         if c.min() < 0 < c.max():
             ax.contour(x, y, c, levels=[0.0], colors="k", linewidths=0.7)
     if colorbar:
@@ -267,14 +305,20 @@ def plot_rule(
     ['truth T', 'indeterminacy I', 'falsity F']
     >>> plt.close(axes[0].figure)
     """
+    from matplotlib.axes import Axes
+
+    _check_grid(grid)
+    _checks.instance(memberships, "memberships", GridMemberships, "a GridMemberships")
+    _checks.flag(coastline, "coastline")
+    if axes is not None:
+        _checks.instance(axes, "axes", (list, tuple, np.ndarray), "three axes or None")
+        _checks.integer(len(axes), "len(axes)", minimum=3, maximum=3)
+        for a, ax in enumerate(axes):
+            _checks.instance(ax, f"axes[{a}]", Axes, "a matplotlib axes")
     if axes is None:
         import matplotlib.pyplot as plt
 
         _, axes = plt.subplots(1, 3, figsize=(14, 3.9), layout="constrained")
-    if len(axes) != 3:
-        raise ValueError(
-            f"axes has {len(axes)} entries; expected 3 (truth, indeterminacy, falsity)"
-        )
     for ax, name in zip(axes, MEMBERSHIP_NAMES):
         plot_field(
             grid.x,

@@ -15,7 +15,7 @@ collection uses one colour-blind-safe palette everywhere instead.)
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from typing import TYPE_CHECKING, Any, cast
+from typing import TYPE_CHECKING, Any, Protocol, cast, runtime_checkable
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -29,17 +29,17 @@ from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
 from mpl_toolkits.mplot3d.axes3d import Axes3D
 from numpy.typing import ArrayLike, NDArray
 
-from .. import style
+from .. import _checks, style
+from .._results import SurfaceGrid
 from ..basis import basis_matrix
 from ..knots import parameter_range
-from ..neutrosophic import MEMBERSHIP_NAMES
+from ..neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
+from ..surface import NBSplineSurface
 
 if TYPE_CHECKING:
     from ..curve import ControlPolygon
     from ..explore import CurveState, ExplorerState
     from ..knots import KnotsLike
-    from ..neutrosophic import ControlNet
-    from ..surface import NBSplineSurface, SurfaceGrid
     from ..triples import TripleReport
 
 __all__ = [
@@ -62,6 +62,49 @@ FIGURE_FIELDS = {
 }
 
 
+@runtime_checkable
+class _LayerLike(Protocol):
+    """What :func:`plot_layers` reads of a :class:`nblib.widgets.views.Layer` (plot does not import widgets)."""
+
+    kind: str
+    group: str
+    label: str
+    color: str
+    net: bool
+    legend: bool
+    marker: str
+    size: float
+    width: float
+    dash: str
+    opacity: float
+    cmap: str | None
+    clim: tuple[Any, ...] | None
+    x: Any
+    y: Any
+    z: Any
+
+
+LAYER_KINDS = ("surface", "points", "lines")
+
+
+def _check_ax(ax: object, kind: type = Axes3D) -> None:
+    """``ax`` is None or an axes of ``kind`` (a 3-D one by default)."""
+    what = (
+        "a matplotlib 3-D axes (projection='3d')"
+        if kind is Axes3D
+        else "a matplotlib axes"
+    )
+    _checks.instance(ax, "ax", (kind, type(None)), f"{what} or None")
+
+
+def _check_surface(surface: object) -> None:
+    _checks.instance(surface, "surface", NBSplineSurface, "an NBSplineSurface")
+
+
+def _check_text(value: object, name: str) -> None:
+    _checks.instance(value, name, (str, type(None)), "a string or None")
+
+
 def _defaults(options: dict[str, Any], **defaults: Any) -> dict[str, Any]:
     """Caller's options win over our defaults."""
     return {**defaults, **options}
@@ -77,6 +120,7 @@ def axes3d(ax: Axes3D | None = None, figsize: tuple[float, float] = (6, 5)) -> A
     '3d'
     >>> plt.close(ax.figure)
     """
+    _check_ax(ax)
     if ax is not None:
         return ax
     fig = plt.figure(figsize=figsize)
@@ -117,6 +161,10 @@ def plot_net(
     ['Line3DCollection', 'Path3DCollection']
     >>> plt.close(ax.figure)
     """
+    _checks.instance(net, "net", ControlNet, "a ControlNet")
+    _checks.choice(field, "field", FIELDS)
+    _checks.flag(points, "points")
+    _checks.flag(polygon, "polygon")
     ax = axes3d(ax)
     x, y, z = net.x, net.y, net.field(field)
     if polygon:  # one collection for all rows and columns: one artist, fast to redraw
@@ -235,6 +283,12 @@ def plot_surface(
     'falsity F'
     >>> plt.close(ax.figure)
     """
+    _check_surface(surface)
+    _checks.choice(field, "field", FIELDS)
+    n = _checks.integer(n, "n", minimum=2)
+    _checks.instance(grid, "grid", (SurfaceGrid, type(None)), "a SurfaceGrid or None")
+    _checks.flag(show_net, "show_net")
+    _checks.flag(legend, "legend")
     ax = axes3d(ax)
     if grid is None:
         grid = surface.evaluate(*surface.params(n))
@@ -283,6 +337,16 @@ def plot_memberships(
     ['truth T', 'indeterminacy I', 'falsity F', 'control points', 'control net']
     >>> plt.close(ax.figure)
     """
+    _check_surface(surface)
+    _checks.instance(
+        fields, "fields", (list, tuple), "a list or tuple of membership names"
+    )
+    for a, field in enumerate(fields):
+        _checks.choice(field, f"fields[{a}]", MEMBERSHIP_NAMES)
+    n = _checks.integer(n, "n", minimum=2)
+    _checks.instance(grid, "grid", (SurfaceGrid, type(None)), "a SurfaceGrid or None")
+    _checks.flag(show_net, "show_net")
+    _checks.flag(legend, "legend")
     ax = axes3d(ax)
     if grid is None:
         grid = surface.evaluate(*surface.params(n))
@@ -322,11 +386,15 @@ def plot_basis(
     5
     >>> plt.close(ax.figure)
     """
-    if ax is None:
-        _, ax = plt.subplots(figsize=(6, 3))
+    _check_ax(ax, Axes)
+    n = _checks.integer(n, "n", minimum=2)
+    _checks.instance(name, "name", str, "a string")
+    _checks.instance(param, "param", str, "a string")
     lo, hi = parameter_range(knots, order)
     t = np.linspace(lo, hi, n)
     B = basis_matrix(t, knots, order, derivative)
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6, 3))
     prime = "'" * derivative
     for i in range(B.shape[1]):
         color, dash = style.SERIES[i % len(style.SERIES)]
@@ -370,8 +438,12 @@ def paper_figure(
     'Figure 2: NB-sSA, falsity membership'
     >>> plt.close(ax.figure)
     """
-    if number not in FIGURE_FIELDS:
-        raise ValueError(f"number = {number!r}; the paper has Figures 1, 2, 3 and 4")
+    number = _checks.choice(
+        _checks.integer(number, "number"), "number", tuple(FIGURE_FIELDS)
+    )
+    _check_surface(surface)
+    n = _checks.integer(n, "n", minimum=2)
+    _check_ax(ax)
     fields = FIGURE_FIELDS[number]
     if len(fields) == 1:
         ax = plot_surface(
@@ -451,6 +523,23 @@ def plot_layers(
     ['truth T']
     >>> plt.close(ax.figure)
     """
+    _checks.instance(
+        layers, "layers", (list, tuple), "a list or tuple of nblib.widgets.views.Layer"
+    )
+    for a, layer in enumerate(layers):
+        _checks.instance(
+            layer, f"layers[{a}]", _LayerLike, "an nblib.widgets.views.Layer"
+        )
+        _checks.choice(layer.kind, f"layers[{a}].kind", LAYER_KINDS)
+    elevation = _checks.real(elevation, "elevation")
+    azimuth = _checks.real(azimuth, "azimuth")
+    _checks.instance(zlabel, "zlabel", str, "a string")
+    _checks.instance(title, "title", str, "a string")
+    if zrange is not None:
+        zrange = cast(
+            tuple[float, float], tuple(_checks.reals(zrange, "zrange", shape=(2,)))
+        )
+    _checks.flag(net_legend, "net_legend")
     ax = axes3d(ax, figsize=(7.2, 5.4))
     handles = []
     drew_net = False
@@ -591,6 +680,14 @@ def plot_triple_cube(
     ('truth T', 'indeterminacy I', 'falsity F')
     >>> import matplotlib.pyplot as plt; plt.close(ax.figure)
     """
+    from ..triples import TripleReport
+
+    _checks.instance(
+        report, "report", (TripleReport, type(None)), "a TripleReport or None"
+    )
+    _checks.flag(regions, "regions")
+    elev = _checks.real(elev, "elev")
+    azim = _checks.real(azim, "azim")
     ax = axes3d(ax, figsize=(5.2, 4.6))
     corners = np.array(
         [[a, b, c] for a in (0, 1) for b in (0, 1) for c in (0, 1)], dtype=float
@@ -690,9 +787,15 @@ def plot_explorer(
     'influenced by P[1, 3]'
     >>> import matplotlib.pyplot as plt; plt.close(ax.figure)
     """
+    from ..explore import ExplorerState, param_grid
+
+    _checks.instance(state, "state", ExplorerState, "an ExplorerState")
+    n = _checks.integer(n, "n", minimum=2)
+    elevation = _checks.real(elevation, "elevation")
+    azimuth = _checks.real(azimuth, "azimuth")
+    _checks.flag(highlight, "highlight")
     ax = axes3d(ax, figsize=(7.2, 5.6))
     surface = state.surface
-    from ..explore import param_grid
 
     u, w = param_grid(surface, n)
     grid = surface.evaluate(u, w)
@@ -820,6 +923,13 @@ def plot_curve_state(
     ['the plane', 'memberships along the curve', 'basis functions']
     >>> plt.close(axes[0].figure)
     """
+    from ..explore import CurveState
+
+    _checks.instance(state, "state", CurveState, "a CurveState")
+    _checks.instance(fig, "fig", (Figure, type(None)), "a matplotlib Figure or None")
+    if selected is not None:
+        selected = _checks.index(selected, "selected", state.N.shape[1])
+    _checks.flag(memberships, "memberships")
     if fig is None:
         fig = plt.figure(figsize=(11, 4.8))
     grid = fig.add_gridspec(

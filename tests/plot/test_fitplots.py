@@ -100,9 +100,6 @@ def test_plot_section_refuses_a_w_outside_the_range(surface):
     )
 
 
-@pytest.mark.xfail(
-    strict=True, reason="plot_section lets a KeyError through for a bad field"
-)
 def test_plot_section_refuses_a_field_it_does_not_have(surface):
     refused(lambda: P.plot_section(surface, "colour"), ValueError, "field = 'colour'")
 
@@ -135,9 +132,6 @@ def test_the_membership_map_on_the_given_axes_without_a_colorbar(surface):
     assert ax.collections[0].get_cmap().name == "gray" and ax.get_xlabel() == "x"
 
 
-@pytest.mark.xfail(
-    strict=True, reason="plot_membership_map lets a KeyError through for a bad field"
-)
 def test_the_membership_map_refuses_a_field_it_does_not_have(surface):
     refused(
         lambda: P.plot_membership_map(surface, "colour"), ValueError, "field = 'colour'"
@@ -164,9 +158,6 @@ def test_the_residual_map_is_centred_on_zero_with_the_largest_residual_as_limit(
     )
 
 
-@pytest.mark.xfail(
-    strict=True, reason="plot_residual_map lets matplotlib's message through"
-)
 def test_the_residual_map_refuses_residuals_that_do_not_match_the_points():
     refused(
         lambda: P.plot_residual_map([0.0, 1.0], [0.0, 1.0], [0.1]),

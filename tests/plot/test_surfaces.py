@@ -97,9 +97,6 @@ def test_plot_net_refuses_a_field_it_does_not_have():
     )
 
 
-@pytest.mark.xfail(
-    strict=True, reason="plot_net does not check its net (AttributeError)"
-)
 def test_plot_net_refuses_what_is_not_a_net():
     refused(lambda: S.plot_net("net"), TypeError, "net")
 
@@ -147,9 +144,6 @@ def test_plot_surface_draws_a_given_grid(surface):
     assert len(ax.collections[0].get_facecolor()) == 2 * 2
 
 
-@pytest.mark.xfail(
-    strict=True, reason="plot_surface lets a KeyError through for a bad field"
-)
 def test_plot_surface_refuses_a_field_it_does_not_have(surface):
     refused(lambda: S.plot_surface(surface, "colour"), ValueError, "field = 'colour'")
 
@@ -178,9 +172,6 @@ def test_plot_memberships_draws_the_three_surfaces_in_their_colours(surface):
     assert _kinds(ax) == ["Poly3DCollection"] and ax.get_legend() is None
 
 
-@pytest.mark.xfail(
-    strict=True, reason="plot_memberships lets a KeyError through for a bad field"
-)
 def test_plot_memberships_refuses_a_field_it_does_not_have(surface):
     refused(
         lambda: S.plot_memberships(surface, fields=("truth", "colour")),
@@ -245,13 +236,10 @@ def test_paper_figure_refuses_a_figure_the_paper_does_not_have(surface):
         lambda: S.paper_figure(5, surface),
         ValueError,
         "number = 5",
-        "Figures 1, 2, 3 and 4",
+        "expected one of (1, 2, 3, 4)",
     )
 
 
-@pytest.mark.xfail(
-    strict=True, reason="paper_figure takes True for Figure 1 (True == 1)"
-)
 def test_paper_figure_refuses_a_bool(surface):
     refused(lambda: S.paper_figure(True, surface), TypeError, "number = True")
 
