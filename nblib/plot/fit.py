@@ -17,10 +17,11 @@ from numpy.typing import ArrayLike
 
 from .. import _checks, style
 from ..neutrosophic import FIELDS
-from ..surface import NBSplineSurface
+from .surfaces import SURFACE_TYPES
 
 if TYPE_CHECKING:
     from ..fit import GCVResult
+    from ..surface import NBSplineSurface
 
 __all__ = [
     "plot_section",
@@ -44,7 +45,9 @@ def _check_text(value: object, name: str) -> None:
 
 def _check_surface(surface: object, field: str, n: int) -> int:
     """The checks every surface helper makes: the surface, the field, the grid size (returned as an int)."""
-    _checks.instance(surface, "surface", NBSplineSurface, "an NBSplineSurface")
+    _checks.instance(
+        surface, "surface", SURFACE_TYPES, "an NBSplineSurface or InterpolatedSurface"
+    )
     _checks.choice(field, "field", FIELDS)
     return _checks.integer(n, "n", minimum=2)
 

@@ -32,6 +32,7 @@ from numpy.typing import ArrayLike, NDArray
 from .. import _checks, style
 from .._results import SurfaceGrid
 from ..basis import basis_matrix
+from ..interpolate import ControlGrid, InterpolatedSurface
 from ..knots import parameter_range
 from ..neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
 from ..surface import NBSplineSurface
@@ -85,6 +86,10 @@ class _LayerLike(Protocol):
 
 
 LAYER_KINDS = ("surface", "points", "lines")
+SURFACE_TYPES = (NBSplineSurface, InterpolatedSurface)
+"""What the surface helpers draw (here and in :mod:`nblib.plot.fit`)."""
+NET_TYPES = (ControlNet, ControlGrid)
+"""What :func:`plot_net` draws (an interpolant's net is a ControlGrid when it leaves [0, 1])."""
 
 
 def _check_ax(ax: object, kind: type = Axes3D) -> None:
@@ -98,7 +103,9 @@ def _check_ax(ax: object, kind: type = Axes3D) -> None:
 
 
 def _check_surface(surface: object) -> None:
-    _checks.instance(surface, "surface", NBSplineSurface, "an NBSplineSurface")
+    _checks.instance(
+        surface, "surface", SURFACE_TYPES, "an NBSplineSurface or InterpolatedSurface"
+    )
 
 
 def _check_text(value: object, name: str) -> None:
@@ -128,7 +135,7 @@ def axes3d(ax: Axes3D | None = None, figsize: tuple[float, float] = (6, 5)) -> A
 
 
 def plot_net(
-    net: ControlNet,
+    net: ControlNet | ControlGrid,
     field: str = "truth",
     ax: Axes3D | None = None,
     points: bool = True,
@@ -161,7 +168,7 @@ def plot_net(
     ['Line3DCollection', 'Path3DCollection']
     >>> plt.close(ax.figure)
     """
-    _checks.instance(net, "net", ControlNet, "a ControlNet")
+    _checks.instance(net, "net", NET_TYPES, "a ControlNet or ControlGrid")
     _checks.choice(field, "field", FIELDS)
     _checks.flag(points, "points")
     _checks.flag(polygon, "polygon")

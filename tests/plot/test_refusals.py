@@ -99,7 +99,7 @@ CASES = [
         "plot_net",
         {"net": "net"},
         TypeError,
-        ["net = 'net' (str)", "expected a ControlNet"],
+        ["net = 'net' (str)", "expected a ControlNet or ControlGrid"],
     ),
     (
         "plot_surface",
@@ -618,3 +618,30 @@ def test_the_good_arguments_of_the_table_are_accepted(helper):
     before = drawn()
     fn(**{k: _resolve(v) for k, v in {**good, **given}.items()})
     assert drawn() != before
+
+
+def test_an_interpolant_is_drawn_like_a_surface_even_when_its_net_leaves_the_unit_range():
+    # the interpolant of 0, 1, 0 (order 3 along u) has the middle control value 2 (the
+    # parabola through (0, 0), (1/2, 1), (1, 0) is 4u(1 - u), its middle Bezier ordinate is 2):
+    # its net is a ControlGrid, not a ControlNet, and the helpers still draw it
+    import warnings
+
+    from nblib import ControlNet
+    from nblib.interpolate import ControlGrid, interpolate_surface
+
+    xs, ys = np.meshgrid([0.0, 1.0, 2.0], [0.0, 1.0], indexing="ij")
+    t = np.array([[0.0, 0.0], [1.0, 1.0], [0.0, 0.0]])
+    zero = np.zeros((3, 2))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        s = interpolate_surface(ControlNet(xs, ys, t, zero, zero), 3, 2, "uniform")
+    assert isinstance(s.net, ControlGrid)
+    np.testing.assert_allclose(s.net.truth[1], [2.0, 2.0], atol=1e-12)
+    assert (
+        len(S.plot_surface(s, n=5).collections) == 3
+    )  # surface, net lines, net points
+    assert len(S.plot_net(s.net).collections) == 2
+    assert (
+        len(F.plot_section(s, w=0.5).lines) == 2
+    )  # the section and the control values
+    assert len(F.plot_membership_map(s, n=5).collections) == 1
