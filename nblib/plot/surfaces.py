@@ -538,6 +538,19 @@ def plot_layers(
             layer, f"layers[{a}]", _LayerLike, "an nblib.widgets.views.Layer"
         )
         _checks.choice(layer.kind, f"layers[{a}].kind", LAYER_KINDS)
+        if np.size(
+            layer.z
+        ):  # an empty layer is skipped; NaN breaks lines, blanks faces
+            ndim = 2 if layer.kind == "surface" else 1
+            z = _checks.reals(layer.z, f"layers[{a}].z", ndim=ndim, finite=False)
+            for axis in ("x", "y"):
+                _checks.reals(
+                    getattr(layer, axis),
+                    f"layers[{a}].{axis}",
+                    ndim=ndim,
+                    shape=z.shape,
+                    finite=False,
+                )
     elevation = _checks.real(elevation, "elevation")
     azimuth = _checks.real(azimuth, "azimuth")
     _checks.instance(zlabel, "zlabel", str, "a string")

@@ -212,6 +212,24 @@ CASES = [
         ValueError,
         ["layers[0].kind = 'mesh'", "'surface'"],
     ),
+    (
+        "plot_layers",
+        {"layers": [_layer(), _layer(z=np.zeros((2, 3)))]},
+        ValueError,
+        ["layers[1].x has shape (3, 3), expected (2, 3)"],
+    ),
+    (
+        "plot_layers",
+        {"layers": [_layer(kind="lines", x=np.zeros(3), y=np.zeros(3), z=np.eye(3))]},
+        ValueError,
+        ["layers[0].z must be one-dimensional, got shape (3, 3)"],
+    ),
+    (
+        "plot_layers",
+        {"layers": [_layer(kind="points", x=np.zeros(2), y=[0, "a"], z=np.zeros(2))]},
+        TypeError,
+        ["layers[0].y[1] = 'a' is not a real number"],
+    ),
     # -- grid sizes and indices
     ("plot_surface", {"n": 1.5}, TypeError, ["n = 1.5 (float) is not an integer"]),
     ("plot_surface", {"n": 1}, ValueError, ["n = 1; expected n >= 2"]),
