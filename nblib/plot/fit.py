@@ -299,6 +299,7 @@ def plot_gcv(gcv: GCVResult, ax: Axes | None = None, **options: Any) -> Axes:
     _checks.instance(
         gcv, "gcv", GCVResult, "a GCVResult (the gcv of a fit_surface result)"
     )
+    _checks.integer(gcv.candidates.size, "len(gcv.candidates)", minimum=1)
     _check_ax(ax)
     ax = _axes(ax)
     ok = np.isfinite(gcv.scores) & (gcv.candidates > 0)

@@ -238,6 +238,8 @@ def plot_field(
 
     x = _checks.reals(x, "x")
     y = _checks.reals(y, "y")
+    _checks.integer(x.size, "len(x)", minimum=1)
+    _checks.integer(y.size, "len(y)", minimum=1)
     values = _checks.reals(
         values, "values", ndim=2, shape=(y.size, x.size), finite=False
     )  # NaN: blank cells

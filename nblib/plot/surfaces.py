@@ -348,6 +348,7 @@ def plot_memberships(
     _checks.instance(
         fields, "fields", (list, tuple), "a list or tuple of membership names"
     )
+    _checks.integer(len(fields), "len(fields)", minimum=1)
     for a, field in enumerate(fields):
         _checks.choice(field, f"fields[{a}]", MEMBERSHIP_NAMES)
     n = _checks.integer(n, "n", minimum=2)

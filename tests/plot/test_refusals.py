@@ -230,6 +230,24 @@ CASES = [
         TypeError,
         ["layers[0].y[1] = 'a' is not a real number"],
     ),
+    (
+        "plot_memberships",
+        {"fields": ()},
+        ValueError,
+        ["len(fields) = 0; expected len(fields) >= 1"],
+    ),
+    (
+        "plot_field",
+        {"x": [], "values": np.zeros((2, 0))},
+        ValueError,
+        ["len(x) = 0; expected len(x) >= 1"],
+    ),
+    (
+        "plot_gcv",
+        {"gcv": GCVResult(np.zeros(0), np.zeros(0), np.zeros(0), 1e-4)},
+        ValueError,
+        ["len(gcv.candidates) = 0; expected len(gcv.candidates) >= 1"],
+    ),
     # -- grid sizes and indices
     ("plot_surface", {"n": 1.5}, TypeError, ["n = 1.5 (float) is not an integer"]),
     ("plot_surface", {"n": 1}, ValueError, ["n = 1; expected n >= 2"]),
