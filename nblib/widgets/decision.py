@@ -29,7 +29,7 @@ KEYS = {
 }
 """Per ranking key: the surface layer (and colour bar title), the control points, the net lines, the colour
 scale (both names valid for plotly and, lower-cased, for matplotlib's stored picture)."""
-ZLABELS = {"score": "score (2 + T - I - F)/3", "accuracy": "accuracy T - F"}
+ZLABELS = {"score": "score", "accuracy": "accuracy T - F"}
 
 
 def decision_explorer(
@@ -79,7 +79,7 @@ def decision_explorer(
     >>> float(box.state.net.indeterminacy[0, 1]), box.message.value
     (0.9, '')
     >>> box.controls["key"].value = "accuracy"
-    >>> [t.name for t in box.view.figure.data if t.visible is not False], box.view.zlabel
+    >>> [t.name for t in box.view.figure.data if t.visible is not False], box.view.figure.layout.scene.zaxis.title.text
     (['accuracy', 'accuracy net', 'control accuracies', 'edited point', 'best region'], 'accuracy T - F')
     >>> decision_explorer(point=(0,))
     Traceback (most recent call last):
@@ -132,6 +132,8 @@ def decision_explorer(
     view.figure.layout.legend.itemsizing = (
         "constant"  # legend markers at a readable size, not the traces' 4 px
     )
+    # the stored picture names the key on its colour bar (a z label there would sit under the bar)
+    view.zlabel = ""
     message, status = _message_widget(), _status_widget()
     controls = {
         "point": widgets.Dropdown(
@@ -198,9 +200,9 @@ def decision_explorer(
             view.set_layer(points, np.ravel(net.x), np.ravel(net.y), np.ravel(c))
             view.set_layer("edited point", [net.x[i, j]], [net.y[i, j]], [c[i, j]])
             view.set_layer("best region", outline[0], outline[1], outline[2] + lift)
-            if view.zlabel != ZLABELS[key]:
-                view.zlabel = ZLABELS[key]
-                view.figure.layout.scene.zaxis.title.text = ZLABELS[key]
+            zaxis = view.figure.layout.scene.zaxis
+            if zaxis.title.text != ZLABELS[key]:
+                zaxis.title.text = ZLABELS[key]
                 show_key(key)
             view.title = (
                 f"{key} surface; ranked by {key}: best region {best.index} (outlined)"
