@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike
 
 from .. import _checks, style
 from ..neutrosophic import FIELDS
-from .surfaces import SURFACE_TYPES
+from .surfaces import MAX_GRID, MAX_SAMPLES, SURFACE_TYPES
 
 if TYPE_CHECKING:
     from ..fit import GCVResult
@@ -43,13 +43,13 @@ def _check_text(value: object, name: str) -> None:
     _checks.instance(value, name, (str, type(None)), "a string or None")
 
 
-def _check_surface(surface: object, field: str, n: int) -> int:
+def _check_surface(surface: object, field: str, n: int, maximum: int) -> int:
     """The checks every surface helper makes: the surface, the field, the grid size (returned as an int)."""
     _checks.instance(
         surface, "surface", SURFACE_TYPES, "an NBSplineSurface or InterpolatedSurface"
     )
     _checks.choice(field, "field", FIELDS)
-    return _checks.integer(n, "n", minimum=2)
+    return _checks.integer(n, "n", minimum=2, maximum=maximum)
 
 
 def _axes(ax: Axes | None, figsize: tuple[float, float] = (6, 3.2)) -> Axes:
@@ -96,7 +96,7 @@ def plot_section(
         The fixed parameter; default the start of the w range.
     ax : matplotlib axes, optional
     n : int
-        Number of u samples.
+        Number of u samples (``2 <= n <= MAX_SAMPLES``).
     control : bool
         Also draw the control values ``P[:, j]`` of the column ``j`` nearest
         to ``w`` (by Greville abscissa) at the Greville abscissae in u, as
@@ -122,7 +122,7 @@ def plot_section(
     """
     from ..knots import greville
 
-    n = _check_surface(surface, field, n)
+    n = _check_surface(surface, field, n, MAX_SAMPLES)
     if w is not None:
         w = _checks.real(w, "w")
         _checks.in_range(np.array([w]), *surface.range_w, "w", scalar=True)
@@ -206,7 +206,7 @@ def plot_membership_map(
     'falsity'
     >>> plt.close(ax.figure)
     """
-    n = _check_surface(surface, field, n)
+    n = _check_surface(surface, field, n, MAX_GRID)
     _checks.flag(colorbar, "colorbar")
     vmin = _checks.real(vmin, "vmin")
     vmax = _checks.real(vmax, "vmax", minimum=vmin)

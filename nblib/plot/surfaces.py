@@ -86,6 +86,10 @@ class _LayerLike(Protocol):
 
 
 LAYER_KINDS = ("surface", "points", "lines")
+MAX_GRID = 2_001
+"""Largest ``n`` of a drawn grid (``n x n`` points; matplotlib draws at most 50 x 50 faces by default)."""
+MAX_SAMPLES = 100_001
+"""Largest ``n`` of a sampled curve (points along one parameter)."""
 SURFACE_TYPES = (NBSplineSurface, InterpolatedSurface)
 """What the surface helpers draw (here and in :mod:`nblib.plot.fit`)."""
 NET_TYPES = (ControlNet, ControlGrid)
@@ -267,7 +271,7 @@ def plot_surface(
         ``"truth"``, ``"indeterminacy"`` or ``"falsity"`` (or ``"x"``/``"y"``).
     ax : matplotlib 3-D axes, optional
     n : int
-        Grid size per direction when ``grid`` is not given.
+        Grid size per direction when ``grid`` is not given (``2 <= n <= MAX_GRID``).
     grid : SurfaceGrid, optional
         Pre-computed ``surface.evaluate(u, w)`` to draw.
     show_net : bool
@@ -292,7 +296,7 @@ def plot_surface(
     """
     _check_surface(surface)
     _checks.choice(field, "field", FIELDS)
-    n = _checks.integer(n, "n", minimum=2)
+    n = _checks.integer(n, "n", minimum=2, maximum=MAX_GRID)
     _checks.instance(grid, "grid", (SurfaceGrid, type(None)), "a SurfaceGrid or None")
     _checks.flag(show_net, "show_net")
     _checks.flag(legend, "legend")
@@ -351,7 +355,7 @@ def plot_memberships(
     _checks.integer(len(fields), "len(fields)", minimum=1)
     for a, field in enumerate(fields):
         _checks.choice(field, f"fields[{a}]", MEMBERSHIP_NAMES)
-    n = _checks.integer(n, "n", minimum=2)
+    n = _checks.integer(n, "n", minimum=2, maximum=MAX_GRID)
     _checks.instance(grid, "grid", (SurfaceGrid, type(None)), "a SurfaceGrid or None")
     _checks.flag(show_net, "show_net")
     _checks.flag(legend, "legend")
@@ -395,7 +399,7 @@ def plot_basis(
     >>> plt.close(ax.figure)
     """
     _check_ax(ax, Axes)
-    n = _checks.integer(n, "n", minimum=2)
+    n = _checks.integer(n, "n", minimum=2, maximum=MAX_SAMPLES)
     _checks.instance(name, "name", str, "a string")
     _checks.instance(param, "param", str, "a string")
     lo, hi = parameter_range(knots, order)
@@ -450,7 +454,7 @@ def paper_figure(
         _checks.integer(number, "number"), "number", tuple(FIGURE_FIELDS)
     )
     _check_surface(surface)
-    n = _checks.integer(n, "n", minimum=2)
+    n = _checks.integer(n, "n", minimum=2, maximum=MAX_GRID)
     _check_ax(ax)
     fields = FIGURE_FIELDS[number]
     if len(fields) == 1:
@@ -811,7 +815,7 @@ def plot_explorer(
     from ..explore import ExplorerState, param_grid
 
     _checks.instance(state, "state", ExplorerState, "an ExplorerState")
-    n = _checks.integer(n, "n", minimum=2)
+    n = _checks.integer(n, "n", minimum=2, maximum=MAX_GRID)
     elevation = _checks.real(elevation, "elevation")
     azimuth = _checks.real(azimuth, "azimuth")
     _checks.flag(highlight, "highlight")

@@ -249,6 +249,16 @@ CASES = [
         ["len(gcv.candidates) = 0; expected len(gcv.candidates) >= 1"],
     ),
     # -- grid sizes and indices
+    ("plot_surface", {"n": 10**6}, ValueError, ["n = 1000000; expected n <= 2001"]),
+    ("plot_explorer", {"n": 2002}, ValueError, ["n = 2002; expected n <= 2001"]),
+    (
+        "plot_membership_map",
+        {"n": 10**5},
+        ValueError,
+        ["n = 100000; expected n <= 2001"],
+    ),
+    ("plot_section", {"n": 10**7}, ValueError, ["n = 10000000; expected n <= 100001"]),
+    ("plot_basis", {"n": 10**9}, ValueError, ["n = 1000000000; expected n <= 100001"]),
     ("plot_surface", {"n": 1.5}, TypeError, ["n = 1.5 (float) is not an integer"]),
     ("plot_surface", {"n": 1}, ValueError, ["n = 1; expected n >= 2"]),
     ("plot_memberships", {"n": True}, TypeError, ["n = True is a bool"]),
