@@ -13,9 +13,11 @@ upstream added the timeout on purpose (manzt/anywidget#828), so the fix is on ou
 
 * the ``_esm`` of :class:`FigureWidget` is :data:`LOADER_ESM`, a few hundred bytes that import in
   milliseconds.  Its ``initialize`` returns at once (anywidget's 2 s budget is kept easily) and starts
-  importing plotly's bundle -- sent as the model trait ``_nblib_bundle`` -- *once per page*: the module
-  promise is kept on ``globalThis`` under the bundle's hash, so a second view, a re-run cell or a
-  rebuilt view reuses the parsed module instead of parsing 5 MB again;
+  importing plotly's bundle *once per page*: the module promise is kept on ``globalThis`` under the
+  bundle's hash, so a second view, a re-run cell or a rebuilt view reuses the parsed module instead
+  of parsing 5 MB again.  The bundle's text is the state of one plain widget per kernel
+  (:func:`bundle_holder`) that every view refers to, so it crosses the websocket once per kernel
+  (each view used to carry it: 5 MB per view and per re-run cell);
 * kernel messages that arrive while the bundle loads are recorded and replayed into plotly's model in
   order once it is there, so nothing is lost; ``render`` shows one line ("starting the live view ...")
   until then, never an empty box;
@@ -34,21 +36,40 @@ from __future__ import annotations
 import functools
 import hashlib
 import pathlib
+from typing import Any
 
-__all__ = ["LOADER_ESM", "FigureWidget", "plotly_bundle"]  # noqa: F822 (FigureWidget: module __getattr__)
+__all__ = ["LOADER_ESM", "FigureWidget", "bundle_holder", "plotly_bundle"]  # noqa: F822 (FigureWidget: module __getattr__)
 
 LOADER_ESM = r"""
 const PY2JS = ["_py2js_addTraces", "_py2js_deleteTraces", "_py2js_moveTraces", "_py2js_restyle",
   "_py2js_relayout", "_py2js_update", "_py2js_animate", "_py2js_removeLayoutProps", "_py2js_removeTraceProps"];
 
+// the bundle's text, held once per kernel by a plain widget model that every view refers to
+async function bundleText(model) {
+  const id = String(model.get("_nblib_bundle_ref")).replace(/^IPY_MODEL_/, "");
+  for (let tries = 0; ; tries++) {
+    try {
+      const holder = await model.widget_manager.get_model(id);
+      return holder.get("text");
+    } catch (e) {  // a page restoring its widgets may not have registered the holder yet
+      if (tries >= 100) throw e;
+      await new Promise((r) => setTimeout(r, 100));
+    }
+  }
+}
+
 function plotlyModule(model) {
   const key = "__nblib_plotly_" + model.get("_nblib_bundle_key");
   if (!globalThis[key]) {
-    const url = URL.createObjectURL(new Blob([model.get("_nblib_bundle")], {type: "text/javascript"}));
     // a failed import is not kept: the next view (or "retry the live view") tries again
-    globalThis[key] = import(/* webpackIgnore: true */ url).catch((e) => {
+    globalThis[key] = bundleText(model).then((text) => {
+      const url = URL.createObjectURL(new Blob([text], {type: "text/javascript"}));
+      return import(/* webpackIgnore: true */ url).catch((e) => {
+        URL.revokeObjectURL(url);
+        throw e;
+      });
+    }).catch((e) => {
       delete globalThis[key];
-      URL.revokeObjectURL(url);
       throw e;
     });
   }
@@ -145,14 +166,45 @@ def plotly_bundle() -> tuple[str, str]:
     return text, hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
 
 
+_HOLDER: dict[str, Any] = {}
+
+
+def bundle_holder() -> Any:
+    """The one widget of this kernel whose state is plotly's bundle (made on first use, remade if closed).
+
+    Every live view refers to it (``_nblib_bundle_ref``) instead of carrying the 5 MB text in its own
+    state: the bundle crosses the websocket once per kernel, not once per view and per re-run cell.
+
+    >>> bundle_holder() is bundle_holder()
+    True
+    """
+    import ipywidgets as widgets
+    import traitlets
+
+    holder = _HOLDER.get("widget")
+    if holder is None or holder.comm is None:
+
+        class _BundleHolder(widgets.Widget):
+            _model_name = traitlets.Unicode("WidgetModel").tag(sync=True)
+            _model_module = traitlets.Unicode("@jupyter-widgets/base").tag(sync=True)
+            _model_module_version = traitlets.Unicode(
+                widgets.__jupyter_widgets_base_version__
+            ).tag(sync=True)
+            text = traitlets.Unicode(plotly_bundle()[0]).tag(sync=True)
+
+        holder = _HOLDER["widget"] = _BundleHolder()
+    return holder
+
+
 @functools.lru_cache(maxsize=1)
 def _figure_widget_class():
+    import ipywidgets as widgets
     import numpy as np
     import plotly.graph_objects as go
     import traitlets
     from plotly.basewidget import BaseFigureWidget
 
-    text, key = plotly_bundle()
+    key = plotly_bundle()[1]
 
     class FigureWidget(go.FigureWidget):
         """plotly's ``FigureWidget`` behind :data:`LOADER_ESM`; tolerates the browser's echo of an array.
@@ -165,8 +217,19 @@ def _figure_widget_class():
         """
 
         _esm = LOADER_ESM
-        _nblib_bundle = traitlets.Unicode(text).tag(sync=True)
+        _nblib_bundle_ref = traitlets.Instance(widgets.Widget, allow_none=True).tag(
+            sync=True, **widgets.widget_serialization
+        )
         _nblib_bundle_key = traitlets.Unicode(key).tag(sync=True)
+
+        @traitlets.default("_nblib_bundle_ref")
+        def _holder(self) -> Any:
+            return bundle_holder()
+
+        def open(self) -> None:  # a rebuilt view (LiveBox) refers to a live holder
+            if self._nblib_bundle_ref is None or self._nblib_bundle_ref.comm is None:
+                self._nblib_bundle_ref = bundle_holder()
+            super().open()
 
         @staticmethod
         def _remove_overlapping_props(input_data, delta_data, prop_path=()):

@@ -801,11 +801,55 @@ def _reopen(fig):
     fig.open()
 
 
+def _live_timeout(default: float) -> float:
+    """``NBLIB_LIVE_TIMEOUT`` (seconds, a number > 0 and at most 3600), else ``default``.
+
+    How long an idle kernel waits for a displayed live view to report from the browser before
+    :class:`LiveBox` rebuilds it (and, after a second wait, shows the stored picture): a lecturer
+    whose class machines are slow may raise it, a test lowers it. A value that is not such a number
+    is named in a warning and the default is used: a watchdog must never stop a view from showing.
+
+    >>> import os
+    >>> os.environ["NBLIB_LIVE_TIMEOUT"] = "5"
+    >>> _live_timeout(30.0)
+    5.0
+    >>> os.environ["NBLIB_LIVE_TIMEOUT"] = "soon"
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     _live_timeout(30.0)
+    30.0
+    >>> print(caught[0].message)
+    NBLIB_LIVE_TIMEOUT = 'soon'; expected a number of seconds, 0 < seconds <= 3600; using 30
+    >>> del os.environ["NBLIB_LIVE_TIMEOUT"]
+    """
+    import math
+    import os
+    import warnings
+
+    text = os.environ.get("NBLIB_LIVE_TIMEOUT")
+    if text is None or not text.strip():
+        return default
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not 0 < value <= 3600:
+        warnings.warn(
+            f"NBLIB_LIVE_TIMEOUT = {text!r}; expected a number of seconds, "
+            f"0 < seconds <= 3600; using {default:g}",
+            stacklevel=3,
+        )
+        return default
+    return value
+
+
 class _LiveWatch:
     """The watchdog of a :class:`LiveBox` (see there); one tick per second on the kernel's IOLoop."""
 
     IDLE_S = 10.0  # idle-kernel seconds a rendered view may take to answer the probe
     UNSEEN_S = 30.0  # idle-kernel seconds a displayed view may take to report at all
+    # (both read at every tick: NBLIB_LIVE_TIMEOUT, when set, replaces UNSEEN_S and caps IDLE_S)
     QUIET_S = 1.0  # the kernel counts as idle this long after a cell finished
 
     def __init__(self, box):
@@ -886,6 +930,8 @@ class _LiveWatch:
         import time
 
         self.ticking = False
+        unseen_s = _live_timeout(self.UNSEEN_S)
+        idle_s = min(self.IDLE_S, unseen_s)
         idle = (
             not _ACTIVITY["running"]
             and time.monotonic() - _ACTIVITY["last"] >= self.QUIET_S
@@ -896,9 +942,7 @@ class _LiveWatch:
             st["idle"] += 1.0
             if st["seen"] and not st["probed"]:
                 self._probe(st)
-            elif (st["seen"] and st["idle"] >= self.IDLE_S) or st[
-                "idle"
-            ] >= self.UNSEEN_S:
+            elif (st["seen"] and st["idle"] >= idle_s) or st["idle"] >= unseen_s:
                 try:
                     self._dead(st)
                 except Exception:  # noqa: BLE001 -- never raise into the kernel's loop

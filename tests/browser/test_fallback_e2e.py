@@ -9,7 +9,8 @@ shows the stored picture of the current state with one line, "retry the live vie
 * runs a throw-away notebook holding the worked example's explorer, with ``NBLIB_LIVE_TIMEOUT``
   lowered so the watchdog acts within seconds,
 * waits for the picture (a decoded PNG) and the retry button -- never an empty box --,
-* lifts the block and clicks retry: the live view must come back with the kernel's data (on the
+* lifts the block, sets the wait back to a minute (the watchdog reads it at every tick) and clicks
+  retry: the live view must come back with the kernel's data (on the
   loader that kept its failed import, the retry came back as the same dead box), and
 * moves a slider: the new data must reach the browser.
 """
@@ -64,6 +65,7 @@ def _notebook():
         "from nblib import paper_example\nfrom nblib.widgets import surface_explorer\n"
         "box = surface_explorer(paper_example())\nbox",
     ]
+    later = "os.environ['NBLIB_LIVE_TIMEOUT'] = '60'"  # made a code cell and run by the test
     return {
         "cells": [
             {
@@ -74,7 +76,8 @@ def _notebook():
                 "source": src,
             }
             for src in code
-        ],
+        ]
+        + [{"cell_type": "markdown", "metadata": {}, "source": later}],
         "metadata": {
             "kernelspec": {
                 "display_name": "Python 3 (ipykernel)",
@@ -124,7 +127,19 @@ def test_blocked_view_shows_its_picture_and_the_retry_brings_it_back(e2e):
     )
     assert not any(seen["filled"]), f"a blocked view drew data: {seen}"
 
-    # unblocked: the retry brings the live view back with the kernel's data
+    # unblocked: the retry brings the live view back with the kernel's data. The watchdog's wait goes
+    # back to a classroom's (it is read at every tick), so a slow import under load is not cut short.
+    page.evaluate(
+        """async () => {
+        const nb = window.jupyterapp.shell.currentWidget.content;
+        nb.activeCellIndex = 2;
+        await window.jupyterapp.commands.execute('notebook:change-cell-to-code');
+        await window.jupyterapp.commands.execute('notebook:run-cell');
+    }"""
+    )
+    page.wait_for_function(
+        f"() => {{ const s = ({NOTEBOOK_STATE_JS})(); return s && s.pending === 0 && s.kernel === 'idle'; }}"
+    )
     page.evaluate("window.__nblibBlockPlotly = false")
     area.locator(".nblib-live-retry").first.click()
     seen, t["retry_s"] = _wait(

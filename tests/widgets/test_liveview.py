@@ -14,7 +14,7 @@ import pytest
 
 from nblib import NBSplineSurface, paper_example
 from nblib.widgets import views
-from nblib.widgets._frontend import LOADER_ESM, plotly_bundle
+from nblib.widgets._frontend import LOADER_ESM, bundle_holder, plotly_bundle
 
 
 class FakeLoop:
@@ -61,12 +61,15 @@ def test_loader_is_small_and_names_the_bundle():
     assert (
         len(LOADER_ESM) < 5000 < len(text)
     )  # the loader imports in milliseconds, the bundle is MBs
-    fig = views._figure_widget()
-    assert (
-        fig._esm == LOADER_ESM
-        and fig._nblib_bundle == text
-        and fig._nblib_bundle_key == key
-    )
+    fig, other = views._figure_widget(), views._figure_widget()
+    # the views refer to one holder of the bundle; none carries the 5 MB itself
+    assert fig._esm == LOADER_ESM and fig._nblib_bundle_key == key
+    assert fig._nblib_bundle_ref is other._nblib_bundle_ref is bundle_holder()
+    assert bundle_holder().text == text
+    assert max(len(str(v)) for v in fig.get_state().values()) < 100_000
+    bundle_holder().close()  # a closed holder is replaced, and a re-opened view refers to the new one
+    fig.open()
+    assert fig._nblib_bundle_ref is bundle_holder() and bundle_holder().comm is not None
 
 
 def test_a_view_that_reports_the_latest_update_is_live(box):
