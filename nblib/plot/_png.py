@@ -9,6 +9,8 @@ from typing import TYPE_CHECKING
 
 from matplotlib.figure import Figure
 
+from .. import _checks
+
 if TYPE_CHECKING:
     from ..surface import NBSplineSurface
 
@@ -24,6 +26,8 @@ def figure_png(fig: Figure, dpi: float = 72) -> bytes:
     >>> figure_png(Figure(figsize=(1, 1)))[:8]
     b'\\x89PNG\\r\\n\\x1a\\n'
     """
+    _checks.instance(fig, "fig", Figure, "a matplotlib Figure")
+    dpi = _checks.positive(dpi, "dpi")
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
     return buf.getvalue()

@@ -134,6 +134,8 @@ def axes3d(ax: Axes3D | None = None, figsize: tuple[float, float] = (6, 5)) -> A
     _check_ax(ax)
     if ax is not None:
         return ax
+    for a, size in enumerate(_checks.reals(figsize, "figsize", shape=(2,))):
+        _checks.positive(size, f"figsize[{a}]")
     fig = plt.figure(figsize=figsize)
     return cast(Axes3D, fig.add_subplot(projection="3d"))
 

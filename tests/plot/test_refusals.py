@@ -691,3 +691,50 @@ def test_an_interpolant_is_drawn_like_a_surface_even_when_its_net_leaves_the_uni
         len(F.plot_section(s, w=0.5).lines) == 2
     )  # the section and the control values
     assert len(F.plot_membership_map(s, n=5).collections) == 1
+
+
+@pytest.mark.parametrize(
+    "call, exc, texts",
+    [
+        (lambda: S.axes3d(ax="ax"), TypeError, ["ax = 'ax' (str)", "3-D axes"]),
+        (
+            lambda: S.axes3d(figsize=(6,)),
+            ValueError,
+            ["figsize has shape (1,), expected (2,)"],
+        ),
+        (
+            lambda: S.axes3d(figsize=(6, 0)),
+            ValueError,
+            ["figsize[1] = 0.0; expected a finite number > 0"],
+        ),
+        (
+            lambda: S.axes3d(figsize="6x5"),
+            TypeError,
+            ["figsize must be real numbers, got a string '6x5'"],
+        ),
+    ],
+)
+def test_axes3d_refuses_what_is_not_an_axes_or_a_size(call, exc, texts):
+    figures = plt.get_fignums()
+    refused(call, exc, *texts)
+    assert plt.get_fignums() == figures
+
+
+def test_figure_png_refuses_what_is_not_a_figure_or_a_resolution():
+    from matplotlib.figure import Figure
+
+    from nblib.plot import figure_png
+
+    refused(
+        lambda: figure_png(_ax2d()), TypeError, "fig = <Axes: >", "a matplotlib Figure"
+    )
+    refused(
+        lambda: figure_png(Figure(), dpi=0),
+        ValueError,
+        "dpi = 0.0; expected a finite number > 0",
+    )
+    refused(
+        lambda: figure_png(Figure(), dpi="72"),
+        TypeError,
+        "dpi = '72' is not a real number",
+    )
