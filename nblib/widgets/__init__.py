@@ -38,7 +38,8 @@ button; a change of a control value, an order, a weight or the knot kind
 sends new arrays into the same view, and the camera stays where the student
 left it.  Each box's display carries a PNG of its starting view too
 (:class:`nblib.widgets.views.LiveBox`), for code hosts, nbviewer, books and PDF.
-The 2-D pictures of notebooks 01 and 03 stay matplotlib PNGs.
+The 2-D picture of notebook 01 stays a matplotlib PNG; 03's basis functions are a live
+plotly view too (:class:`nblib.widgets.views.BasisView`).
 
 Stable hooks (for the browser test and for styling), all added here:
 

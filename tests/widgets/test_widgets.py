@@ -78,7 +78,7 @@ def test_basis_state_refuses_a_triple_knot_of_order_two():
 
 
 def test_basis_explorer_refuses_and_reverts():
-    box = widgets.basis_explorer(3, 5, "custom")
+    box = widgets.basis_explorer(3, 5, "custom", [0.33, 0.67])
     good = box.state
     box.controls["knot_4"].value = 0.1  # below its left neighbour 0.33
     assert box.controls["knot_4"].value == 0.67 and box.state == good
@@ -86,14 +86,18 @@ def test_basis_explorer_refuses_and_reverts():
     box.controls["order"].value = 7  # more than n_ctrl = 5
     assert box.controls["order"].value == 3 and box.state == good
     assert "order = 7 is larger than the number of control points" in box.message.value
-    box.controls["n_ctrl"].value = 6  # accepted: three interior knots now
+    # accepted: three interior knots now, which the two custom ones cannot fill, so the explorer
+    # starts again from its documented custom default (basis_setup.showcase_interior): of the
+    # n_inner - 1 = 2 equally spaced knots 1/3, 2/3 (to the slider step: 0.33, 0.67) the middle one,
+    # index (n_inner - 2) // 2 = 0, is doubled
+    box.controls["n_ctrl"].value = 6
     assert box.message.value == "" and box.state.knots == (
         0,
         0,
         0,
-        0.25,
-        0.5,
-        0.75,
+        0.33,
+        0.33,
+        0.67,
         1,
         1,
         1,
