@@ -3,7 +3,8 @@
 Each helper takes ``ax=None`` (a new figure is made when omitted), lets the
 caller's ``**options`` override its defaults, never calls ``plt.show()`` and
 returns the axes.  The validity band [0, 1] is drawn light gray, so values
-outside it stand out.
+outside it stand out.  Arguments are checked (:mod:`nblib._checks`) before
+anything is drawn, as in :mod:`nblib.plot.surfaces`.
 """
 
 from __future__ import annotations

@@ -3,7 +3,9 @@
 Every helper takes ``ax=None`` (a new figure is made when omitted), fills in
 defaults without overriding the caller's ``**options``, never calls
 ``plt.show()``, and returns the axes.  Matplotlib lives in :mod:`nblib.plot`
-only; nothing in the core imports it.
+only; nothing in the core imports it.  Each helper checks its arguments with
+:mod:`nblib._checks` before it makes or draws anything: bad input is one
+``TypeError``/``ValueError`` naming the argument, and a given axes is left as it was.
 
 Colours, line styles and markers come from :mod:`nblib.style` (Paul Tol's
 high-contrast palette): each membership has its colour, control points take
@@ -110,10 +112,6 @@ def _check_surface(surface: object) -> None:
     _checks.instance(
         surface, "surface", SURFACE_TYPES, "an NBSplineSurface or InterpolatedSurface"
     )
-
-
-def _check_text(value: object, name: str) -> None:
-    _checks.instance(value, name, (str, type(None)), "a string or None")
 
 
 def _defaults(options: dict[str, Any], **defaults: Any) -> dict[str, Any]:
