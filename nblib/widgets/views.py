@@ -703,6 +703,12 @@ class LiveBox(widgets.VBox):
     :meth:`MembershipView.static_png`); it is called when the box is
     displayed, so the stored picture shows the starting state.
 
+    ``kernel`` (for embedding and tests; default: the running IPython kernel)
+    is what runs the watchdog: an object with ``io_loop.call_later(seconds,
+    callback)``, and optionally ``nblib_activity``, a dict ``{"running": bool,
+    "last": time.monotonic() of the last cell's end}`` that says whether the
+    kernel is busy (the default kernel's is kept from its cell events).
+
     When the box is displayed in a kernel, a watchdog (:class:`_LiveWatch`)
     checks that every plotly view inside it really came up: the view's first
     report from the browser must carry the number of the kernel's latest
@@ -726,11 +732,14 @@ class LiveBox(widgets.VBox):
         self,
         children: Sequence[widgets.Widget] = (),
         png: Callable[[], bytes] | None = None,
+        *,
+        kernel: Any = None,
         **kwargs: Any,
     ) -> None:
         super().__init__(children, **kwargs)
         self._png = png
         self._live = None
+        self._kernel = kernel
 
     def _repr_mimebundle_(self, **kwargs):
         bundle = super()._repr_mimebundle_(**kwargs)
@@ -878,7 +887,7 @@ class _LiveWatch:
         return {k: st["status"] for k, st in enumerate(self.state.values())}
 
     def arm(self):
-        self.kernel = _kernel()
+        self.kernel = self.box._kernel if self.box._kernel is not None else _kernel()
         if self.kernel is None:
             return
         for fig, parent in self.figures():
@@ -932,9 +941,10 @@ class _LiveWatch:
         self.ticking = False
         unseen_s = _live_timeout(self.UNSEEN_S)
         idle_s = min(self.IDLE_S, unseen_s)
+        activity = getattr(self.kernel, "nblib_activity", _ACTIVITY)
         idle = (
-            not _ACTIVITY["running"]
-            and time.monotonic() - _ACTIVITY["last"] >= self.QUIET_S
+            not activity["running"]
+            and time.monotonic() - activity["last"] >= self.QUIET_S
         )
         for st in list(self.state.values()):
             if st["status"] not in ("waiting", "rebuilt") or not idle:

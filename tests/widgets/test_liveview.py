@@ -32,19 +32,25 @@ class FakeLoop:
 
 
 class FakeKernel:
+    """What LiveBox's ``kernel=`` asks for: a loop, and whether a cell is running."""
+
     def __init__(self):
         self.io_loop = FakeLoop()
+        self.nblib_activity = {"running": False, "last": 0.0}
 
 
 @pytest.fixture
-def box(monkeypatch):
-    kernel = FakeKernel()
-    monkeypatch.setattr(views, "_kernel", lambda: kernel)
-    monkeypatch.setitem(views._ACTIVITY, "running", False)
-    monkeypatch.setitem(views._ACTIVITY, "last", 0.0)
+def kernel():
+    return FakeKernel()
+
+
+@pytest.fixture
+def box(kernel):
     view = views.MembershipView(fields=("truth",))
     view.set_surface(NBSplineSurface(paper_example(), 4, 3), n=5)
-    b = views.LiveBox([widgets.Label("u"), view.figure], png=view.static_png)
+    b = views.LiveBox(
+        [widgets.Label("u"), view.figure], png=view.static_png, kernel=kernel
+    )
     b._repr_mimebundle_()  # displayed: the watchdog is armed
     return b, view.figure, kernel.io_loop
 
@@ -122,11 +128,11 @@ def test_a_view_behind_but_applying_updates_is_live(box):
     assert list(b.live_status.values()) == ["live"]
 
 
-def test_no_verdict_while_a_cell_runs(box, monkeypatch):
+def test_no_verdict_while_a_cell_runs(box, kernel):
     b, fig, loop = box
-    monkeypatch.setitem(
-        views._ACTIVITY, "running", True
-    )  # Run All: the reports wait behind the cells
+    kernel.nblib_activity["running"] = (
+        True  # Run All: the reports wait behind the cells
+    )
     loop.run(100)
     assert fig in b.children and list(b.live_status.values()) == ["waiting"]
 

@@ -157,17 +157,33 @@ def test_explorer_selection_and_settings():
     ] == pytest.approx((0.0, 0.5))
 
 
-def test_callbacks_never_raise(monkeypatch):
-    box = widgets.surface_explorer()
-    good = box.state
+def test_callbacks_never_raise():
+    """Every explorer runs on the one controller: an unexpected error while drawing becomes the
+    message, the control goes back and the state stays the last good one (nothing raises into the
+    widget's callback)."""
+    import ipywidgets
 
-    def broken(*args, **kwargs):
-        raise RuntimeError("drawing failed")
+    from nblib.widgets._controller import _Controller
 
-    monkeypatch.setattr(widgets.surface, "param_grid", broken)
-    box.controls["order_u"].value = 2  # must not raise
-    assert "unexpected RuntimeError" in box.message.value
-    assert box.controls["order_u"].value == 4 and box.state is good
+    slider = ipywidgets.IntSlider(value=4, min=1, max=9)
+    message = ipywidgets.HTML()
+    drawn = []
+
+    def render(state):
+        if state == 2:
+            raise RuntimeError("drawing failed")
+        drawn.append(state)
+
+    ctl = _Controller({"order_u": slider}, lambda order_u: order_u, render, message)
+    ctl.update(None)
+    assert ctl.state == 4 and drawn == [4]
+    slider.value = 2  # must not raise
+    assert (
+        "unexpected RuntimeError" in message.value and "drawing failed" in message.value
+    )
+    assert slider.value == 4 and ctl.state == 4 and drawn == [4]
+    slider.value = 3  # and the next good value is drawn again
+    assert message.value == "" and ctl.state == 3 and drawn == [4, 3]
 
 
 def test_bad_start_raises_plain_text():
