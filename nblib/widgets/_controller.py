@@ -91,13 +91,7 @@ def _inside(value, bounds, name, range_name):
     return value
 
 
-def _flag(value, name):
-    """A bool (``True``/``False``, numpy's too); anything else, e.g. the string ``"no"``, is a TypeError."""
-    if not isinstance(value, (bool, np.bool_)):
-        raise TypeError(
-            f"{name} = {_checks._describe(value)} ({type(value).__name__}); expected True or False"
-        )
-    return bool(value)
+_flag = _checks.flag  # the one "expected True or False" check
 
 
 def _label(value, name):

@@ -654,10 +654,6 @@ def test_flags_labels_counts_instances_and_slider_bounds():
         )
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="_checks._describe keeps the newlines of a 2-D array's repr: a two-line message",
-)
 def test_an_array_where_an_object_is_expected_is_named_on_one_line():
     refused(
         lambda: widgets.coast_explorer(np.zeros((2, 2))),
