@@ -13,6 +13,8 @@ colour; control polygons and nets are grey.
 
 from __future__ import annotations
 
+from typing import Any
+
 from .neutrosophic import MEMBERSHIP_NAMES
 
 __all__ = [
@@ -24,6 +26,7 @@ __all__ = [
     "HIGHLIGHT",
     "ERROR_COLOR",
     "SERIES",
+    "series_style",
 ]
 
 COLORS: dict[str, str] = {
@@ -49,6 +52,22 @@ SERIES = tuple(
         ("-", "--", "-.", ":", (0, (5, 1, 1, 1)), (0, (3, 1)), (0, (1, 1))),
     )
 )
+
+
+def series_style(i: int) -> tuple[str, Any]:
+    """Colour and line style of the ``i``-th curve of a series (basis function ``N_i``).
+
+    The colours cycle through :data:`SERIES`; from the eighth curve on they
+    repeat with the *next* dash, so no two of the first 49 curves look alike.
+
+    >>> series_style(0) == series_style(0 + len(SERIES))
+    False
+    >>> series_style(7)[0] == series_style(0)[0], series_style(7)[1] == SERIES[1][1]
+    (True, True)
+    """
+    n = len(SERIES)
+    return SERIES[i % n][0], SERIES[(i + i // n) % n][1]
+
 
 if set(COLORS) != set(
     MEMBERSHIP_NAMES

@@ -409,7 +409,7 @@ def plot_basis(
         _, ax = plt.subplots(figsize=(6, 3))
     prime = "'" * derivative
     for i in range(B.shape[1]):
-        color, dash = style.SERIES[i % len(style.SERIES)]
+        color, dash = style.series_style(i)  # past the seventh: the next dash
         ax.plot(
             t,
             B[:, i],

@@ -1464,11 +1464,8 @@ class BasisView:
         self.state: BasisState | None = None
         self._width = 2.5
         traces = []
-        series = len(style.SERIES)
         for i in range(int(max_functions)):
-            # past the seventh function the colours repeat with the next dash: no two traces alike
-            color = style.SERIES[i % series][0]
-            dash = style.SERIES[(i + i // series) % series][1]
+            color, dash = style.series_style(i)
             traces.append(
                 go.Scatter(
                     x=np.zeros(0),
