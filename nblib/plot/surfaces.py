@@ -993,12 +993,27 @@ def plot_curve_state(
                 lw=2,
                 label=style.LABELS[f],
             )
-        mem.legend(fontsize="small", ncol=3, loc="upper center")
-    mem.set(title="memberships along the curve", ylim=(-0.05, 1.05), xlim=(t[0], t[-1]))
+        # beside the panel, not over values near 0 or 1
+        mem.legend(
+            fontsize="small",
+            loc="upper left",
+            bbox_to_anchor=(1.01, 1.0),
+            borderaxespad=0,
+        )
+    # every handle whole: the parameter range and every Greville abscissa (with uniform knots the
+    # end handles lie outside the range), plus a margin; dotted lines mark the range's ends
+    lo, hi = state.shown_range
+    pad = 0.06 * (hi - lo)
+    shown = (lo - pad, hi + pad)
+    mem.set(title="memberships along the curve", ylim=(-0.08, 1.08), xlim=shown)
     for i in range(state.N.shape[1]):
         thick = i == selected
         bas.plot(
             t, state.N[:, i], color="k" if thick else "0.6", lw=2.5 if thick else 1
         )
-    bas.set(title="basis functions", ylim=(-0.05, 1.05), xlim=(t[0], t[-1]), xlabel="t")
+    bas.set(title="basis functions", ylim=(-0.05, 1.05), xlim=shown, xlabel="t")
+    if (lo, hi) != (t[0], t[-1]):
+        for panel in (mem, bas):
+            for end in (t[0], t[-1]):
+                panel.axvline(end, color="0.6", lw=0.8, ls=":", zorder=0)
     return [plane, mem, bas]

@@ -1393,11 +1393,9 @@ class CurveView:
         _, mem, bas = plot_curve_state(
             self.state, fig=fig, selected=self.selected, memberships=self.memberships
         )
-        t_range, ends = self.t_range(self.state), (self.state.t[0], self.state.t[-1])
+        t_range = self.t_range(self.state)
         mem.set(xlim=t_range, ylim=self.value_range())
         bas.set(xlim=t_range)
-        for end in ends if self.memberships else ():
-            mem.axvline(end, color="0.6", lw=0.8, ls=":", zorder=0)
         return figure_png(fig, dpi=dpi)
 
 
