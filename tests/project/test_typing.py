@@ -32,7 +32,8 @@ NOT_YET_ANNOTATED: set[str] = {
     # landed in 4df0111 (01:16 UTC): nblib.surface, nblib.fit, nblib._kernels, nblib._spline
     "nblib.basis",
     "nblib.explore",
-    "nblib.widgets",  # the package and every module under it
+    # landed by 02:16 UTC: every other module of nblib.widgets
+    "nblib.widgets.views",
     "nblib._outdir",  # moved from tools/ (the CLI engineer)
 }
 
