@@ -598,10 +598,7 @@ def elevate_degree(
     [0.0, 0.666666666667, 1.0, 1.0, 0.666666666667, 0.0]
     """
     times = _check_int(times, "times", 1)
-    if not isinstance(keep_range, (bool, np.bool_)):
-        raise TypeError(
-            f"keep_range = {keep_range!r} ({type(keep_range).__name__}); expected True or False"
-        )
+    keep_range = _checks.flag(keep_range, "keep_range")
     knots, order, ctrl, squeeze, exact, has_w = _prepare(knots, order, control, weights)
     if order + times > MAX_ORDER:
         raise ValueError(
