@@ -46,8 +46,12 @@ import os
 import secrets
 import shutil
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
+StrPath = str | os.PathLike[str]
+"""A path as the commands take it: a string or a path object."""
 MARKER = ".nblib-build"
 PACKAGE = Path(__file__).resolve().parent
 # the repository when the package runs from a checkout (the tools always do); None when installed
@@ -70,7 +74,7 @@ class OutDirError(ValueError):
     """An output folder the tool must not write (one line: option, path, reason)."""
 
 
-def _sha256(path):
+def _sha256(path: StrPath) -> str:
     digest = hashlib.sha256()
     with open(path, "rb") as handle:
         for block in iter(lambda: handle.read(1 << 20), b""):
@@ -78,7 +82,7 @@ def _sha256(path):
     return digest.hexdigest()
 
 
-def inventory(folder):
+def inventory(folder: StrPath) -> dict[str, Any]:
     """``{"dirs": [...], "files": {relpath: [size, sha256]}}`` of everything below ``folder``.
 
     Symbolic links are listed as files with size -1 (a tool never makes one, so
@@ -99,7 +103,7 @@ def inventory(folder):
     return {"dirs": dirs, "files": files}
 
 
-def write_marker(folder, tool):
+def write_marker(folder: StrPath, tool: str) -> None:
     """Record in ``folder/.nblib-build`` that ``tool`` made everything now in ``folder``."""
     record = {"tool": tool, **inventory(folder)}
     (Path(folder) / MARKER).write_text(
@@ -107,33 +111,35 @@ def write_marker(folder, tool):
     )
 
 
-def _umask():
+def _umask() -> int:
     mask = os.umask(0o022)
     os.umask(mask)
     return mask
 
 
-def _sources(root):
+def _sources(root: Path | None) -> list[Path]:
     """The folders never written nor written into: the package, and a checkout's sources."""
     paths = [PACKAGE] + ([] if root is None else [root / name for name in SOURCES])
     return [p.resolve() for p in paths]
 
 
-def _protected(root):
+def _protected(root: Path | None) -> list[Path]:
     """The folders never written and never contained in an output: the sources, the checkout,
     ``$HOME`` and ``/``."""
     paths = ([] if root is None else [root]) + [Path.home(), Path("/")]
     return _sources(root) + [p.resolve() for p in paths]
 
 
-def _describe(names, total):
+def _describe(names: list[str], total: int) -> str:
     shown = ", ".join(names[:3]) + (", ..." if total > 3 else "")
     return f"{total} entr{'y' if total == 1 else 'ies'}" + (
         f" ({shown})" if shown else ""
     )
 
 
-def check_out(out, tool, option="--out", root=None):
+def check_out(
+    out: StrPath, tool: str, option: str = "--out", root: StrPath | None = None
+) -> Path:
     """The resolved ``out`` when ``tool`` may (re)write it; :class:`OutDirError` otherwise.
 
     Nothing is created or changed.
@@ -190,7 +196,7 @@ def check_out(out, tool, option="--out", root=None):
     return resolved
 
 
-def _check_own(folder, tool, option, text):
+def _check_own(folder: Path, tool: str, option: str, text: str) -> None:
     entries = sorted(p.name for p in folder.iterdir())
     if not entries:
         return
@@ -224,7 +230,13 @@ def _check_own(folder, tool, option, text):
         )
 
 
-def replace_dir(out, tool, fill, option="--out", root=None):
+def replace_dir(
+    out: StrPath,
+    tool: str,
+    fill: Callable[[Path], object],
+    option: str = "--out",
+    root: StrPath | None = None,
+) -> Path:
     """Build a new ``out`` with ``fill(tmp)`` beside it, then swap it in; return ``out`` (a Path).
 
     ``fill`` writes everything into the empty folder ``tmp``; its return value

@@ -13,18 +13,21 @@ so the basis sums to one on the whole closed range.
 
 from __future__ import annotations
 
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
 from . import _checks
 from ._kernels import basis_matrix_fast as _basis_matrix_fast
 from ._kernels import check_in_range as _check_in_range
 from ._kernels import find_spans_fast as _find_spans_fast
 from ._kernels import nonzero_basis_fast as _nonzero_basis_fast
 from ._kernels import range_fast as _range_fast
-from .knots import validate_knots_for_order
+from .knots import KnotsLike, validate_knots_for_order
 
 __all__ = ["basis_matrix", "find_spans", "support", "as_params", "nonzero_basis"]
 
 
-def as_params(params, name="params"):
+def as_params(params: ArrayLike, name: str = "params") -> NDArray[np.float64]:
     """Parameters as a new 1-D float64 array (a scalar becomes length 1).
 
     Real numbers only: bools, complex numbers, strings and ``None`` are a
@@ -42,7 +45,9 @@ def as_params(params, name="params"):
     return _checks.reals(params, name, ndim=1, finite=False)
 
 
-def find_spans(params, knots, order, name="params"):
+def find_spans(
+    params: ArrayLike, knots: KnotsLike, order: int, name: str = "params"
+) -> NDArray[np.intp]:
     """Index ``s`` of the knot span ``[t_s, t_{s+1})`` holding each parameter.
 
     The right end of the range belongs to the last non-empty span.  Knots,
@@ -59,7 +64,13 @@ def find_spans(params, knots, order, name="params"):
     return _find_spans_fast(t, knots, order)
 
 
-def basis_matrix(params, knots, order, derivative=0, name="params"):
+def basis_matrix(
+    params: ArrayLike,
+    knots: KnotsLike,
+    order: int,
+    derivative: int = 0,
+    name: str = "params",
+) -> NDArray[np.float64]:
     r"""Matrix of B-spline basis values (or derivatives) at the parameters.
 
     Entry ``[a, i]`` is :math:`N_{i,k}(t_a)` with ``k = order``; for
@@ -115,7 +126,7 @@ def basis_matrix(params, knots, order, derivative=0, name="params"):
     return _basis_matrix_fast(t, knots, order, derivative)
 
 
-def support(knots, order, i):
+def support(knots: KnotsLike, order: int, i: int) -> tuple[float, float]:
     """Parameter interval where basis function ``i`` can be non-zero, clipped to the range.
 
     ``N_{i,order}`` vanishes outside ``[t_i, t_{i+order}]`` (local support):
@@ -134,7 +145,9 @@ def support(knots, order, i):
     return max(float(t[i]), lo), min(float(t[i + order]), hi)
 
 
-def nonzero_basis(params, knots, order, name="params"):
+def nonzero_basis(
+    params: ArrayLike, knots: KnotsLike, order: int, name: str = "params"
+) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
     r"""Span-local basis values: the ``order`` functions that can be non-zero at each parameter.
 
     On the knot span ``[t_s, t_{s+1})`` only ``N_{s-order+1}, ..., N_s`` can

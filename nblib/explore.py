@@ -7,7 +7,7 @@ that nbval checks the numbers.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
@@ -17,6 +17,18 @@ from .examples import EXAMPLE_ORDERS, paper_example
 from .knots import KNOT_KINDS, greville, knots_of_kind
 from .neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
 from .surface import NBSplineSurface
+
+# names for the annotations only (curve_state and decision_state import curve and decision
+# when they run)
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+
+    from numpy.typing import NDArray
+
+    from .curve import ControlPolygon, NBSplineCurve
+    from .decision import RegionRanking
+    from .knots import KnotKind
+    from .neutrosophic import MembershipName
 
 __all__ = [
     "EXPLORER_MEMBERSHIPS",
@@ -37,7 +49,7 @@ EXPLORER_MEMBERSHIPS = (*MEMBERSHIP_NAMES, "all")
 _MAX_DRAWN = 100_000  # parameters drawn along one direction at most
 
 
-def _net(net):
+def _net(net: ControlNet | None) -> ControlNet:
     """The default net, or ``net`` if it is a ControlNet."""
     net = paper_example() if net is None else net
     if not isinstance(net, ControlNet):
@@ -45,7 +57,7 @@ def _net(net):
     return net
 
 
-def _point(i, j, shape):
+def _point(i: int, j: int, shape: tuple[int, int]) -> tuple[int, int]:
     """``(i, j)`` as ints inside a net of ``shape``; a NetIndexError (or TypeError) naming i or j."""
     return _checks.index(i, "i", shape[0]), _checks.index(j, "j", shape[1])
 
@@ -55,17 +67,19 @@ class ExplorerState(Frozen):
     """What the surface explorer shows: the surface, the memberships drawn, the selected point."""
 
     surface: NBSplineSurface
-    memberships: tuple
-    point: tuple
-    influence: tuple
-    knot_kind: str
+    memberships: tuple[str, ...]
+    point: tuple[int, int]
+    influence: tuple[tuple[float, float], tuple[float, float]]
+    knot_kind: KnotKind
 
     @property
-    def net(self):
+    def net(self) -> ControlNet:
+        """The surface's control net."""
         return self.surface.net
 
     @property
-    def text(self):
+    def text(self) -> str:
+        """One line: the memberships, orders and knots, and the selected point with its influence."""
         i, j = self.point
         (u0, u1), (w0, w1) = self.influence
         p = self.net.point(i, j)
@@ -76,19 +90,19 @@ class ExplorerState(Frozen):
             f"u in [{u0:g}, {u1:g}], w in [{w0:g}, {w1:g}]."
         )
 
-    def __str__(self):
+    def __str__(self) -> str:
         return self.text
 
 
 def explorer_state(
-    net=None,
-    order_u=EXAMPLE_ORDERS["order_u"],
-    order_w=EXAMPLE_ORDERS["order_w"],
-    knots="clamped",
-    membership="truth",
-    i=1,
-    j=3,
-):
+    net: ControlNet | None = None,
+    order_u: int = EXAMPLE_ORDERS["order_u"],
+    order_w: int = EXAMPLE_ORDERS["order_w"],
+    knots: str = "clamped",
+    membership: str = "truth",
+    i: int = 1,
+    j: int = 3,
+) -> ExplorerState:
     """The surface explorer's computation, without widgets.
 
     Parameters
@@ -148,7 +162,9 @@ def explorer_state(
     )
 
 
-def edit_membership(net, field, i, j, text):
+def edit_membership(
+    net: ControlNet, field: MembershipName, i: int, j: int, text: str | float
+) -> ControlNet:
     """``net`` with one membership degree replaced by the number typed in ``text``.
 
     Parameters
@@ -201,7 +217,7 @@ def edit_membership(net, field, i, j, text):
     return net.replace(field, i, j, value)
 
 
-def param_grid(surface, n=33):
+def param_grid(surface: NBSplineSurface, n: int = 33) -> list[NDArray[np.float64]]:
     """Equally spaced parameters plus the knots inside the range (so patch edges fall on grid lines).
 
     Examples
@@ -233,17 +249,19 @@ class NurbsState(Frozen):
     """The rational surface with one weight changed, and where the Greville point of ``P_ij`` lands."""
 
     surface: NBSplineSurface
-    point: tuple
+    point: tuple[int, int]
     weight: float
-    greville: tuple
-    values: dict
+    greville: tuple[float, float]
+    values: Mapping[str, float]
 
     @property
-    def net(self):
+    def net(self) -> ControlNet:
+        """The control net (unchanged: only the weight of ``P_ij`` differs)."""
         return self.surface.net
 
     @property
-    def text(self):
+    def text(self) -> str:
+        """One line: the weight, where the Greville point lands and the memberships there."""
         i, j = self.point
         v = self.values
         return (
@@ -253,7 +271,14 @@ class NurbsState(Frozen):
         )
 
 
-def nurbs_state(net=None, order_u=4, order_w=3, i=1, j=1, weight=4.0):
+def nurbs_state(
+    net: ControlNet | None = None,
+    order_u: int = 4,
+    order_w: int = 3,
+    i: int = 1,
+    j: int = 1,
+    weight: float = 4.0,
+) -> NurbsState:
     """The NURBS surface whose weights are all 1 except ``h_ij = weight`` (notebook 14's explorer).
 
     Parameters
@@ -304,19 +329,14 @@ def nurbs_state(net=None, order_u=4, order_w=3, i=1, j=1, weight=4.0):
 
 
 # --------------------------------------------------------------------------- notebook 15: decisions
-# the ranking's type only; decision_state imports nblib.decision when it runs
-if TYPE_CHECKING:
-    from .decision import RegionRanking
-
-
 @frozen(eq=False)
 class DecisionState(Frozen):
     """A surface after editing the indeterminacy of one control point, and its region ranking."""
 
     surface: NBSplineSurface
-    point: tuple
+    point: tuple[int, int]
     ranking: RegionRanking
-    key: str
+    key: Literal["score", "accuracy"]
 
     @property
     def net(self) -> ControlNet:
@@ -417,14 +437,14 @@ class CurveState(Frozen):
     and ``values`` is a read-only mapping.
     """
 
-    polygon: object
+    polygon: ControlPolygon
     order: int
-    knot_kind: str
-    knots: tuple
-    t: np.ndarray
-    N: np.ndarray
-    values: dict
-    greville: np.ndarray
+    knot_kind: KnotKind
+    knots: tuple[float, ...]
+    t: NDArray[np.float64]
+    N: NDArray[np.float64]
+    values: Mapping[str, NDArray[np.float64]]
+    greville: NDArray[np.float64]
 
     @property
     def degree(self) -> int:
@@ -464,7 +484,10 @@ class CurveState(Frozen):
 
 
 def curve_state(
-    polygon: object, order: int = 3, knots: str = "clamped", n: int = 201
+    polygon: ControlPolygon | NBSplineCurve,
+    order: int = 3,
+    knots: str = "clamped",
+    n: int = 201,
 ) -> CurveState:
     """Evaluate a neutrosophic B-spline curve for the curve editor (``C_f(t) = sum_i N_i,order(t) P^f_i``).
 

@@ -40,7 +40,6 @@ from ..neutrosophic import FIELDS, MEMBERSHIP_NAMES, ControlNet
 from ..surface import NBSplineSurface
 
 if TYPE_CHECKING:
-    from ..curve import ControlPolygon
     from ..explore import CurveState, ExplorerState
     from ..knots import KnotsLike
     from ..triples import TripleReport
@@ -965,9 +964,7 @@ def plot_curve_state(
         fig.add_subplot(grid[0, 1]),
         fig.add_subplot(grid[1, 1]),
     )
-    poly: ControlPolygon = cast(
-        Any, state.polygon
-    )  # CurveState.polygon is typed object
+    poly = state.polygon
     v, t = state.values, state.t
     plane.plot(poly.x, poly.y, color=style.NET_COLOR, lw=1.2)
     plane.plot(poly.x, poly.y, "o", color="0.2", ms=7, mec="white")

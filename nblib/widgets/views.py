@@ -92,6 +92,7 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
     from numpy.typing import ArrayLike
 
+    from ..explore import CurveState
     from ..neutrosophic import ControlNet
     from ..surface import NBSplineSurface, SurfaceGrid
     from ..triples import TripleReport
@@ -1063,7 +1064,9 @@ class CurveView:
     the moved shape); :meth:`on_move` registers what to do then.
     """
 
-    def __init__(self, n_ctrl, height=560, memberships=True):
+    def __init__(
+        self, n_ctrl: int, height: int = 560, memberships: bool = True
+    ) -> None:
         import plotly.graph_objects as go
         from plotly.subplots import make_subplots
 
@@ -1202,11 +1205,12 @@ class CurveView:
         self.figure._config = dict(VIEW_CONFIG, edits={"shapePosition": True})
         self.figure.add_class("nblib-plot")
         self.figure.add_class("nblib-view2d")
-        self.state = None
-        self.selected = None
+        self.state: CurveState | None = None
+        self.selected: int | None = None
         self._busy = False
-        self._callbacks = []
-        self._sent = {}  # trace index -> {"x": array, "y": array} as last sent to the browser
+        self._callbacks: list[Callable[[str, int, float, float], object]] = []
+        # trace index -> {"x": array, "y": array} as last sent to the browser
+        self._sent: dict[int, dict[str, np.ndarray]] = {}
         self.figure.layout.on_change(self._shapes_changed, "shapes")
 
     HANDLE_PX = 8
@@ -1237,7 +1241,7 @@ class CurveView:
         margin = max(0.06, need)
         return (-margin, 1.0 + margin)
 
-    def t_range(self, state) -> tuple[float, float]:
+    def t_range(self, state: CurveState) -> tuple[float, float]:
         """The parameter axis of the membership and basis panels for ``state`` (a ``CurveState``).
 
         ``state.shown_range`` (the parameter range and every Greville
@@ -1248,7 +1252,7 @@ class CurveView:
         pad = self.T_MARGIN * (hi - lo)
         return (lo - pad, hi + pad)
 
-    def anchors(self, state) -> list[tuple[float, float]]:
+    def anchors(self, state: CurveState) -> list[tuple[float, float]]:
         """Where each handle of ``state`` belongs, in the order of ``layout.shapes``: ``(x, y)`` in data units.
 
         A plane handle at its control point ``(x_i, y_i)``; a membership
@@ -1264,7 +1268,7 @@ class CurveView:
                 out += [(float(g[i]), float(v[i])) for i in range(self.n_ctrl)]
         return out
 
-    def _handles(self, state):
+    def _handles(self, state: CurveState) -> list[dict[str, Any]]:
         at = self.anchors(state)
         shapes = [_handle("x", "y", *at[i], "#333333") for i in range(self.n_ctrl)]
         if self.memberships:
@@ -1275,12 +1279,12 @@ class CurveView:
                 ]
         return shapes
 
-    def _traces(self, state):
+    def _traces(self, state: CurveState) -> dict[int, tuple[ArrayLike, ArrayLike]]:
         """``{trace index: (x, y)}`` of everything drawn for ``state``."""
         poly, v, t, n = state.polygon, state.values, state.t, self.n_ctrl
         nan = np.full(1, np.nan)
         g = state.greville
-        out = {
+        out: dict[int, tuple[ArrayLike, ArrayLike]] = {
             0: (poly.x, poly.y),
             1: (v["x"], v["y"]),
             2: (
@@ -1300,7 +1304,7 @@ class CurveView:
         out[7 + n] = ([lo, lo, np.nan, hi, hi], [a, b, np.nan, a, b])
         return out
 
-    def draw(self, state, selected: int | None = None) -> None:
+    def draw(self, state: CurveState, selected: int | None = None) -> None:
         """Show ``state`` (a :class:`nblib.explore.CurveState`): what changed, in one update.
 
         Only the arrays that differ from what the browser holds are sent
@@ -1345,11 +1349,11 @@ class CurveView:
         finally:
             self._busy = False
 
-    def on_move(self, callback) -> None:
+    def on_move(self, callback: Callable[[str, int, float, float], object]) -> None:
         """``callback(kind, i, x, y)`` after a handle is dragged (``kind``: ``"point"`` or a membership)."""
         self._callbacks.append(callback)
 
-    def _shown_anchors(self):
+    def _shown_anchors(self) -> list[tuple[float | None, float | None]]:
         """``(xanchor, yanchor)`` of every shape as the figure holds them (the browser's drags included).
 
         Read from the figure's own layout dictionary: plotly's property
@@ -1359,7 +1363,7 @@ class CurveView:
             for shape in self.figure._layout.get("shapes", ())
         ]
 
-    def _shapes_changed(self, layout, shapes):
+    def _shapes_changed(self, layout: Any, shapes: Any) -> None:
         if self._busy or self.state is None:
             return
         for k, ((x, y), (want_x, want_y)) in enumerate(
@@ -1389,11 +1393,14 @@ class CurveView:
 
         from ..plot import plot_curve_state
 
+        state = self.state
+        if state is None:  # nothing drawn yet: the refusal plot_curve_state gives
+            raise TypeError("state = None (NoneType); expected a CurveState")
         fig = Figure(figsize=(11, 4.8))
         _, mem, bas = plot_curve_state(
-            self.state, fig=fig, selected=self.selected, memberships=self.memberships
+            state, fig=fig, selected=self.selected, memberships=self.memberships
         )
-        t_range = self.t_range(self.state)
+        t_range = self.t_range(state)
         mem.set(xlim=t_range, ylim=self.value_range())
         bas.set(xlim=t_range)
         return figure_png(fig, dpi=dpi)

@@ -26,16 +26,12 @@ import typing
 from collections import Counter
 from collections.abc import Iterator
 
-# Modules whose annotations other engineers are writing at the same time (issue 18).
+# Modules whose annotations are still being written (issue 18).
 # Each entry leaves that module's callables unchecked; remove it when its annotations land.
-NOT_YET_ANNOTATED: set[str] = {
-    # landed in 4df0111 (01:16 UTC): nblib.surface, nblib.fit, nblib._kernels, nblib._spline
-    "nblib.basis",
-    "nblib.explore",
-    # landed by 02:16 UTC: every other module of nblib.widgets
-    "nblib.widgets.views",
-    "nblib._outdir",  # moved from tools/ (the CLI engineer)
-}
+# Empty since every module is annotated: nblib.surface, nblib.fit, nblib._kernels and
+# nblib._spline in 4df0111, the other modules of nblib.widgets by 02:16 UTC, then
+# nblib.basis, nblib.explore, nblib.widgets.views (CurveView) and nblib._outdir.
+NOT_YET_ANNOTATED: set[str] = set()
 
 API_PACKAGES = ("nblib", "nblib.plot", "nblib.widgets")
 METHODS = ("__init__", "__call__")  # the dunders that are part of a class's interface
