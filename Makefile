@@ -103,7 +103,9 @@ book-instructor: venv-book
 handout: venv-book
 	$(PY) tools/build_book.py --pdf $(CHAPTER) --out handouts
 
-bench: venv-test
+# an existing test venv is used as it is (its stamp is older than the requirements after nearly any
+# edit, and a reinstall with npm's MathJax step is not what a benchmark wants); none: the unit venv
+bench: $(if $(wildcard $(VENV)/.stamp-test $(VENV)/.stamp-unit),,venv-unit)
 	$(PY) benchmarks/run.py
 
 clean:
