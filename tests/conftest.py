@@ -237,6 +237,17 @@ def F(num, den=1):
     return Fraction(num, den)
 
 
+def case_id(value):
+    """A parametrize id that is the same in every process: ``repr`` without memory addresses.
+
+    pytest-xdist refuses a run whose workers collected different ids, and the repr of a plain
+    object, a generator or a class instance names its address (``<object object at 0x7f...>``).
+    """
+    import re
+
+    return re.sub(r" at 0x[0-9a-fA-F]+", "", repr(value))
+
+
 # -- the repository's tools --------------------------------------------------
 REPO = __import__("pathlib").Path(__file__).resolve().parents[1]
 

@@ -22,7 +22,7 @@ from types import MappingProxyType
 import numpy as np
 import pytest
 import sympy
-from conftest import refused
+from conftest import case_id, refused
 
 from nblib import _checks
 from nblib._checks import NetIndexError
@@ -107,13 +107,13 @@ INTEGER = [
 
 
 # -- integer ------------------------------------------------------------------------
-@pytest.mark.parametrize("value", INTEGER, ids=repr)
+@pytest.mark.parametrize("value", INTEGER, ids=case_id)
 def test_integer_accepts_integral_values_as_int(value):
     out = _checks.integer(value, "order")
     assert out == 3 and type(out) is int
 
 
-@pytest.mark.parametrize("value", [True, False, np.True_, np.False_], ids=repr)
+@pytest.mark.parametrize("value", [True, False, np.True_, np.False_], ids=case_id)
 def test_integer_refuses_bools(value):
     refused(
         lambda: _checks.integer(value, "order"),
@@ -122,7 +122,7 @@ def test_integer_refuses_bools(value):
     )
 
 
-@pytest.mark.parametrize("value, kind", NOT_INTEGER, ids=repr)
+@pytest.mark.parametrize("value, kind", NOT_INTEGER, ids=case_id)
 def test_integer_refuses_what_is_not_integral(value, kind):
     refused(
         lambda: _checks.integer(value, "order"),
@@ -147,14 +147,14 @@ def test_integer_bounds_are_inclusive_and_named():
 
 # -- index --------------------------------------------------------------------------
 @pytest.mark.parametrize(
-    "value", [0, 3, np.int64(1), np.uint8(2), sympy.Integer(3)], ids=repr
+    "value", [0, 3, np.int64(1), np.uint8(2), sympy.Integer(3)], ids=case_id
 )
 def test_index_accepts_integers_in_range(value):
     out = _checks.index(value, "i", 4)
     assert out == int(value) and type(out) is int
 
 
-@pytest.mark.parametrize("value", [True, False, np.True_], ids=repr)
+@pytest.mark.parametrize("value", [True, False, np.True_], ids=case_id)
 def test_index_refuses_bools(value):
     refused(
         lambda: _checks.index(value, "i", 4),
@@ -163,7 +163,7 @@ def test_index_refuses_bools(value):
     )
 
 
-@pytest.mark.parametrize("value, kind", [*NOT_INTEGER, (1.5, "(float)")], ids=repr)
+@pytest.mark.parametrize("value, kind", [*NOT_INTEGER, (1.5, "(float)")], ids=case_id)
 def test_index_refuses_what_is_not_integral(value, kind):
     refused(
         lambda: _checks.index(value, "j", 4),
@@ -188,7 +188,7 @@ def test_index_outside_the_range_is_a_net_index_error(value):
 
 
 # -- real / membership / positive ------------------------------------------------------
-@pytest.mark.parametrize("value, expected", REAL, ids=repr)
+@pytest.mark.parametrize("value, expected", REAL, ids=case_id)
 def test_real_accepts_every_real_type_as_float(value, expected):
     out = _checks.real(value, "u")
     assert out == expected and type(out) is float
@@ -217,7 +217,7 @@ def test_real_refuses_numbers_too_large_for_a_float_without_printing_them(value)
     assert len(message) < 120
 
 
-@pytest.mark.parametrize("value", [NAN, INF, -INF, np.float32("nan")], ids=repr)
+@pytest.mark.parametrize("value", [NAN, INF, -INF, np.float32("nan")], ids=case_id)
 def test_real_refuses_non_finite_values_unless_told(value):
     refused(
         lambda: _checks.real(value, "u"),
@@ -255,7 +255,7 @@ def test_real_bounds_are_inclusive_and_nan_fails_them():
 @pytest.mark.parametrize(
     "value",
     [0, 1, 0.5, Fraction(1, 3), np.float32(1.0), sympy.Rational(1, 2)],
-    ids=repr,
+    ids=case_id,
 )
 def test_membership_accepts_the_unit_interval(value):
     assert _checks.membership(value, "truth") == float(value)
@@ -276,7 +276,7 @@ def test_membership_accepts_the_unit_interval(value):
         (10**400, ValueError, "too large for a float"),
         *[(v, TypeError, "is not a real number") for v, _, _ in NOT_REAL],
     ],
-    ids=repr,
+    ids=case_id,
 )
 def test_membership_refuses_every_category(value, exc, text):
     refused(lambda: _checks.membership(value, "truth"), exc, "truth = ", text)
@@ -390,7 +390,7 @@ def test_reals_names_the_first_entry_that_is_not_a_real_number(value, shown, kin
         (np.array([0.5, -INF]), ValueError, "params[1] = -inf is not finite"),
         ([[0.5]], ValueError, "params must be one-dimensional, got shape (1, 1)"),
     ],
-    ids=repr,
+    ids=case_id,
 )
 def test_reals_refuses_every_category_of_array(values, exc, text):
     refused(lambda: _checks.reals(values, "params"), exc, text)
@@ -473,7 +473,7 @@ def test_memberships_checks_a_float_array_in_place_and_converts_the_rest():
         ("0.5", TypeError, "truth[1, 0] = '0.5' is not a real number"),
         ([0.5], ValueError, "truth is ragged"),
     ],
-    ids=repr,
+    ids=case_id,
 )
 def test_memberships_refuses_every_category_of_entry(entry, exc, text):
     rows = [[0.5, 0.5], [entry, 0.5]]

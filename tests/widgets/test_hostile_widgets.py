@@ -36,7 +36,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
-from conftest import refused  # noqa: E402
+from conftest import case_id, refused  # noqa: E402
 from ipywidgets.widgets import widget as _ipywidget  # noqa: E402
 
 from nblib import NetIndexError, paper_example, style, widgets  # noqa: E402
@@ -540,7 +540,7 @@ NOT_PAIRS = [
 ]
 
 
-@pytest.mark.parametrize("value, exc, text", NOT_PAIRS, ids=repr)
+@pytest.mark.parametrize("value, exc, text", NOT_PAIRS, ids=case_id)
 def test_pairs_refuse_what_is_not_two_values(value, exc, text):
     refused(lambda: _controller._pair(value, "point"), exc, text)
 
