@@ -70,12 +70,13 @@ lab-instructor: venv-teach
 # the test runs write nothing into the checkout (no __pycache__ beside the sources)
 test unit: export PYTHONDONTWRITEBYTECODE = 1
 
-# everything: the doctests, tests/ (all of it, browser included) and every notebook under nbval.
-# Scheduling: one xdist group per file (per chapter for the exercise replays; tests/conftest.py),
-# handed out in the order named here, slowest first, so both workers finish together.
-TEST_PATHS := tests/browser tests/notebooks notebooks nblib tests/core tests/plot tests/widgets tests/project
+# everything: the doctests, tests/ (all of it, browser included) and every notebook under nbval;
+# --dist loadfile keeps a file on one worker (a notebook's cells in one kernel, a browser module's
+# Lab server). Tried: loadgroup with the slow folders first and one group per exercise chapter took
+# 12 min 40 s against 10-11.5 min for this (both workers in the browser at once, beside the load test).
+TEST_PATHS := nblib tests notebooks
 test: venv-test
-	$(PY) -m pytest -n 2 --dist loadgroup --no-loadscope-reorder $(TEST_PATHS) $(PYTEST_ARGS)
+	$(PY) -m pytest -n 2 --dist loadfile $(TEST_PATHS) $(PYTEST_ARGS)
 
 # the developer's loop = a plain `pytest` (pyproject's testpaths): core, plot, widgets and project
 # tests and the doctests; no notebook, no browser, no npm

@@ -271,23 +271,3 @@ def load_tool(name):
         del sys.modules[name]
         raise
     return module
-
-
-# -- scheduling --------------------------------------------------------------
-# `make test` runs ``pytest -n 2 --dist loadgroup --no-loadscope-reorder`` with the
-# slowest folders named first (browser, notebooks), so the two workers start on the
-# long units and finish together. Every item is grouped by its file (a notebook under
-# nbval is one kernel run, a browser module shares one Lab server, a module's fixtures
-# stay on one worker) -- except the replays of the exercises, one group per chapter:
-# together they are a third of the run, and as one file they were its long tail.
-_PER_CASE = {"test_check_and_grader_agree_on_every_case"}
-
-
-def pytest_collection_modifyitems(config, items):
-    if not config.pluginmanager.hasplugin("xdist"):
-        return
-    for item in items:
-        group = item.nodeid.split("::", 1)[0]
-        if getattr(item, "originalname", None) in _PER_CASE:
-            group += "::" + item.callspec.id
-        item.add_marker(pytest.mark.xdist_group(group))
