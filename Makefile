@@ -72,8 +72,8 @@ test unit: export PYTHONDONTWRITEBYTECODE = 1
 
 # everything: the doctests, tests/ (all of it, browser included) and every notebook under nbval;
 # --dist loadfile keeps a file on one worker (a notebook's cells in one kernel, a browser module's
-# Lab server). Tried: loadgroup with the slow folders first and one group per exercise chapter took
-# 12 min 40 s against 10-11.5 min for this (both workers in the browser at once, beside the load test).
+# Lab server). Tried: loadgroup with the slow folders first and one group per exercise chapter,
+# 12 min 40 s in a clean clone against 12 min 12 s for this: no gain worth a scheduling hook.
 TEST_PATHS := nblib tests notebooks
 test: venv-test
 	$(PY) -m pytest -n 2 --dist loadfile $(TEST_PATHS) $(PYTEST_ARGS)
