@@ -46,6 +46,7 @@ import os
 import secrets
 import shutil
 import tempfile
+import warnings
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -276,14 +277,27 @@ def replace_dir(
             os.rename(old, out)  # put the earlier output back
             old = None
         if tmp is not None:
-            shutil.rmtree(tmp, ignore_errors=True)
-        for folder in reversed(created):
-            shutil.rmtree(folder, ignore_errors=True)
+            shutil.rmtree(
+                tmp, ignore_errors=True
+            )  # made by mkdtemp above, filled by fill
+        for folder in reversed(
+            created
+        ):  # the parents made above: removed only if still empty
+            try:
+                folder.rmdir()
+            except OSError:
+                pass  # something else was put there meanwhile: it stays
         if isinstance(exc, OSError) and not isinstance(exc, OutDirError):
             raise OutDirError(
                 f"{option} {os.fspath(out)!r}: cannot write: {exc.strerror or exc}"
             ) from None
         raise
     if old is not None:
-        shutil.rmtree(old, ignore_errors=True)
+        # the earlier output, aside: removed only if it still holds exactly what the marker lists
+        try:
+            _check_own(old, tool, option, os.fspath(old))
+        except OutDirError as exc:
+            warnings.warn(f"kept {old}: {exc}", stacklevel=2)
+        else:
+            shutil.rmtree(old, ignore_errors=True)
     return out

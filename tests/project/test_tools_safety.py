@@ -444,3 +444,31 @@ def test_outdir_doctests():
     assert tried >= 5 and failures == 0
     failures, tried = doctest.testmod(build_book, optionflags=doctest.ELLIPSIS)
     assert tried >= 3 and failures == 0
+
+
+def test_a_failed_build_leaves_what_others_put_in_the_folders_it_made(tmp_path):
+    """replace_dir removes a parent folder it made for --out only if that folder is still empty."""
+    out = tmp_path / "new" / "deeper" / "site"
+
+    def fill(tmp):
+        (tmp / "index.html").write_text("half a book")
+        (tmp_path / "new" / "notes.txt").write_text("written by the user meanwhile")
+        raise RuntimeError("the build failed")
+
+    with pytest.raises(RuntimeError, match="the build failed"):
+        outdir.replace_dir(out, "demo", fill)
+    assert (
+        tmp_path / "new" / "notes.txt"
+    ).read_text() == "written by the user meanwhile"
+    assert sorted(p.name for p in (tmp_path / "new").iterdir()) == ["notes.txt"]
+
+
+def test_a_failed_build_removes_the_empty_folders_it_made(tmp_path):
+    out = tmp_path / "new" / "deeper" / "site"
+
+    def fill(tmp):
+        raise RuntimeError("the build failed")
+
+    with pytest.raises(RuntimeError):
+        outdir.replace_dir(out, "demo", fill)
+    assert list(tmp_path.iterdir()) == []
