@@ -593,7 +593,8 @@ def _crossing(
         for mine, theirs in _NEIGHBOURS:
             opposite = (sign[mine] * sign[theirs]) < 0
             t = np.add(size[mine], size[theirs])
-            np.divide(size[mine], t, out=t)
+            # both margins 0 after the quarter scaling (subnormal): the level runs through both points
+            np.divide(size[mine], t, out=t, where=t > 0)
             t[~opposite] = np.inf
             np.minimum(tmin[mine], t, out=tmin[mine])
             del opposite, t
@@ -634,18 +635,26 @@ def _rule(
     flagged = (
         (h == flag_value) if flag_value is not None else np.zeros(h.shape, dtype=bool)
     )
-    # a quarter of the margin (positive on the side that makes the proposition true): no overflow below
+    # the margin's sign from comparisons (exact: a scaled margin of a subnormal height would underflow to 0)
+    above, below = np.greater(h, level), np.less(h, level)
+    if side == "above":
+        above, below = below, above
+    sign = below.view(np.int8) - above.view(np.int8)  # +1 where the proposition holds
+    del above, below
+    # the margin itself, a quarter of it only where level - h could overflow (|values| > 2**1022)
+    quarter = max(abs(float(h.max())), abs(float(h.min())), abs(level)) > 2.0**1022
+    scale = 0.25 if quarter else 1.0
     q = h
     del h
-    np.multiply(q, 0.25, out=q)
+    if quarter:
+        np.multiply(q, scale, out=q)
     if side == "below":
-        np.subtract(0.25 * level, q, out=q)
+        np.subtract(scale * level, q, out=q)
     else:
-        np.subtract(q, 0.25 * level, out=q)
-    sign = np.sign(q).astype(np.int8)
+        np.subtract(q, scale * level, out=q)
     size = np.abs(q, out=q)
     crossing = readonly(_crossing(sign, size, reach))
-    # evidence of the height: min(1, |margin| / scale) = min(1, 4 |q| / scale), scale by side
+    # evidence of the height: min(1, |margin| / scale) = min(1, |q| / scale / (the quarter)), scale by side
     evidence = size
     del size, q
     with np.errstate(over="ignore"):
@@ -654,7 +663,8 @@ def _rule(
         np.logical_not(true_side, out=true_side)
         np.divide(evidence, s_false, out=evidence, where=true_side)
         del true_side
-        np.multiply(evidence, 4.0, out=evidence)
+        if quarter:
+            np.multiply(evidence, 4.0, out=evidence)
     np.minimum(evidence, 1.0, out=evidence)
     evidence[flagged & (sign != 0)] = (
         1.0  # a flag keeps its sign and loses its magnitude

@@ -15,7 +15,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 from conftest import FAST
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
@@ -300,6 +300,9 @@ scale = st.floats(1e-3, 1e4)
     st.sampled_from(["below", "above"]),
     st.sampled_from([None, -1.0, 0.0]),
 )
+# found by hypothesis: a subnormal height lost its sign when the margin was taken a quarter at a time
+@example(np.array([[5e-324]]), 1.0, 1.0, 1.0, 0.0, "below", None)
+@example(np.array([[-5e-324, 5e-324]]), 1.0, 1.0, 0.75, 0.5, "above", 0.0)
 def test_the_rule_agrees_with_a_plain_python_version(h, s1, s2, reach, f, side, flag):
     m = level_memberships(
         h,

@@ -193,8 +193,12 @@ def test_a_true_scale_latitude_next_to_the_pole_with_a_tiny_radius_is_refused():
         ([[-1e308, 1e308]], [[1, 0]], [[0, 1]], [[0, 0]]),
         # 1e308 next to -1 m (a flag): t = 1 / (1 + 1e308) -> c = 1, I = 1 at the flag
         ([[-1.0, 1e308]], [[0, 0]], [[0, 1]], [[1, 0]]),
-        # subnormal heights: the evidence is tiny but not NaN; t = 1/2 between equal magnitudes
-        ([[-5e-324, 5e-324]], [[0, 0]], [[0, 0]], [[1, 1]]),
+        # subnormal heights keep their sign: t = 1/2 between equal magnitudes, so c = 1 - (1/2)/0.5 = 0;
+        # the evidence 5e-324 / 20 rounds to 0
+        ([[-5e-324, 5e-324]], [[0, 0]], [[0, 0]], [[0, 0]]),
+        # the same next to a height over 2**1022 (the margin is then taken a quarter at a time, and
+        # 5e-324 / 4 is 0): t = 0 / (0 + 0) is read as the level through both points, c = 1
+        ([[-5e-324, 5e-324, 1e308]], [[0, 0, 0]], [[0, 0, 1]], [[1, 1, 0]]),
         ([[-1e-300, 1e-300]], [[1e-301 / 2, 0]], [[0, 1e-301 / 2]], [[0, 0]]),
     ],
 )
@@ -210,13 +214,14 @@ def test_extreme_heights_give_finite_memberships(h, truth, falsity, ind):
         np.testing.assert_allclose(v, expected, rtol=1e-9, atol=1e-320, err_msg=name)
 
 
-def test_subnormal_heights_round_to_the_level():
-    # 5e-324 / 4 is 0 in floats: such a point counts as on the level (c = 1, I = 1) -- the
-    # documented quarter margin; 1e-300 keeps its sign, see the case above
+def test_a_subnormal_height_is_land_not_the_coast():
+    # 5e-324 m is above sea level: land beside land, no crossing (I = 0), evidence 5e-324 / 20 = 0
+    # (a margin taken a quarter at a time made it 0, "on the level", with I = 1: hypothesis found it)
     m = sea_memberships([[5e-324, 100.0]])
-    assert (
-        m.indeterminacy[0, 0] == 1.0 and m.truth[0, 0] == 0.0 and m.falsity[0, 0] == 0.0
-    )
+    assert m.indeterminacy[0, 0] == 0.0 and m.truth[0, 0] == 0.0
+    assert m.falsity[0, 0] == 0.0 and m.falsity[0, 1] == 1.0
+    m = level_memberships([[5e-324]], side="below", reach=1.0, flag_indeterminacy=0.0)
+    assert (m.truth[0, 0], m.indeterminacy[0, 0], m.falsity[0, 0]) == (0.0, 0.0, 0.0)
 
 
 @pytest.mark.parametrize(
