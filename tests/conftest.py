@@ -41,6 +41,13 @@ os.environ.setdefault(
 # without importing it here (the core tests import no matplotlib).
 os.environ.setdefault("MPLBACKEND", "Agg")
 
+# CI (CI=true, as .ci/run sets it) draws the same examples on every run: a submission
+# lands or not on its own merits, not on the draw. Every other run draws new ones, and
+# what a draw finds becomes an @example beside the property (see test_geodata.py).
+settings.register_profile("ci", derandomize=True)
+if os.environ.get("CI") == "true":
+    settings.load_profile("ci")
+
 # Property tests stay fast: few examples, no deadline (the machine is shared),
 # no example database written into the working tree.
 FAST = settings(
