@@ -38,6 +38,7 @@ median, the baseline's median over the same run and the ratio.
 
 Usage: ``.venv/bin/python benchmarks/interaction.py [--steps 20] [--json out.json]``
        ``.venv/bin/python benchmarks/interaction.py --all [--steps 6] [--only coast,fit] [--json out.json]``
+       ``.venv/bin/python benchmarks/interaction.py --all --only fit --profile fit.cpuprofile`` (where the page's time goes)
        ``.venv/bin/python benchmarks/interaction.py --kernel [--steps 20] [--only coast,fit]`` (no browser)
 """
 
@@ -240,6 +241,13 @@ ALL_CASES = [
     ("basis", "basis_explorer()", "key", "n_ctrl"),
     ("triple", "triple_checker()", "key", "T (truth)"),
     ("fit", "fit_explorer(fx, fy, ft, 0.2 + 0.1 * fx, 1 - ft)", "key", "net n_u"),
+    # the same with the previous default of 41 grid lines (the choice of 33 rests on this row)
+    (
+        "fit41",
+        "fit_explorer(fx, fy, ft, 0.2 + 0.1 * fx, 1 - ft, n=41)",
+        "key",
+        "net n_u",
+    ),
     (
         "view07",
         "view = MembershipView(fields=('truth',), title='truth surface and the isocurve at fixed u')\n"
@@ -377,6 +385,37 @@ def _all_step(page, mon, case, k, state):
     )
 
 
+def _start_profile(ctx, page):
+    """Chromium's sampling profiler on the page's main thread (CDP), for ``--profile``."""
+    cdp = ctx.new_cdp_session(page)
+    cdp.send("Profiler.enable")
+    cdp.send("Profiler.setSamplingInterval", {"interval": 500})  # microseconds
+    cdp.send("Profiler.start")
+    return cdp
+
+
+def _stop_profile(cdp, path, top=20):
+    """Stop the profiler, write the ``.cpuprofile`` (DevTools opens it), print the top self times."""
+    import collections
+
+    profile = cdp.send("Profiler.stop")["profile"]
+    Path(path).write_text(json.dumps(profile))
+    nodes = {node["id"]: node["callFrame"] for node in profile["nodes"]}
+    self_ms: collections.Counter = collections.Counter()
+    for sample, delta in zip(profile["samples"], profile["timeDeltas"]):
+        frame = nodes[sample]
+        where = frame["url"].rsplit("/", 1)[-1][:40]
+        key = f"{frame['functionName'] or '(anonymous)'} {where}:{frame['lineNumber']}:{frame['columnNumber']}"
+        self_ms[key] += delta / 1000
+    total = sum(self_ms.values())
+    print(
+        f"\nmain-thread profile ({path}): {total:.0f} ms sampled; self time, top {top}"
+    )
+    for key, ms in self_ms.most_common(top):
+        print(f"{ms:8.0f} ms {100 * ms / total:5.1f} %  {key}")
+    return {key: round(ms, 1) for key, ms in self_ms.most_common(top)}
+
+
 def main_all(args):
     import e2e_harness as H
     import nbformat
@@ -452,6 +491,7 @@ def main_all(args):
                 )
             state = {"index": {n: k for k, n in enumerate(names) if n}}
             baseline = ALL_CASES[0]
+            cdp = _start_profile(ctx, page) if args.profile else None
             for k in range(args.steps):
                 for case in ALL_CASES[1:]:
                     if args.only and case[0] not in args.only:
@@ -468,6 +508,8 @@ def main_all(args):
                     base_times.setdefault(case[0], []).append(
                         _all_step(page, mon, baseline, k, state)
                     )
+            if cdp is not None:
+                results["profile"] = _stop_profile(cdp, args.profile)
             problems = mon.problems()
             page.screenshot(path=str(base / "all.png"), full_page=True)
             ctx.close()
@@ -633,6 +675,12 @@ def main():
         "--kernel",
         action="store_true",
         help="no browser: the kernel side of each explorer's change, against the PNG path",
+    )
+    ap.add_argument(
+        "--profile",
+        metavar="OUT.cpuprofile",
+        help="with --all: profile the page's main thread over the steps (Chromium's sampling "
+        "profiler), print the top self times and write the profile for DevTools",
     )
     args = ap.parse_args()
     if args.kernel:

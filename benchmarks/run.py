@@ -1249,6 +1249,7 @@ class Report:
             "curve": "0.5-2.2 s",
             "view07": "3.3 s",
             "bump": "3.1 s",
+            "fit": "351 ms (41 grid lines; the issue: 1,441 ms)",
         }
         try:  # the explorers interaction.py --all times (a failed one has no row in its JSON)
             expected = [c[0] for c in _bench_module("interaction").ALL_CASES[1:]]
@@ -1257,7 +1258,7 @@ class Report:
         timed = {r["explorer"] for r in it["data"]["rows"]}
         for name in expected:
             if name not in timed:
-                rerun = name in ("view07", "bump")
+                rerun = name in ("view07", "bump", "fit41")
                 self.goal(
                     f"{name}: control -> painted frame",
                     "no number in issue 20" if rerun else "<= 300 ms",
@@ -1283,6 +1284,15 @@ class Report:
                     f"{r['ratio']:.2f}x",
                     r["ratio"] <= 0.5,
                     it["load"],
+                )
+            elif name == "fit41":
+                self.goal(
+                    "fit explorer at its previous 41 grid lines (the comparison for 33)",
+                    "none: a comparison",
+                    f"{med:.0f} ms (n={r['n']}), {r['ratio']:.2f}x the PNG path",
+                    None,
+                    it["load"],
+                    "351 ms (the 'fit' row of the last run)",
                 )
             elif name in ("view07", "bump"):
                 self.goal(

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import html
+from typing import Any
 
 import ipywidgets as widgets
+import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _checks
@@ -34,7 +36,7 @@ def fit_explorer(
     aspect: float = 0.6,
     n_range: tuple[int, int] = (4, 40),
     smoothing_range: tuple[float, float] = (1e-10, 1e-2),
-    n: int = 41,
+    n: int | None = None,
 ) -> LiveBox:
     """Net size and smoothing of a least-squares fit (notebook 12), with the fitted surfaces live in 3-D.
 
@@ -63,8 +65,12 @@ def fit_explorer(
         Slider range of ``n_u``, ``1 <= n_range[0] <= n_range[1]``.
     smoothing_range : (float, float)
         Slider range of the smoothing: finite, ``0 < lo < hi`` (the slider is logarithmic).
-    n : int
-        Grid lines per direction of the drawn surfaces, ``2 <= n <= 2000``.
+    n : int or None
+        Grid lines per direction of the drawn surfaces, ``2 <= n <= 2000``;
+        ``None`` (the default): 33, or one more than the net's knot spans in
+        a direction where it has more than 32, so every span is drawn.  (41
+        lines cost the browser half as much again per change as 33 under
+        software WebGL, ``benchmarks/interaction.py``.)
 
     Every argument is checked before anything is built (the data, the
     order and the first net by the first fit).
@@ -101,7 +107,7 @@ def fit_explorer(
     if smoothing:
         _inside(smoothing, smoothing_range, "smoothing", "smoothing_range")
     aspect = _checks.positive(aspect, "aspect")
-    n = _count(n, "n")
+    n = None if n is None else _count(n, "n")
     data = (x, y, truth, indeterminacy, falsity)
 
     def fit_for(n_u, value):
@@ -157,7 +163,7 @@ def fit_explorer(
         return first["fit"]
 
     def render(s):
-        grid = s.evaluate(*s.params(n))
+        grid = s.evaluate(*s.params(*((n, n) if n else _lines(s))))
         # one batch: surfaces, nets and title reach the browser as one update, one redraw (the title set
         # after the batch was a second message and a second full redraw of the three WebGL surfaces)
         with view.batch():
@@ -172,3 +178,15 @@ def fit_explorer(
     )
     ctl.start()
     return box
+
+
+def _lines(surface: Any) -> tuple[int, int]:
+    """Grid lines per direction for a fitted surface: 33, or its knot spans + 1 where it has more."""
+    spans = [
+        len(np.unique(knots[order - 1 : len(knots) - order + 1])) - 1
+        for knots, order in (
+            (surface.knots_u, surface.order_u),
+            (surface.knots_w, surface.order_w),
+        )
+    ]
+    return max(33, spans[0] + 1), max(33, spans[1] + 1)

@@ -297,6 +297,22 @@ def test_fit_explorer_refits_in_the_same_view():
     assert box.state.smoothing == 0.0 and box.message.value == ""
 
 
+def test_fit_explorer_draws_every_knot_span():
+    # 33 grid lines, or one more than the knot spans where a net has more than 32: a cubic net of
+    # n_u = 40 has 40 - 4 + 1 = 37 spans in u (38 lines) and, n_w = round(0.6 * 40) = 24, 21 in w (33)
+    rng = np.random.default_rng(2)
+    px, py = rng.uniform(0, 1, 3000), rng.uniform(0, 1, 3000)
+    data = (px, py, 0.5 + 0.3 * px, 0.2 + 0 * px, 0.4 - 0.2 * py)
+    box = widgets.fit_explorer(*data, n_u=16, smoothing=1e-4)
+    assert box.view.layer("truth surface").z.shape == (33, 33)
+    box.controls["n_u"].value = 40
+    assert box.message.value == "" and box.state.net.shape == (40, 24)
+    assert box.view.layer("truth surface").z.shape == (38, 33)
+    assert widgets.fit_explorer(*data, n_u=16, n=9).view.layer(
+        "truth surface"
+    ).z.shape == (9, 9)
+
+
 # -- curve editor (notebook 05) ------------------------------------------------------------
 def test_curve_editor_local_control_and_end_interpolation():
     box = widgets.curve_editor(
