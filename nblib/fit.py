@@ -63,6 +63,7 @@ import time
 from collections.abc import Callable
 from contextlib import contextmanager
 from dataclasses import KW_ONLY
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -513,17 +514,30 @@ def _small_dense_blas():
     scipy's BLAS is a library of its own: it is loaded first, since the limit
     applies only to libraries already loaded.
     """
-    try:
-        from threadpoolctl import threadpool_limits
-    except ImportError:
+    controller = _blas_controller()
+    if controller is None:
         yield
         return
+    with controller.limit(limits=1, user_api="blas"):
+        yield
+
+
+@lru_cache(maxsize=1)
+def _blas_controller() -> Any:
+    """threadpoolctl's view of the loaded BLAS libraries, found once (``None`` without threadpoolctl).
+
+    Finding them walks the process's loaded libraries: 5 ms, which
+    ``threadpool_limits`` paid on every fit (a fit explorer step takes tens of ms).
+    """
+    try:
+        from threadpoolctl import ThreadpoolController
+    except ImportError:
+        return None
     try:
         import scipy.linalg  # noqa: F401
     except ImportError:
         pass
-    with threadpool_limits(limits=1, user_api="blas"):
-        yield
+    return ThreadpoolController()
 
 
 def _banded_rss(gram, R, rhs, zz, candidates, width=None):

@@ -319,7 +319,8 @@ class Layer:
                 x=self.x,
                 y=self.y,
                 z=self.z,
-                surfacecolor=np.zeros_like(self.z),
+                # one colour: coloured by z on a scale that is c at both ends (a surfacecolor of
+                # zeros looked the same and cost plotly a fourth array to send and refine per update)
                 colorscale=[[0, c], [1, c]],
                 cmin=0,
                 cmax=1,
@@ -506,8 +507,6 @@ class MembershipView:
             return  # nothing to send
         layer.x, layer.y, layer.z = new
         trace = self.figure.data[self.layers.index(layer)]
-        if layer.kind == "surface" and not layer.cmap and "z" in changed:
-            changed["surfacecolor"] = np.zeros_like(layer.z)  # one colour (cmap: by z)
         trace.update(**changed)
 
     def batch(self) -> AbstractContextManager[Any]:
