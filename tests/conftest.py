@@ -50,14 +50,16 @@ if os.environ.get("CI") == "true":
 
 # Property tests stay fast: few examples, no deadline (the machine is shared),
 # no example database written into the working tree.
+# NBLIB_PROPERTY_EXAMPLES=2000 make unit: a thorough hunt (every property, that many examples)
+_EXAMPLES = int(os.environ.get("NBLIB_PROPERTY_EXAMPLES", "50"))
 FAST = settings(
-    max_examples=50,
+    max_examples=_EXAMPLES,
     deadline=None,
     database=None,
     suppress_health_check=[HealthCheck.too_slow],
 )
 # for the properties whose single example is costly (surfaces, explicit loops)
-SURFACE = settings(FAST, max_examples=30)
+SURFACE = settings(FAST, max_examples=max(30, _EXAMPLES * 3 // 5))
 FIELDS = ("x", "y", "truth", "indeterminacy", "falsity")
 MEMBERSHIPS = ("truth", "indeterminacy", "falsity")
 
