@@ -430,6 +430,13 @@ class PageMonitor:
 # ----------------------------------------------------------------------------- notebook pages
 # What the open notebook shows: kernel status, code cells not yet run, error outputs (those of
 # cells tagged raises-exception apart), stderr outputs.
+# FNV-1a of a string with its length, for the pictures' and plots' fingerprints: computed in the page,
+# so a poll returns a few bytes instead of the PNG data URLs (hundreds of kB per poll, 20 polls a second)
+FNV_JS = (
+    "const fnv = (s) => { let h = 2166136261; for (let i = 0; i < s.length; i++) { h ^= s.charCodeAt(i);"
+    " h = Math.imul(h, 16777619) >>> 0; } return h.toString(16) + ':' + s.length; };"
+)
+
 NOTEBOOK_STATE_JS = """() => {
   const w = window.jupyterapp && window.jupyterapp.shell.currentWidget;
   if (!w || !w.content || !w.sessionContext) return null;

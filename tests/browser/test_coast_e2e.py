@@ -25,7 +25,7 @@ import re
 import time
 
 import pytest
-from e2e_harness import NOTEBOOK_STATE_JS, e2e, open_and_run_all  # noqa: F401  (e2e: the fixture)
+from e2e_harness import FNV_JS, NOTEBOOK_STATE_JS, e2e, open_and_run_all  # noqa: F401  (e2e: the fixture)
 
 pytestmark = pytest.mark.browser
 
@@ -33,12 +33,17 @@ NOTEBOOK = "13-real-data-the-salish-sea.ipynb"
 BOX = ".nblib-coast"
 QUIET_S = 0.6
 
-_PICTURE_JS = """(box) => {
+_PICTURE_JS = (
+    """(box) => {
+  """
+    + FNV_JS
+    + """
   const imgs = [...box.querySelectorAll('.nblib-plot img')];
   if (!imgs.length) return null;
   if (imgs.some(i => !i.complete || !i.naturalWidth)) return null;
-  return imgs.map(i => i.src).join('|');
+  return imgs.map(i => fnv(i.src)).join('|');
 }"""
+)
 
 
 class Coast:

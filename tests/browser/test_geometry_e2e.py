@@ -42,7 +42,7 @@ from math import comb
 import nbformat
 import numpy as np
 import pytest
-from e2e_harness import NOTEBOOK_STATE_JS, e2e, open_and_run_all  # noqa: F401  (e2e: the fixture; a conftest.py here would clash with tests/conftest.py)
+from e2e_harness import FNV_JS, NOTEBOOK_STATE_JS, e2e, open_and_run_all  # noqa: F401  (e2e: the fixture; a conftest.py here would clash with tests/conftest.py)
 
 pytestmark = pytest.mark.browser
 
@@ -66,11 +66,16 @@ _SLIDER_JS = """(h) => {
   return (r ? r.textContent.trim() : '') + ' @' + h.getAttribute('aria-valuenow');
 }"""
 
-_IMG_JS = """(box) => {
+_IMG_JS = (
+    """(box) => {
+  """
+    + FNV_JS
+    + """
   const imgs = [...box.querySelectorAll('.widget-output img')];
   if (!imgs.length || imgs.some(i => !i.complete || !i.naturalWidth)) return null;
-  return imgs.map(i => i.src).join('|');
+  return imgs.map(i => fnv(i.src)).join('|');
 }"""
+)
 
 
 def _digest(value) -> str:

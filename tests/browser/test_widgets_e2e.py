@@ -46,7 +46,7 @@ import time
 from dataclasses import dataclass
 
 import pytest
-from e2e_harness import NOTEBOOK_STATE_JS, e2e, open_and_run_all  # noqa: F401  (e2e: the fixture; a conftest.py here would clash with tests/conftest.py)
+from e2e_harness import FNV_JS, NOTEBOOK_STATE_JS, e2e, open_and_run_all  # noqa: F401  (e2e: the fixture; a conftest.py here would clash with tests/conftest.py)
 
 pytestmark = pytest.mark.browser
 
@@ -271,16 +271,19 @@ CASES = [
 
 
 # --------------------------------------------------------------------------- page helpers
-_FINGERPRINT_JS = """(root) => {
+_FINGERPRINT_JS = (
+    """(root) => {
   const plots = root.matches('.nblib-plot') ? [root] : [...root.querySelectorAll('.nblib-plot')];
   if (!plots.length) return {missing: true};
   const parts = [];
-  const hash = (s) => { let h = 2166136261; for (let i = 0; i < s.length; i++) { h ^= s.charCodeAt(i);
-                          h = Math.imul(h, 16777619) >>> 0; } return h.toString(16) + ':' + s.length; };
+  """
+    + FNV_JS
+    + """
+  const hash = fnv;
   for (const p of plots) {
     for (const img of p.querySelectorAll('img')) {
       if (!img.complete || !img.naturalWidth) return {loading: true};
-      parts.push(img.src);
+      parts.push(hash(img.src));
     }
     // a live plotly view: its data, visibility, title and handles (a WebGL canvas cannot be read)
     const gds = p.matches('.js-plotly-plot') ? [p] : [...p.querySelectorAll('.js-plotly-plot')];
@@ -291,11 +294,12 @@ _FINGERPRINT_JS = """(root) => {
                       + JSON.stringify((gd.layout.shapes || []).map(s => [s.xanchor, s.yanchor]))));
     }
     for (const c of p.querySelectorAll('canvas')) {
-      if (c.width && !c.closest('.js-plotly-plot')) parts.push(c.toDataURL());
+      if (c.width && !c.closest('.js-plotly-plot')) parts.push(hash(c.toDataURL()));
     }
   }
   return parts.length ? {data: parts.join('|')} : {empty: true};
 }"""
+)
 
 _CAMERA_JS = """(gd) => { const c = gd._fullLayout && gd._fullLayout.scene && gd._fullLayout.scene.camera;
   return c ? {x: c.eye.x, y: c.eye.y, z: c.eye.z} : null; }"""
