@@ -732,7 +732,7 @@ _KKT_TOL = 1e-12  # gradient tolerance, relative to max_i (sum_j |H_ij| + |b_i|)
 _SNAP = 1e-12  # a free value this close to a bound is rounding: it is put on the bound
 
 
-def _bounded_solve(H, b, L=None, start=None, width=None):
+def _bounded_solve(H, b, L=None, start=None, width=None, method="auto"):
     r"""Minimise ``0.5 c^T H c - b^T c`` subject to ``0 <= c <= 1`` (``H`` symmetric positive definite).
 
     The same problem as the bounded least squares ``min ||L^T c - L^{-1} b||^2``
@@ -741,7 +741,8 @@ def _bounded_solve(H, b, L=None, start=None, width=None):
     KKT certificate; without one (it has not happened on the benchmark or test
     problems) by scipy's bounded-variable least squares,
     ``scipy.optimize.lsq_linear(method="bvls")`` (Stark & Parker 1995), on the
-    Cholesky factor ``L`` (computed here if not given).
+    Cholesky factor ``L`` (computed here if not given).  ``method="bvls"``
+    goes to bvls at once (the fallback, as the tests exercise it).
 
     Chosen on ``benchmarks/fit_bench.py`` (CPU time, one BLAS thread; the
     three memberships' bounded solves on the same normal equations, as a
@@ -764,7 +765,9 @@ def _bounded_solve(H, b, L=None, start=None, width=None):
     band was used: banded Cholesky of ``H`` and of the free blocks, banded
     ``H c``, and GCV's eigenvalues in one generalized LAPACK call).
     """
-    c = _active_set_solve(H, b, start, width=width)
+    if method not in ("auto", "bvls"):
+        raise ValueError(f"method = {method!r}; expected 'auto' or 'bvls'")
+    c = _active_set_solve(H, b, start, width=width) if method == "auto" else None
     if c is not None:
         return c
     from scipy.optimize import lsq_linear
@@ -879,7 +882,7 @@ def _generalized_eigenvalues(R, gram):
     return np.maximum(s, 0.0)
 
 
-def _gcv(gram, rhs, zz, R, n, candidates, width=None):
+def _gcv(gram, rhs, zz, R, n, candidates, width=None, banded=True):
     """GCV scores of the unconstrained smoother for every candidate smoothing value.
 
     When ``G`` is positive definite this uses the Demmler-Reinsch basis: with
@@ -891,11 +894,12 @@ def _gcv(gram, rhs, zz, R, n, candidates, width=None):
     ``R v = s G v`` in one LAPACK call (:func:`_generalized_eigenvalues`), and
     ``RSS / N = zz - c^T rhs - lambda c^T R c`` comes from the banded Cholesky
     factor of ``G + lambda R`` (``c`` its solution), which both matrices' band
-    structure makes cheap.  Otherwise (data gaps: ``G`` singular) every
-    candidate is factorised separately.
+    structure makes cheap.  Otherwise (no scipy, or ``banded=False``: the
+    path the tests compare) with numpy's Cholesky factor and eigenvectors;
+    with data gaps (``G`` singular) every candidate is factorised separately.
     """
     candidates = np.asarray(candidates, dtype=np.float64)
-    rss = _banded_rss(gram, R, rhs, zz, candidates, width)
+    rss = _banded_rss(gram, R, rhs, zz, candidates, width) if banded else None
     s = None if rss is None else _generalized_eigenvalues(R, gram)
     if s is not None:
         d = 1.0 / (1.0 + candidates[:, None] * s[None, :])

@@ -530,15 +530,12 @@ def gcv_by_definition(A, R, Z, candidates):
     return scores
 
 
-@pytest.mark.parametrize("banded", [True, False])
-def test_gcv_scores_match_their_definition(banded, monkeypatch):
+def test_gcv_scores_match_their_definition():
     # the positive definite path (Demmler-Reinsch eigenvalues; RSS from banded Cholesky
-    # factors, or from the eigenvectors when that path is switched off) against the
+    # factors, and from the eigenvectors on the path without the band) against the
     # definition on the dense design matrix (independent Cox-de Boor path)
-    import nblib.fit as fit_module
+    from nblib.fit import _gcv
 
-    if not banded:
-        monkeypatch.setattr(fit_module, "_banded_rss", lambda *args: None)
     x, y = scatter(1200, ((0.0, 1.0), (0.0, 1.0)), seed=12)
     rng = np.random.default_rng(12)
     t = np.clip(
@@ -562,9 +559,15 @@ def test_gcv_scores_match_their_definition(banded, monkeypatch):
         "ai,aj->aij", basis_matrix(x, s.knots_u, 4), basis_matrix(y, s.knots_w, 4)
     ).reshape(n, -1)
     R = roughness_matrix(s.knots_u, 4, s.knots_w, 4, "curvature")
-    expected = gcv_by_definition(A, R, np.stack([t, i, f], axis=1), candidates)
+    Z = np.stack([t, i, f], axis=1)
+    expected = gcv_by_definition(A, R, Z, candidates)
     np.testing.assert_allclose(s.gcv.scores, expected, rtol=1e-9)
     assert s.smoothing == candidates[int(np.argmin(expected))]
+    # the same normal equations, built here from the dense design, through the path without the band
+    eigen = _gcv(
+        A.T @ A / n, A.T @ Z / n, (Z**2).sum(axis=0) / n, R, n, candidates, banded=False
+    )
+    np.testing.assert_allclose(eigen.scores, expected, rtol=1e-9)
 
 
 def test_singular_normal_equations_without_smoothing_are_refused():

@@ -11,7 +11,6 @@ import pytest
 from scipy.optimize import lsq_linear
 
 import nblib
-import nblib.fit as fit_module
 from nblib import basis_matrix
 from nblib.fit import (
     _active_set_solve,
@@ -103,15 +102,14 @@ def test_a_weakly_active_bound_with_zero_multiplier():
     assert c.tolist() == [1.0, 1.0, 0.5]
 
 
-def test_no_certificate_gives_none_and_bvls_takes_over(monkeypatch):
+def test_no_certificate_gives_none_and_bvls_takes_over():
     rng = np.random.default_rng(7)
     B = rng.standard_normal((100, 50))
     H, b = B.T @ B / 100 + 1e-3 * np.eye(50), rng.normal(0.5, 2.0, 50)
     assert (
         _active_set_solve(H, b, max_iter=1) is None
     )  # the first guess is not the optimum here
-    monkeypatch.setattr(fit_module, "_active_set_solve", lambda *args, **kwargs: None)
-    c = _bounded_solve(H, b)
+    c = _bounded_solve(H, b, method="bvls")  # the fallback's own path
     assert_kkt(H, b, c)
     assert np.abs(c - bvls(H, b)).max() < 1e-12
 
