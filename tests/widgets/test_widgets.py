@@ -15,6 +15,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
+from conftest import refused  # noqa: E402
 
 from nblib import paper_example, widgets  # noqa: E402
 
@@ -311,6 +312,13 @@ def test_fit_explorer_draws_every_knot_span():
     assert widgets.fit_explorer(*data, n_u=16, n=9).view.layer(
         "truth surface"
     ).z.shape == (9, 9)
+    # None is the default; any other value is still checked before anything is built
+    refused(
+        lambda: widgets.fit_explorer(*data, n=1), ValueError, "n = 1; expected n >= 2"
+    )
+    refused(
+        lambda: widgets.fit_explorer(*data, n=True), TypeError, "n = True is a bool"
+    )
 
 
 # -- curve editor (notebook 05) ------------------------------------------------------------
