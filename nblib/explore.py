@@ -30,6 +30,9 @@ if TYPE_CHECKING:
     from .knots import KnotKind
     from .neutrosophic import MembershipName
 
+DecisionKey = Literal["score", "accuracy"]
+"""The ranking keys of :func:`decision_state`."""
+
 __all__ = [
     "EXPLORER_MEMBERSHIPS",
     "ExplorerState",
@@ -98,7 +101,7 @@ def explorer_state(
     net: ControlNet | None = None,
     order_u: int = EXAMPLE_ORDERS["order_u"],
     order_w: int = EXAMPLE_ORDERS["order_w"],
-    knots: str = "clamped",
+    knots: KnotKind = "clamped",
     membership: str = "truth",
     i: int = 1,
     j: int = 3,
@@ -336,7 +339,7 @@ class DecisionState(Frozen):
     surface: NBSplineSurface
     point: tuple[int, int]
     ranking: RegionRanking
-    key: Literal["score", "accuracy"]
+    key: DecisionKey
 
     @property
     def net(self) -> ControlNet:
@@ -374,7 +377,7 @@ def decision_state(
     i: int = 0,
     j: int = 1,
     indeterminacy: float | None = None,
-    key: str = "score",
+    key: DecisionKey = "score",
     n_regions: int | tuple[int, int] = (4, 4),
 ) -> DecisionState:
     """The ranking of regions after setting the indeterminacy of ``P_ij`` (notebook 15's explorer).
@@ -486,7 +489,7 @@ class CurveState(Frozen):
 def curve_state(
     polygon: ControlPolygon | NBSplineCurve,
     order: int = 3,
-    knots: str = "clamped",
+    knots: KnotKind = "clamped",
     n: int = 201,
 ) -> CurveState:
     """Evaluate a neutrosophic B-spline curve for the curve editor (``C_f(t) = sum_i N_i,order(t) P^f_i``).

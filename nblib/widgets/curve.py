@@ -12,7 +12,7 @@ from .. import _checks
 from ..explore import (
     curve_state,
 )
-from ..knots import KNOT_KINDS
+from ..knots import KNOT_KINDS, KnotKind
 from ..neutrosophic import MEMBERSHIP_NAMES
 from ._controller import (
     _box,
@@ -78,7 +78,7 @@ def _as_polygon(
 def curve_editor(
     polygon: ControlPolygon | NBSplineCurve | ArrayLike | None = None,
     order: int = 3,
-    knots: str = "clamped",
+    knots: KnotKind = "clamped",
     memberships: bool = True,
     n: int = 201,
     height: int = 560,
@@ -186,7 +186,7 @@ def curve_editor(
     )
     current: dict[str, Any] = {"polygon": poly, "selected": None}
 
-    def compute(order: int, knots: str) -> CurveState:
+    def compute(order: int, knots: KnotKind) -> CurveState:
         return curve_state(current["polygon"], order, knots, n)
 
     def render(state: CurveState) -> None:

@@ -9,7 +9,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import style
-from ..explore import DecisionState, decision_state
+from ..explore import DecisionKey, DecisionState, decision_state
 from ._controller import (
     _box,
     _Controller,
@@ -35,7 +35,7 @@ ZLABELS = {"score": "score", "accuracy": "accuracy T - F"}
 def decision_explorer(
     surface: NBSplineSurface | None = None,
     point: tuple[int, int] = (0, 1),
-    key: str = "score",
+    key: DecisionKey = "score",
     n_regions: int | tuple[int, int] = (4, 4),
     n: int = 41,
 ) -> widgets.VBox:
@@ -172,7 +172,7 @@ def decision_explorer(
     crisp = {"score": score, "accuracy": accuracy}
 
     def compute(
-        point: tuple[int, int], indeterminacy: float, key: str
+        point: tuple[int, int], indeterminacy: float, key: DecisionKey
     ) -> DecisionState:
         i, j = point
         value = (
@@ -230,7 +230,7 @@ def region_outline(
     surface: NBSplineSurface,
     u_range: tuple[float, float],
     w_range: tuple[float, float],
-    key: str = "score",
+    key: DecisionKey = "score",
     n: int = 25,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The boundary of a parameter rectangle on the ``key`` surface: ``(x, y, z)``, a closed polyline.

@@ -15,7 +15,7 @@ from ..explore import (
     explorer_state,
     param_grid,
 )
-from ..knots import KNOT_KINDS
+from ..knots import KNOT_KINDS, KnotKind
 from ..neutrosophic import MEMBERSHIP_NAMES, ControlNet
 from ._controller import (
     _box,
@@ -64,7 +64,7 @@ def surface_explorer(
     net: ControlNet | None = None,
     order_u: int = EXAMPLE_ORDERS["order_u"],
     order_w: int = EXAMPLE_ORDERS["order_w"],
-    knots: str = "clamped",
+    knots: KnotKind = "clamped",
     membership: str = "truth",
     point: tuple[int, int] = (1, 3),
     elevation: float = 25,
