@@ -648,14 +648,18 @@ def _cho_solve(L, B):
     return _solve_lower(L, _solve_lower(L, B), transpose=True)
 
 
-def _factor_spd(H, what, width=None):
+def _factor_spd(H, what, width=None, advice=None):
     """Cholesky factor of the normal matrix ``H``: ``("band", factor)`` in LAPACK's lower
     band storage when scipy is installed and ``H`` is banded (a tensor-product
     spline's normal matrix has bandwidth ``(order_u - 1) * n_w + order_w - 1``:
     a 40 x 30 cubic net factorises in 2 ms instead of 50 ms), else ``("dense", L)``.
 
-    Raises the fit's ValueError if ``H`` is singular or numerically singular.
+    Raises the fit's ValueError if ``H`` is singular or numerically singular;
+    ``advice`` replaces its default advice (smoothing, fewer control points, data).
     """
+    advice = (
+        advice or "use smoothing > 0, fewer control points, or data that cover the box"
+    )
     try:
         from scipy.linalg import cholesky_banded
     except ImportError:
@@ -679,12 +683,12 @@ def _factor_spd(H, what, width=None):
     if factor is None:
         raise ValueError(
             f"the normal equations are singular: the data do not determine every control value "
-            f"({what}); use smoothing > 0, fewer control points, or data that cover the box"
+            f"({what}); {advice}"
         )
     if d.min() <= 1e-13 * d.max():
         raise ValueError(
             f"the normal equations are numerically singular (pivot ratio {d.min() / d.max():.1e}; {what}); "
-            f"use smoothing > 0, fewer control points, or data that cover the box"
+            f"{advice}"
         )
     return kind, factor
 
@@ -1126,7 +1130,19 @@ def fit_surface(
         else:
             H = lam * R
             H += gram  # = gram + lam * R, without a second temporary
-        fac = _factor_spd(H, f"n_ctrl = ({n_u}, {n_w}), smoothing = {lam:.3g}", width)
+        # a smoothing that swamps the data leaves only the roughness, which does not see planes
+        swamped = lam > 0 and lam * np.abs(R).max() > 1e12 * np.abs(gram).max()
+        fac = _factor_spd(
+            H,
+            f"n_ctrl = ({n_u}, {n_w}), smoothing = {lam:.3g}",
+            width,
+            advice=(
+                "the smoothing swamps the data (the roughness alone leaves planes free); "
+                "use a smaller smoothing"
+                if swamped
+                else None
+            ),
+        )
         free_solution = _solve_factor(fac, rhs)  # one factorisation, three right sides
         L = (
             fac[1] if fac[0] == "dense" else None

@@ -570,6 +570,22 @@ def test_gcv_scores_match_their_definition():
     np.testing.assert_allclose(eigen.scores, expected, rtol=1e-9)
 
 
+@pytest.mark.parametrize("smoothing", [1e300, 1e20])
+def test_a_smoothing_that_swamps_the_data_is_refused_with_the_right_advice(smoothing):
+    # G + lambda R with lambda R >> G: the curvature penalty does not see planes (its null space),
+    # so the matrix is singular in floats; the advice is a smaller smoothing, not "smoothing > 0"
+    x, y = scatter(400, ((0.0, 1.0), (0.0, 1.0)))
+    t = 0.5 + 0.3 * x
+    with pytest.raises(ValueError) as info:
+        fit_surface(x, y, t, t, t, n_ctrl=5, order=3, smoothing=smoothing)
+    message = str(info.value)
+    assert (
+        "smoothing swamps the data" in message and "use a smaller smoothing" in message
+    )
+    assert "smoothing > 0" not in message and "\n" not in message
+    assert fit_surface(x, y, t, t, t, n_ctrl=5, order=3, smoothing=1e9).smoothing == 1e9
+
+
 def test_singular_normal_equations_without_smoothing_are_refused():
     x, y, t, i, f = gap_data()
     with pytest.raises(
