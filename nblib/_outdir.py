@@ -18,7 +18,10 @@ installed command cannot import ``tools/``:
 * the new output is built in a temporary folder *beside* ``--out`` and put in
   place by two renames (old aside, new in), so an interrupted or failed run
   leaves the previous output as it was.  A run killed between the two
-  renames leaves the old output as ``.NAME.TOOL-old-*`` beside it.
+  renames leaves the old output as ``.NAME.TOOL-old-*`` beside it;
+* deleting is as narrow as writing: the earlier output goes entry by entry,
+  only what its marker lists and only unchanged (:func:`remove_own`), and a
+  failed run removes only the temporary folder it made itself.
 
 Refusals raise :class:`OutDirError` (a ``ValueError``) with one line that
 names the option, the path and what was expected; the commands print it and
@@ -95,13 +98,18 @@ def inventory(folder: StrPath) -> dict[str, Any]:
         rel = path.relative_to(folder).as_posix()
         if rel == MARKER:
             continue
-        if path.is_symlink():
-            files[rel] = [-1, os.readlink(path)]
-        elif path.is_dir():
+        if path.is_dir() and not path.is_symlink():
             dirs.append(rel)
         else:
-            files[rel] = [path.stat().st_size, _sha256(path)]
+            files[rel] = _meta(path)
     return {"dirs": dirs, "files": files}
+
+
+def _meta(path: Path) -> list[Any]:
+    """A file's ``[size, sha256]`` as the marker records it; a symbolic link's ``[-1, target]``."""
+    if path.is_symlink():
+        return [-1, os.readlink(path)]
+    return [path.stat().st_size, _sha256(path)]
 
 
 def write_marker(folder: StrPath, tool: str) -> None:
@@ -201,25 +209,12 @@ def _check_own(folder: Path, tool: str, option: str, text: str) -> None:
     entries = sorted(p.name for p in folder.iterdir())
     if not entries:
         return
-    marker = folder / MARKER
-    if MARKER not in entries or marker.is_symlink() or not marker.is_file():
-        foreign = [e for e in entries if e != MARKER]
+    if MARKER not in entries:
         raise OutDirError(
-            f"{option} {text!r} holds {_describe(foreign, len(foreign))} that {tool} did not make; "
+            f"{option} {text!r} holds {_describe(entries, len(entries))} that {tool} did not make; "
             f"choose a new or empty folder"
         )
-    try:
-        record = json.loads(marker.read_text(encoding="utf-8"))
-        made_by, dirs, files = record["tool"], set(record["dirs"]), record["files"]
-    except (ValueError, KeyError, TypeError, OSError):
-        raise OutDirError(
-            f"{option} {text!r}: its {MARKER} is unreadable, so what it holds may not be {tool}'s; "
-            f"choose a new or empty folder"
-        ) from None
-    if made_by != tool:
-        raise OutDirError(
-            f"{option} {text!r} was made by {made_by}, not by {tool}; choose another folder"
-        )
+    dirs, files = _read_marker(folder, tool, option, text)
     now = inventory(folder)
     foreign = [d for d in now["dirs"] if d not in dirs]
     foreign += [f for f, meta in now["files"].items() if files.get(f) != meta]
@@ -229,6 +224,87 @@ def _check_own(folder: Path, tool: str, option: str, text: str) -> None:
             f"{option} {text!r} holds {_describe(foreign, len(foreign))} added or changed since "
             f"{tool} wrote it; move them away or choose another folder"
         )
+
+
+def _read_marker(
+    folder: Path, tool: str, option: str, text: str
+) -> tuple[set[str], dict[str, Any]]:
+    """The folders and files ``tool``'s marker in ``folder`` lists; :class:`OutDirError` if it is not one."""
+    marker = folder / MARKER
+    if marker.is_symlink() or not marker.is_file():
+        foreign = sorted(p.name for p in folder.iterdir() if p.name != MARKER)
+        raise OutDirError(
+            f"{option} {text!r} holds {_describe(foreign, len(foreign))} that {tool} did not make; "
+            f"choose a new or empty folder"
+        )
+    try:
+        record = json.loads(marker.read_text(encoding="utf-8"))
+        made_by, dirs, files = (
+            record["tool"],
+            set(record["dirs"]),
+            dict(record["files"]),
+        )
+    except (ValueError, KeyError, TypeError, OSError):
+        raise OutDirError(
+            f"{option} {text!r}: its {MARKER} is unreadable, so what it holds may not be {tool}'s; "
+            f"choose a new or empty folder"
+        ) from None
+    if made_by != tool:
+        raise OutDirError(
+            f"{option} {text!r} was made by {made_by}, not by {tool}; choose another folder"
+        )
+    return dirs, files
+
+
+def remove_own(folder: StrPath, tool: str) -> list[str]:
+    """Delete from ``folder`` what ``tool``'s marker lists, and nothing else; return what stayed.
+
+    The folder is walked without following links (so nothing outside it is
+    reached, whatever the marker says).  A file or link is removed only if it
+    still has the size and SHA-256 (a link: the target) the marker recorded,
+    checked just before it goes; a folder only if the marker lists it and it
+    is empty by then (deepest first); the marker and ``folder`` itself last.
+    Anything added or changed since the marker was written stays, with the
+    folders that hold it.  A folder without ``tool``'s readable marker is left
+    whole (its entries are returned).
+
+    >>> import tempfile, pathlib
+    >>> out = replace_dir(pathlib.Path(tempfile.mkdtemp()) / "o", "demo",
+    ...                   lambda d: [(d / n).write_text(n) for n in ("a", "b")])
+    >>> _ = (out / "mine.txt").write_text("the user's")
+    >>> remove_own(out, "demo"), sorted(p.name for p in out.iterdir())
+    (['mine.txt'], ['mine.txt'])
+    """
+    folder = Path(folder)
+    try:
+        dirs, files = _read_marker(folder, tool, "folder", os.fspath(folder))
+    except OutDirError:
+        return sorted(p.name for p in folder.iterdir())
+    for here, subdirs, names in os.walk(folder, topdown=False):
+        base = Path(here)
+        # os.walk lists a link to a folder among the folders and does not enter it: a link, not a folder
+        links = [d for d in subdirs if (base / d).is_symlink()]
+        for name in names + links:
+            path = base / name
+            rel = path.relative_to(folder).as_posix()
+            if rel in files and _meta(path) == files[rel]:
+                path.unlink()
+        rel = base.relative_to(folder).as_posix()
+        if base != folder and rel in dirs:
+            try:
+                base.rmdir()
+            except OSError:
+                pass  # holds something it did not make
+    (folder / MARKER).unlink(missing_ok=True)
+    try:
+        folder.rmdir()
+    except OSError:
+        return sorted(
+            p.relative_to(folder).as_posix()
+            for p in folder.rglob("*")
+            if not (p.is_dir() and not p.is_symlink())
+        )
+    return []
 
 
 def replace_dir(
@@ -242,7 +318,9 @@ def replace_dir(
 
     ``fill`` writes everything into the empty folder ``tmp``; its return value
     is ignored.  The old ``out`` (an earlier output of ``tool``, checked again
-    just before the swap) is removed only after the new one is in place; if
+    just before the swap) is removed only after the new one is in place, and
+    only what its marker lists (:func:`remove_own`: a file the user put there in
+    between stays, in the folder set aside beside ``out``, with a warning); if
     ``fill`` fails, ``tmp`` and any parent folders created for ``out`` are
     removed and ``out`` is left as it was.
     """
@@ -252,13 +330,16 @@ def replace_dir(
         missing.append(parent)
         parent = parent.parent
     created = []
-    tmp = old = None
+    tmp = old = made = None
     try:
         for folder in reversed(missing):
             folder.mkdir()
             created.append(folder)
         tag = tool.replace(" ", "-").replace("/", "-")
         tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.{tag}-new-", dir=out.parent))
+        made = os.stat(
+            tmp
+        )  # this very folder (device, inode): removed on failure, nothing else
         os.chmod(
             tmp, 0o777 & ~_umask()
         )  # mkdtemp's 0700 would hide a site from its web server
@@ -276,10 +357,10 @@ def replace_dir(
         if old is not None and old.exists() and not out.exists():
             os.rename(old, out)  # put the earlier output back
             old = None
-        if tmp is not None:
-            shutil.rmtree(
-                tmp, ignore_errors=True
-            )  # made by mkdtemp above, filled by fill
+        if tmp is not None and _same_folder(tmp, made):
+            # made by mkdtemp above under a fresh random name, filled only by fill: this run's own;
+            # rmtree does not follow links, so nothing outside it can go
+            shutil.rmtree(tmp, ignore_errors=True)
         for folder in reversed(
             created
         ):  # the parents made above: removed only if still empty
@@ -293,11 +374,20 @@ def replace_dir(
             ) from None
         raise
     if old is not None:
-        # the earlier output, aside: removed only if it still holds exactly what the marker lists
-        try:
-            _check_own(old, tool, option, os.fspath(old))
-        except OutDirError as exc:
-            warnings.warn(f"kept {old}: {exc}", stacklevel=2)
-        else:
-            shutil.rmtree(old, ignore_errors=True)
+        # the earlier output, aside: what its marker lists goes, anything else stays there
+        left = remove_own(old, tool)
+        if left:
+            warnings.warn(
+                f"kept {old}: it holds {_describe(left, len(left))} that {tool} did not make",
+                stacklevel=2,
+            )
     return out
+
+
+def _same_folder(path: Path, made: os.stat_result | None) -> bool:
+    """``path`` is still the real folder whose ``os.stat`` was ``made`` (not a link, not a swap)."""
+    try:
+        now = os.lstat(path)
+    except OSError:
+        return False
+    return made is not None and (now.st_dev, now.st_ino) == (made.st_dev, made.st_ino)

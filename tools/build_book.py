@@ -352,13 +352,14 @@ def render(dest, edition="student"):
             "-q",
             "-j",
             "auto",
+            "-d",  # Sphinx's cache beside html/, in work/ (gone with it), not in the site
+            str(Path(work) / "doctrees"),
             str(src),
             str(html),
         ]
         subprocess.run(
             cmd, check=True, env={**os.environ, "NBLIB_BOOK_EDITION": edition}
         )
-        shutil.rmtree(html / ".doctrees", ignore_errors=True)
         for entry in html.iterdir():
             shutil.move(str(entry), str(Path(dest) / entry.name))
     return paths

@@ -472,3 +472,115 @@ def test_a_failed_build_removes_the_empty_folders_it_made(tmp_path):
     with pytest.raises(RuntimeError):
         outdir.replace_dir(out, "demo", fill)
     assert list(tmp_path.iterdir()) == []
+
+
+# -- deleting: only what the tool made ---------------------------------------------------------------
+def _earlier_output(tmp_path):
+    """An output of "demo" with a file at the top and one in a sub-folder."""
+
+    def fill(d):
+        (d / "index.html").write_text("v1")
+        (d / "pages").mkdir()
+        (d / "pages" / "one.html").write_text("one")
+
+    return outdir.replace_dir(tmp_path / "out", "demo", fill)
+
+
+def test_remove_own_takes_what_the_marker_lists_and_nothing_else(tmp_path):
+    out = _earlier_output(tmp_path)
+    users = users_folder(tmp_path / "u")
+    before = tree(users)
+    (out / "pages" / "mine.txt").write_text("added by the user")
+    (out / "index.html").write_text("changed by the user")
+    (out / "link").symlink_to(users, target_is_directory=True)
+    left = outdir.remove_own(out, "demo")
+    assert left == ["index.html", "link", "pages/mine.txt"]
+    assert (
+        sorted(p.relative_to(out).as_posix() for p in out.rglob("*"))
+        == [
+            "index.html",
+            "link",
+            "pages",
+            "pages/mine.txt",
+        ]
+    )  # the listed, unchanged file and the marker are gone; the folder holding the user's file stays
+    assert (out / "index.html").read_text() == "changed by the user"
+    assert tree(users) == before  # the link's target was not entered
+
+
+def test_remove_own_never_reaches_outside_whatever_the_marker_says(tmp_path):
+    out = _earlier_output(tmp_path)
+    outside = tmp_path / "thesis.tex"
+    outside.write_text("keep")
+    record = json.loads((out / outdir.MARKER).read_text())
+    meta = [outside.stat().st_size, hashlib.sha256(outside.read_bytes()).hexdigest()]
+    record["files"]["../thesis.tex"] = (
+        meta  # a marker edited to list a file beside the output
+    )
+    record["dirs"].append("..")
+    (out / outdir.MARKER).write_text(json.dumps(record))
+    assert outdir.remove_own(out, "demo") == []
+    assert outside.read_text() == "keep" and not out.exists()
+
+
+@pytest.mark.parametrize("marker", ["another tool", "unreadable", "missing"])
+def test_remove_own_leaves_a_folder_without_its_marker_whole(tmp_path, marker):
+    out = _earlier_output(tmp_path)
+    if marker == "another tool":
+        record = json.loads((out / outdir.MARKER).read_text())
+        (out / outdir.MARKER).write_text(json.dumps({**record, "tool": "build_book"}))
+    elif marker == "unreadable":
+        (out / outdir.MARKER).write_text("not json")
+    else:
+        (out / outdir.MARKER).unlink()
+    before = tree(out)
+    assert outdir.remove_own(out, "demo")  # what stayed: everything
+    assert tree(out) == before
+
+
+def test_a_file_put_into_the_earlier_output_during_the_swap_is_kept(
+    tmp_path, monkeypatch
+):
+    # the earlier output is checked just before the swap; a file written between that check and the
+    # rename that sets it aside must survive its removal (it was rmtree'd as a whole)
+    out = _earlier_output(tmp_path)
+    real_rename = os.rename
+
+    def rename(src, dst):
+        if Path(src) == out and "-old-" in Path(dst).name:
+            (out / "pages" / "notes.txt").write_text("written by the user just now")
+        real_rename(src, dst)
+
+    monkeypatch.setattr(os, "rename", rename)
+    with pytest.warns(
+        UserWarning, match=r"kept .*1 entry \(pages/notes.txt\) that demo did not make"
+    ):
+        outdir.replace_dir(out, "demo", lambda d: (d / "index.html").write_text("v2"))
+    monkeypatch.undo()
+    assert (out / "index.html").read_text() == "v2"
+    (aside,) = [p for p in tmp_path.iterdir() if "-old-" in p.name]
+    assert sorted(p.relative_to(aside).as_posix() for p in aside.rglob("*")) == [
+        "pages",
+        "pages/notes.txt",
+    ]
+    assert (aside / "pages" / "notes.txt").read_text() == "written by the user just now"
+
+
+def test_a_failed_build_does_not_remove_a_folder_swapped_in_for_its_temporary_one(
+    tmp_path,
+):
+    # fill fails after its temporary folder was replaced by another one (a rename race): the
+    # cleanup removes only the very folder mkdtemp made, so the other one stays
+    out = tmp_path / "site"
+    theirs = users_folder(tmp_path / "u")
+    before = tree(theirs)
+
+    def fill(tmp):
+        tmp.rename(tmp_path / "moved-away")
+        theirs.rename(tmp)  # someone else's folder now has the temporary folder's name
+        raise RuntimeError("the build failed")
+
+    with pytest.raises(RuntimeError, match="the build failed"):
+        outdir.replace_dir(out, "demo", fill)
+    (swapped,) = [p for p in tmp_path.iterdir() if "-new-" in p.name]
+    assert tree(swapped) == before
