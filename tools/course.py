@@ -17,20 +17,27 @@ assignment per chapter, named after its notebook.  Then, from ``<out>``::
     nbgrader export                                        # grades.csv
 
 The tool writes only what it made: a new folder, or one it made before (it
-carries ``.nblib-course``); an existing folder with other content is refused.
+carries ``.nblib-course``); an existing folder with other content is refused,
+and so are the sources, ``$HOME`` and ``/`` (the rules of ``nblib._outdir``).
 Inside a course it made, it rewrites ``nbgrader_config.py`` and the source
-notebooks it lays out, and leaves everything else alone (release/,
-submitted/, the gradebook, other assignments).
+notebooks it lays out -- each only if it is still what the tool wrote last
+time (the marker keeps every such file's SHA-256): a config or a notebook the
+instructor edited is never overwritten, the run stops and names it, and
+nothing is written.  It leaves everything else alone (release/, submitted/,
+the gradebook, other assignments).
 """
 
 from __future__ import annotations
 
 import argparse
-import shutil
+import hashlib
+import json
 import sys
 from pathlib import Path
 
 import nbformat
+
+from nblib import _outdir
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOKS = ROOT / "notebooks"
@@ -74,27 +81,89 @@ def build(out, numbers=None):
         raise SystemExit(
             f"course.py: --out {out} is inside the sources; nothing written"
         )
+    for source in _outdir._sources(
+        ROOT
+    ):  # the package and every source folder of the checkout
+        if where.is_relative_to(source):
+            raise SystemExit(
+                f"course.py: --out {out} is inside the sources; nothing written"
+            )
+    for protected in _outdir._protected(ROOT):
+        if where == protected or (
+            protected != Path("/") and protected.is_relative_to(where)
+        ):
+            raise SystemExit(
+                f"course.py: --out {out} is or contains {protected}; give a folder of its own; "
+                "nothing written"
+            )
     if out.is_dir() and any(out.iterdir()) and not (out / MARKER).exists():
         raise SystemExit(
             f"course.py: {out}/ exists and was not made by this tool (no {MARKER}); "
             "give a new or empty folder; nothing written"
         )
     paths = chapters(numbers)
-    out.mkdir(parents=True, exist_ok=True)
-    (out / MARKER).write_text(
-        "made by tools/course.py; safe to rewrite nbgrader_config.py and source/ notebooks\n"
-    )
-    shutil.copyfile(CONFIG, out / "nbgrader_config.py")
+    wrote = _written(out)
+    planned = {"nbgrader_config.py": CONFIG.read_bytes()}
     for path in paths:
-        folder = out / "source" / path.stem
-        folder.mkdir(parents=True, exist_ok=True)
         nb = nbformat.read(path, as_version=4)
         nb.metadata.pop("widgets", None)
-        nbformat.write(nb, folder / path.name)
+        planned[f"source/{path.stem}/{path.name}"] = nbformat.writes(nb).encode()
+    # every file is checked before any is written: one the instructor changed stops the run
+    changed = []
+    for rel, data in planned.items():
+        target = out / rel
+        parents = [
+            out / Path(rel).parents[k] for k in range(len(Path(rel).parents) - 1)
+        ]
+        if any(p.is_symlink() or (p.exists() and not p.is_dir()) for p in parents) or (
+            target.is_symlink() or (target.exists() and not target.is_file())
+        ):
+            changed.append(rel)
+        elif target.exists():
+            now = _sha256(target.read_bytes())
+            if now not in (wrote.get(rel), _sha256(data)):
+                changed.append(rel)
+    if changed:
+        shown = ", ".join(changed[:3]) + (", ..." if len(changed) > 3 else "")
+        raise SystemExit(
+            f"course.py: {out}/ holds {len(changed)} file(s) changed since this tool wrote them "
+            f"({shown}); they are never overwritten: move them away first; nothing written"
+        )
+    out.mkdir(parents=True, exist_ok=True)
+    for rel, data in planned.items():
+        (out / rel).parent.mkdir(parents=True, exist_ok=True)
+        (out / rel).write_bytes(data)
+        wrote[rel] = _sha256(data)
+    (out / MARKER).write_text(
+        json.dumps(
+            {"tool": "tools/course.py", "files": wrote}, indent=0, sort_keys=True
+        )
+        + "\n"
+    )
     print(
         f"course with {len(paths)} assignment(s) in {out}/ (cd {out} && nbgrader generate_assignment {paths[0].stem})"
     )
     return [p.stem for p in paths]
+
+
+def _sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def _written(out):
+    """``{relpath: sha256}`` of the files this tool wrote into ``out`` last time (from its marker).
+
+    A marker of the tool's first versions (plain text, no hashes) gives ``{}``:
+    then only files identical to what would be written now count as its own.
+    """
+    marker = out / MARKER
+    if marker.is_symlink() or not marker.is_file():
+        return {}
+    try:
+        record = json.loads(marker.read_text(encoding="utf-8"))
+        return {str(k): str(v) for k, v in record["files"].items()}
+    except (ValueError, KeyError, TypeError, AttributeError, OSError):
+        return {}
 
 
 def main(argv=None):

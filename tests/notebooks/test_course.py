@@ -225,3 +225,41 @@ def test_course_tool_refuses_a_folder_it_did_not_make(tmp_path):
         course_tool.build(ROOT / "notebooks" / "course", ["01"])
     with pytest.raises(SystemExit, match="no chapter numbered"):
         course_tool.build(tmp_path / "new", ["99"])
+
+
+def test_course_tool_never_overwrites_what_the_instructor_changed(tmp_path):
+    out = tmp_path / "course"
+    course_tool.build(out, ["01"])
+    course_tool.build(
+        out, ["01", "02"]
+    )  # its own files, unchanged: rewritten, one assignment added
+    config = out / "nbgrader_config.py"
+    config.write_text(
+        config.read_text() + "\nc.CourseDirectory.db_students = ['alice']\n"
+    )
+    notebook = out / "source" / "01-neutrosophic-sets" / "01-neutrosophic-sets.ipynb"
+    edited = notebook.read_text().replace(
+        "Neutrosophic", "Neutrosophic (our course)", 1
+    )
+    notebook.write_text(edited)
+    before = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    with pytest.raises(
+        SystemExit, match=r"2 file\(s\) changed since this tool wrote them"
+    ):
+        course_tool.build(out, ["01", "02", "03"])
+    after = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    assert (
+        after == before
+    )  # nothing written: not the edits, not the new chapter, not the marker
+
+
+def test_course_tool_refuses_home_and_folders_holding_the_sources(
+    tmp_path, monkeypatch
+):
+    monkeypatch.setenv("HOME", str(tmp_path))
+    for target in (tmp_path, ROOT.parent):
+        with pytest.raises(SystemExit, match="is or contains"):
+            course_tool.build(target, ["01"])
+    with pytest.raises(SystemExit, match="inside the sources"):
+        course_tool.build(ROOT / "tests" / "course", ["01"])
+    assert list(tmp_path.iterdir()) == []
