@@ -287,8 +287,11 @@ def remove_own(folder: StrPath, tool: str) -> list[str]:
         for name in names + links:
             path = base / name
             rel = path.relative_to(folder).as_posix()
-            if rel in files and _meta(path) == files[rel]:
-                path.unlink()
+            try:
+                if rel in files and _meta(path) == files[rel]:
+                    path.unlink()
+            except OSError:
+                pass  # unreadable or gone meanwhile: not provably ours, it stays
         rel = base.relative_to(folder).as_posix()
         if base != folder and rel in dirs:
             try:
@@ -298,11 +301,13 @@ def remove_own(folder: StrPath, tool: str) -> list[str]:
     (folder / MARKER).unlink(missing_ok=True)
     try:
         folder.rmdir()
-    except OSError:
+    except (
+        OSError
+    ):  # what stayed: files, links and empty folders (a folder holding one is implied)
         return sorted(
             p.relative_to(folder).as_posix()
             for p in folder.rglob("*")
-            if not (p.is_dir() and not p.is_symlink())
+            if p.is_symlink() or not p.is_dir() or not any(p.iterdir())
         )
     return []
 

@@ -493,11 +493,15 @@ def test_remove_own_takes_what_the_marker_lists_and_nothing_else(tmp_path):
     (out / "pages" / "mine.txt").write_text("added by the user")
     (out / "index.html").write_text("changed by the user")
     (out / "link").symlink_to(users, target_is_directory=True)
+    (
+        out / "empty"
+    ).mkdir()  # a folder of the user's, even an empty one, stays and is reported
     left = outdir.remove_own(out, "demo")
-    assert left == ["index.html", "link", "pages/mine.txt"]
+    assert left == ["empty", "index.html", "link", "pages/mine.txt"]
     assert (
         sorted(p.relative_to(out).as_posix() for p in out.rglob("*"))
         == [
+            "empty",
             "index.html",
             "link",
             "pages",
