@@ -1131,7 +1131,10 @@ def fit_surface(
             H = lam * R
             H += gram  # = gram + lam * R, without a second temporary
         # a smoothing that swamps the data leaves only the roughness, which does not see planes
-        swamped = lam > 0 and lam * np.abs(R).max() > 1e12 * np.abs(gram).max()
+        # (max and -min: no temporary of the normal matrix's size on every fit)
+        swamped = lam > 0 and lam * max(R.max(), -R.min()) > 1e12 * max(
+            gram.max(), -gram.min()
+        )
         fac = _factor_spd(
             H,
             f"n_ctrl = ({n_u}, {n_w}), smoothing = {lam:.3g}",
