@@ -55,6 +55,42 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests" / "browser"))
+TOOL = "benchmarks/interaction.py"  # recorded in every file it writes, so a rerun may replace its own
+
+
+def writable(path: str, option: str) -> str:
+    """``path`` when this tool may write it: new, or a file it wrote before; exit 2 with one line otherwise.
+
+    ``--json`` and ``--profile`` name a file; one that is there already is replaced only when it is
+    JSON carrying ``"tool": "benchmarks/interaction.py"`` (what this tool writes), never a user's file,
+    a link or a folder.  Checked before the run, so a long run is not lost at the end.
+    """
+
+    def refuse(why: str):
+        print(f"{option} {path!r} {why}", file=sys.stderr)
+        sys.exit(2)
+
+    p = Path(path)
+    if p.is_symlink() or (p.exists() and not p.is_file()):
+        refuse("is a link or a folder; expected a file name")
+    if p.exists():
+        try:
+            own = json.loads(p.read_text(encoding="utf-8")).get("tool") == TOOL
+        except (ValueError, OSError, AttributeError):
+            own = False
+        if not own:
+            refuse(
+                f"exists and was not written by {TOOL}; choose a new file name (nothing was run)"
+            )
+    if not p.parent.is_dir():
+        refuse(f"is in {str(p.parent)!r}, a folder that does not exist")
+    return path
+
+
+def write_json(path: str, data: dict, indent: int | None = 2) -> None:
+    """Write ``data`` (with this tool's name) to ``path``, checked by :func:`writable` before the run."""
+    Path(path).write_text(json.dumps({"tool": TOOL, **data}, indent=indent))
+
 
 SETUP = """\
 import ipywidgets as ipw
@@ -399,7 +435,7 @@ def _stop_profile(cdp, path, top=20):
     import collections
 
     profile = cdp.send("Profiler.stop")["profile"]
-    Path(path).write_text(json.dumps(profile))
+    write_json(path, profile, indent=None)  # DevTools ignores the extra "tool" key
     nodes = {node["id"]: node["callFrame"] for node in profile["nodes"]}
     self_ms: collections.Counter = collections.Counter()
     for sample, delta in zip(profile["samples"], profile["timeDeltas"]):
@@ -562,7 +598,7 @@ def main_all(args):
         )
     results.update(rows=rows, problems=problems, screenshot=str(base / "all.png"))
     if args.json:
-        Path(args.json).write_text(json.dumps(results, indent=2))
+        write_json(args.json, results)
     return 1 if problems else 0
 
 
@@ -683,6 +719,9 @@ def main():
         "profiler), print the top self times and write the profile for DevTools",
     )
     args = ap.parse_args()
+    for option in ("json", "profile"):
+        if getattr(args, option):
+            writable(getattr(args, option), f"--{option}")
     if args.kernel:
         return main_kernel(args)
     if args.all:
@@ -827,7 +866,7 @@ def main():
         screenshot=str(base / "rotated.png"),
     )
     if args.json:
-        Path(args.json).write_text(json.dumps(results, indent=2))
+        write_json(args.json, results)
     print(f"interaction: new {new:.0f} ms, png {png:.0f} ms, ratio {new / png:.2f}")
     return 1 if problems else 0
 

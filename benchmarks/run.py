@@ -42,8 +42,10 @@ call (``--memory reused`` recycles them instead, as glibc does after a few
 calls); the grid table also reports nblib against the floor in the other
 regime, so both are on record.
 
-Writes benchmarks/results/latest.md and latest.png, and the same table to
-benchmarks/RESULTS.md and the plot to benchmarks/RESULTS.png (committed).
+Writes bench-out/latest.md and latest.png (``--out``: the rules of
+``nblib._outdir``, checked before the run: a folder of the user's is refused,
+never written into), and the same table to benchmarks/RESULTS.md and the plot
+to benchmarks/RESULTS.png (committed).
 """
 
 from __future__ import annotations
@@ -52,6 +54,7 @@ import argparse
 import os
 import sys
 
+TOOL = "benchmarks/run.py"  # the name in its --out folder's marker (nblib._outdir)
 SECTIONS = ("grid", "symbolic", "agreement", "fit", "curves", "sea", "interaction")
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -120,8 +123,9 @@ def _parse_args(argv=None):
     )
     p.add_argument(
         "--out",
-        default=os.path.join(HERE, "results"),
-        help="directory for latest.md/png",
+        default=os.path.join(ROOT, "bench-out"),
+        help="folder for latest.md/png and the interaction and nbval logs (default bench-out/); "
+        "replaced as a whole at the end, and only when new, empty or this tool's earlier output",
     )
     p.add_argument(
         "--no-commit-copy",
@@ -170,6 +174,7 @@ import gc  # noqa: E402
 import platform  # noqa: E402
 import statistics  # noqa: E402
 import subprocess  # noqa: E402
+import tempfile  # noqa: E402
 import time  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -185,12 +190,14 @@ import nblib  # noqa: E402
 from nblib import (  # noqa: E402
     ControlNet,
     NBSplineSurface,
+    _outdir,  # the output-folder rules every nblib tool follows
     basis_matrix,
     paper_example,
     tensor_product,
 )
 
 FIELDS = ("x", "y", "truth", "indeterminacy", "falsity")
+STAGING = ""  # this run's private folder (main): every file is made there, then put in place as --out
 
 # --- allocator regime -----------------------------------------------------------------
 _M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
@@ -821,8 +828,7 @@ def bench_interaction(report):
     import datetime
     import json
 
-    os.makedirs(ARGS.out, exist_ok=True)
-    out_json = os.path.join(ARGS.out, "interaction.json")
+    out_json = os.path.join(STAGING, "interaction.json")
     cmd = [
         sys.executable,
         os.path.join(HERE, "interaction.py"),
@@ -833,8 +839,6 @@ def bench_interaction(report):
         out_json,
     ]
     shown = f".venv/bin/python benchmarks/interaction.py --all --steps {ARGS.interaction_steps}"
-    if os.path.exists(out_json):
-        os.remove(out_json)
     env = {k: v for k, v in os.environ.items() if k != "MPLBACKEND"}
     load = _load()
     started = datetime.datetime.now(datetime.timezone.utc).strftime(
@@ -857,7 +861,7 @@ def bench_interaction(report):
             f"timed out after {ARGS.interaction_timeout} s\n{e.stdout or ''}{e.stderr or ''}",
         )
     dt = time.perf_counter() - t0
-    with open(os.path.join(ARGS.out, "interaction.log"), "w", encoding="utf-8") as fh:
+    with open(os.path.join(STAGING, "interaction.log"), "w", encoding="utf-8") as fh:
         fh.write(log if isinstance(log, str) else str(log))
     data = None
     if os.path.exists(out_json):
@@ -908,8 +912,7 @@ def bench_nbval(report):
     res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     dt = time.perf_counter() - t0
     tail = (res.stdout.strip().splitlines() or ["(no output)"])[-1]
-    os.makedirs(ARGS.out, exist_ok=True)
-    with open(os.path.join(ARGS.out, "nbval.log"), "w", encoding="utf-8") as fh:
+    with open(os.path.join(STAGING, "nbval.log"), "w", encoding="utf-8") as fh:
         fh.write(res.stdout + res.stderr)
     report.nbval = (dt, res.returncode, tail)
     print(f"  nbval: {dt:.1f} s wall, exit {res.returncode}: {tail}", flush=True)
@@ -1353,7 +1356,7 @@ class Report:
         ]
         if failed:
             lines[-3:-3] = [
-                "Failed, no painted frame (see `benchmarks/results/interaction.log`): "
+                "Failed, no painted frame (see `interaction.log` in `--out`, default `bench-out/`): "
                 + ", ".join(failed)
                 + ".",
                 "",
@@ -1532,6 +1535,13 @@ def main():
     bad = [s for s in only if s not in SECTIONS and s != "nbval"]
     if bad:
         sys.exit(f"unknown section(s) {bad}; expected some of {SECTIONS}")
+    global STAGING
+    try:  # refused now, before a run of many minutes, rather than at its end
+        _outdir.check_out(ARGS.out, TOOL)
+    except _outdir.OutDirError as e:
+        print(e, file=sys.stderr)
+        sys.exit(2)
+    STAGING = tempfile.mkdtemp(prefix="nblib-bench-")
     regime_ok = set_memory_regime(ARGS.memory)
     t_start = time.perf_counter()
     header = header_text(regime_ok)
@@ -1554,9 +1564,8 @@ def main():
         bench_nbval(report)
     total = time.perf_counter() - t_start
     text = report.markdown(header + f"  \nWhole run: {total:.0f} s wall.")
-    os.makedirs(ARGS.out, exist_ok=True)
-    paths = [os.path.join(ARGS.out, "latest.md")]
-    png_paths = [os.path.join(ARGS.out, "latest.png")]
+    paths = [os.path.join(STAGING, "latest.md")]
+    png_paths = [os.path.join(STAGING, "latest.png")]
     if not ARGS.no_commit_copy:
         paths.append(os.path.join(HERE, "RESULTS.md"))
         png_paths.append(os.path.join(HERE, "RESULTS.png"))
@@ -1566,7 +1575,36 @@ def main():
     for p in png_paths:
         report.plot(p)
     print("\n" + text)
-    print("written: " + ", ".join(os.path.relpath(p, ROOT) for p in paths + png_paths))
+    try:
+        out = publish()
+    except _outdir.OutDirError as e:
+        print(f"{e}\nthis run's files stay in {STAGING}", file=sys.stderr)
+        sys.exit(2)
+    written = [
+        os.path.join(out, os.path.basename(p)) for p in paths[:1] + png_paths[:1]
+    ]
+    written += paths[1:] + png_paths[1:]
+    print("written: " + ", ".join(os.path.relpath(p, ROOT) for p in written))
+
+
+def publish():
+    """Put this run's files (made in the private folder STAGING) in place as ``--out``; return it.
+
+    ``nblib._outdir.replace_dir``: ``--out`` is replaced only when new, empty or this tool's earlier
+    output, unchanged; STAGING is emptied afterwards (mkdtemp made it, mode 0700: only this run wrote
+    into it).
+    """
+    import shutil
+
+    def fill(tmp):
+        for name in sorted(os.listdir(STAGING)):
+            shutil.copy2(os.path.join(STAGING, name), os.path.join(tmp, name))
+
+    out = _outdir.replace_dir(ARGS.out, TOOL, fill)
+    for name in os.listdir(STAGING):
+        os.remove(os.path.join(STAGING, name))
+    os.rmdir(STAGING)
+    return out
 
 
 if __name__ == "__main__":

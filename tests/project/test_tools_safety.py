@@ -10,6 +10,9 @@ user's file added or a file changed (all refused), and at an earlier untouched
 output of the same tool (allowed: replaced).  Each refusal is checked by
 comparing the whole file tree before and after (names, kinds, sizes, SHA-256,
 link targets): nothing of the user's changed and nothing was left beside it.
+The developer's benchmark commands (``benchmarks/run.py --out``,
+``benchmarks/interaction.py --json/--profile``) are held to the same rules,
+checked before their long runs start.
 
 The book is built for real in tests/browser/test_book_e2e.py; here its
 Sphinx step is replaced by a stub that writes a two-file site, so the output
@@ -588,3 +591,95 @@ def test_a_failed_build_does_not_remove_a_folder_swapped_in_for_its_temporary_on
         outdir.replace_dir(out, "demo", fill)
     (swapped,) = [p for p in tmp_path.iterdir() if "-new-" in p.name]
     assert tree(swapped) == before
+
+
+# -- the benchmark tools: a developer's --out and --json follow the same rules ------------------------
+BENCH = REPO / "benchmarks"
+
+
+def test_bench_run_refuses_a_users_folder_before_running_anything(tmp_path):
+    """``benchmarks/run.py --out`` is checked before a run of many minutes: one line, status 2, nothing run."""
+    user = users_folder(tmp_path)
+    afile = tmp_path / "notes.txt"
+    afile.write_text("my notes\n")
+    before = tree(tmp_path)
+    for out, words in [
+        (user, ["main.tex", "did not"]),
+        (afile, ["not a folder"]),
+        (BENCH, ["source"]),
+        (REPO, ["source"]),
+    ]:
+        proc = run([PY, str(BENCH / "run.py"), "--only", "sea", "--out", str(out)])
+        err = proc.stderr.strip()
+        assert proc.returncode == 2 and len(err.splitlines()) == 1, (out, err)
+        assert all(w in err for w in ("--out", *words)), err
+        assert "[sea]" not in proc.stdout, f"{out}: the run started: {proc.stdout}"
+        assert tree(tmp_path) == before
+
+
+def test_bench_run_replaces_its_own_output_and_no_one_elses(tmp_path):
+    """Two runs into one new folder: the second replaces the first; a user's file added stops the third."""
+    out = tmp_path / "bench"
+    cmd = [PY, str(BENCH / "run.py"), "--only", "sea", "--no-commit-copy"]
+    cmd += ["--out", str(out)]
+    committed = tree(BENCH, skip=("__pycache__", "results"))
+    for _ in range(2):
+        proc = run(cmd)
+        assert proc.returncode == 0, proc.stderr
+        # --only sea: its table and no grid plot
+        assert sorted(p.name for p in out.iterdir()) == [".nblib-build", "latest.md"]
+        assert "sea" in (out / "latest.md").read_text(encoding="utf-8")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bench"]  # nothing left aside
+    assert tree(BENCH, skip=("__pycache__", "results")) == committed  # --no-commit-copy
+    (out / "mine.txt").write_text("a note of mine\n")
+    before = tree(tmp_path)
+    proc = run(cmd)
+    err = proc.stderr.strip()
+    assert proc.returncode == 2 and len(err.splitlines()) == 1, err
+    assert "mine.txt" in err and "[sea]" not in proc.stdout
+    assert tree(tmp_path) == before
+
+
+def _interaction():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "bench_interaction", BENCH / "interaction.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_bench_interaction_writes_only_its_own_files(tmp_path, capsys):
+    """``interaction.py --json/--profile FILE``: new, or a file it wrote (JSON with its name); else refused."""
+    interaction = _interaction()
+    own = tmp_path / "own.json"
+    interaction.write_json(str(own), {"rows": []})
+    assert interaction.writable(str(own), "--json") == str(own)
+    assert interaction.writable(str(tmp_path / "new.json"), "--json")
+    theirs = tmp_path / "results.json"
+    theirs.write_text('{"rows": [1, 2, 3]}')  # JSON, but not this tool's
+    thesis = tmp_path / "thesis.tex"
+    thesis.write_text("three years of work\n")
+    link = tmp_path / "link.json"
+    link.symlink_to(own)
+    before = tree(tmp_path)
+    for path, words in [
+        (theirs, ["not written by"]),
+        (thesis, ["not written by"]),
+        (link, ["link"]),
+        (tmp_path, ["folder"]),
+        (tmp_path / "missing" / "x.json", ["does not exist"]),
+    ]:
+        capsys.readouterr()
+        with pytest.raises(SystemExit) as info:
+            interaction.writable(str(path), "--profile")
+        err = capsys.readouterr().err.strip()
+        assert info.value.code == 2 and len(err.splitlines()) == 1, err
+        assert all(w in err for w in ("--profile", str(path), *words)), err
+    assert tree(tmp_path) == before
+    proc = run([PY, str(BENCH / "interaction.py"), "--kernel", "--json", str(thesis)])
+    assert proc.returncode == 2 and "not written by" in proc.stderr, proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1 and proc.stdout == ""
+    assert tree(tmp_path) == before
