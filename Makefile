@@ -72,11 +72,11 @@ test unit: export PYTHONDONTWRITEBYTECODE = 1
 
 # everything: the doctests, tests/ (all of it, browser included) and every notebook under nbval;
 # --dist loadfile keeps a file on one worker (a notebook's cells in one kernel, a browser module's
-# Lab server). Tried: loadgroup with the slow folders first and one group per exercise chapter,
-# 12 min 40 s in a clean clone against 12 min 12 s for this: no gain worth a scheduling hook.
+# Lab server); --no-loadscope-reorder hands the files out in the order tests/conftest.py gives
+# them (the slow ones first, longest first: SLOW_FILES) instead of most-tests-first.
 TEST_PATHS := nblib tests notebooks
 test: venv-test
-	$(PY) -m pytest -n 2 --dist loadfile $(TEST_PATHS) $(PYTEST_ARGS)
+	$(PY) -m pytest -n 2 --dist loadfile --no-loadscope-reorder $(TEST_PATHS) $(PYTEST_ARGS)
 
 # the developer's loop = a plain `pytest` (pyproject's testpaths): core, plot, widgets and project
 # tests and the doctests; no notebook, no browser, no npm

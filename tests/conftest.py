@@ -48,6 +48,44 @@ settings.register_profile("ci", derandomize=True)
 if os.environ.get("CI") == "true":
     settings.load_profile("ci")
 
+# `make test` runs the files on two workers, a file on one worker (--dist loadfile), handed out in
+# the order of the collection (--no-loadscope-reorder; xdist's default hands out the files with the
+# most tests first, which left the browser modules, few tests each but minutes long, for the end,
+# where they ran beside each other and the load test). Longest first, then the rest as collected:
+# seconds of each slow file alone on the quiet 2-core machine (`pytest FILE`, 2026-12-20).
+SLOW_FILES = {
+    "tests/browser/test_widgets_e2e.py": 240,
+    "tests/notebooks/test_exercises.py": 220,
+    "tests/browser/test_load_e2e.py": 130,
+    "tests/browser/test_geometry_e2e.py": 100,
+    "tests/browser/test_book_e2e.py": 90,
+    "tests/notebooks/test_course.py": 77,
+    "tests/browser/test_coast_e2e.py": 40,
+    "tests/browser/test_fallback_e2e.py": 35,
+    "notebooks/06-de-boor-and-knot-insertion.ipynb": 18,
+    "notebooks/13-real-data-the-salish-sea.ipynb": 18,
+    "notebooks/14-neutrosophic-nurbs.ipynb": 13,
+    "notebooks/15-from-surfaces-to-decisions.ipynb": 12,
+    "notebooks/07-the-surface-as-a-curve-of-curves.ipynb": 11,
+}
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """The slow files first, longest first; every file's items stay together and in order."""
+    root = config.rootpath
+
+    def weight(item):
+        try:
+            rel = item.path.relative_to(root).as_posix()
+        except ValueError:
+            return 0
+        return -SLOW_FILES.get(rel, 0)
+
+    items.sort(
+        key=weight
+    )  # stable: a file's items (a notebook's cells) keep their order
+
+
 # Property tests stay fast: few examples, no deadline (the machine is shared),
 # no example database written into the working tree.
 # NBLIB_PROPERTY_EXAMPLES=2000 make unit: a thorough hunt (every property, that many examples)

@@ -470,16 +470,27 @@ _OPENED_JS = (
 )
 
 
-def open_and_run_all(page, server, nb: str, mon) -> tuple[float, list]:
-    """Open ``nb`` in JupyterLab, wait for its idle kernel, clear the stored outputs, start Run All.
+def open_and_run_all(
+    page, server, nb: str, mon, wait: bool = True
+) -> tuple[float, list]:
+    """Open ``nb`` in JupyterLab, wait for its idle kernel, clear the stored outputs, Run All.
 
     Stored outputs carry old execution counts; clearing them first means that "every code cell
     has a count" afterwards says this kernel ran it. Returns the seconds it took to open and what
     the monitor caught while opening (widget views stored without state may complain then).
-    Waiting for the run to finish is the caller's (``NOTEBOOK_STATE_JS`` tells when).
+    With ``wait`` the call returns when Lab's Run All has finished (its promise); without, as
+    soon as it has started, so that several pages can run at once. Either way the caller checks
+    the result (``NOTEBOOK_STATE_JS``: no cell left without a count, no error output).
     """
     t0 = time.monotonic()
     page.goto(server.url(nb))
+    return finish_open_and_run_all(page, nb, mon, wait, t0)
+
+
+def finish_open_and_run_all(page, nb: str, mon, wait: bool, t0: float):
+    """The rest of :func:`open_and_run_all` once ``page`` is on its way to ``nb``'s URL (``t0``: when
+    it went there); lets a caller start several pages loading first (``page.goto(url,
+    wait_until="commit")`` each) and then finish them one by one."""
     for _ in range(20):
         opened = page.wait_for_function(_OPENED_JS, arg=nb).json_value()
         # a loaded machine: Lab asks whether to keep waiting for its loading screen -- a student waits
@@ -501,7 +512,14 @@ def open_and_run_all(page, server, nb: str, mon) -> tuple[float, list]:
         "() => window.jupyterapp.commands.execute('notebook:clear-all-cell-outputs')"
     )
     before = mon.new_problems()
-    page.evaluate("() => window.jupyterapp.commands.execute('notebook:run-all-cells')")
+    if wait:  # Playwright awaits the promise the command returns: the end of the run
+        page.evaluate(
+            "() => window.jupyterapp.commands.execute('notebook:run-all-cells')"
+        )
+    else:
+        page.evaluate(
+            "() => { window.jupyterapp.commands.execute('notebook:run-all-cells'); }"
+        )
     return open_s, before
 
 

@@ -7,8 +7,9 @@ reproduce it; other JupyterLab servers with Chromium running notebooks at once
 did. This module starts ``NBLIB_LOAD_PAIRS`` (default 3) such background pairs
 (``e2e_harness.BackgroundLoad``: separate processes, bounded in runs and
 seconds, stopped by PID at the end, each stopping its own server, kernels and
-browser), then, like a student, runs notebook 07 (the sweep) and notebook 09
-(the worked-example explorer) and asserts for each live view that it
+browser), then, like two students at once, runs notebook 07 (the sweep) and
+notebook 09 (the worked-example explorer), each in a page of its own, and
+asserts for each live view that it
 
 * rendered with the kernel's data (the surface has values, the curves points), or
 * fell back to the stored picture with its one-line retry
@@ -28,7 +29,12 @@ import time
 import warnings
 
 import pytest
-from e2e_harness import NOTEBOOK_STATE_JS, BackgroundLoad, e2e, open_and_run_all  # noqa: F401
+from e2e_harness import (  # noqa: F401  (e2e: the fixture)
+    NOTEBOOK_STATE_JS,
+    BackgroundLoad,
+    e2e,
+    finish_open_and_run_all,
+)
 
 pytestmark = pytest.mark.browser
 
@@ -84,27 +90,59 @@ def load(e2e):
             )
 
 
-def _open(e2e, pattern):
-    nb = sorted(p.name for p in e2e.server.root.glob(pattern))[0]
+NOTEBOOKS = {"07": "07-*.ipynb", "09": "09-*.ipynb"}
+
+
+@pytest.fixture(scope="module")
+def opened(e2e, load):
+    """Notebooks 07 and 09 opened in two pages of their own and run at the same time, under the load.
+
+    Both Run Alls overlap (as two students of one lab machine would), which loads the machine
+    further and keeps the module's load window short: the other tests of the suite share the
+    machine with it. Yields ``{"07": (name, page, monitor, timings), "09": ...}``.
+    """
     e2e.server.delete_sessions()
-    page, mon = e2e.new_page()
-    t = e2e.timings.setdefault(f"load/{nb}", {})
-    t["open_s"], _ = open_and_run_all(page, e2e.server, nb, mon)
-    t0 = time.monotonic()
-    while True:
-        state = page.evaluate(NOTEBOOK_STATE_JS)
-        if state and (
-            state["errors"]
-            or (state["pending"] == 0 and state["kernel"] == "idle" and mon.idle)
-        ):
-            break
-        assert time.monotonic() - t0 < e2e.timeout_ms / 1000, (
-            f"{nb}: Run All did not finish: {state}"
-        )
-        page.wait_for_timeout(100)
-    assert not state["errors"], f"{nb}: cell errors under load: {state['errors']}"
-    t["run_all_s"] = round(time.monotonic() - t0, 2)
-    return nb, page, mon, t
+    pages = {}
+    try:
+        started = {}
+        for key, pattern in NOTEBOOKS.items():  # both pages load Lab at once
+            nb = sorted(p.name for p in e2e.server.root.glob(pattern))[0]
+            page, mon = e2e.new_page()
+            t = e2e.timings.setdefault(f"load/{nb}", {})
+            pages[key] = (nb, page, mon, t)
+            started[key] = time.monotonic()
+            page.goto(e2e.server.url(nb), wait_until="commit")
+        for key, (nb, page, mon, t) in pages.items():
+            t["open_s"], _ = finish_open_and_run_all(
+                page, nb, mon, wait=False, t0=started[key]
+            )
+            t["run_started"] = time.monotonic()
+        running = dict(pages)
+        while running:
+            for key, (nb, page, mon, t) in list(running.items()):
+                state = page.evaluate(NOTEBOOK_STATE_JS)
+                if state and (
+                    state["errors"]
+                    or (
+                        state["pending"] == 0 and state["kernel"] == "idle" and mon.idle
+                    )
+                ):
+                    assert not state["errors"], (
+                        f"{nb}: cell errors under load: {state['errors']}"
+                    )
+                    t["run_all_s"] = round(time.monotonic() - t.pop("run_started"), 2)
+                    del running[key]
+                else:
+                    assert (
+                        time.monotonic() - t["run_started"] < e2e.timeout_ms / 1000
+                    ), f"{nb}: Run All did not finish: {state}"
+            next(iter(pages.values()))[1].wait_for_timeout(100)
+        yield pages
+    finally:
+        for _nb, page, _mon, t in pages.values():
+            t["background_runs"] = load.runs()
+            t.pop("run_started", None)
+            e2e.close_page(page)
 
 
 def _area(page, marker):
@@ -176,35 +214,27 @@ def _changes(page, area, before, what, act):
     pytest.fail(f"{what}: a control step did not reach the live view in {BLANK_S:.0f}s")
 
 
-def test_07_sweep_under_load(e2e, load):
-    nb, page, mon, t = _open(e2e, "07-*.ipynb")
-    try:
-        area = _area(page, "LiveBox(")
-        v = _live_or_fallback(page, area, t, "sweep view")
-        handle = area.locator(".noUi-handle[role=slider]").first
+def test_07_sweep_under_load(e2e, opened):
+    nb, page, mon, t = opened["07"]
+    area = _area(page, "LiveBox(")
+    v = _live_or_fallback(page, area, t, "sweep view")
+    handle = area.locator(".noUi-handle[role=slider]").first
 
-        def step():
-            handle.focus()
-            handle.press("ArrowRight")
+    def step():
+        handle.focus()
+        handle.press("ArrowRight")
 
-        t["sweep_step_s"] = _changes(page, area, v, f"{nb} sweep", step)
-    finally:
-        t["background_runs"] = load.runs()
-        e2e.close_page(page)
+    t["sweep_step_s"] = _changes(page, area, v, f"{nb} sweep", step)
 
 
-def test_09_explorer_under_load(e2e, load):
-    nb, page, mon, t = _open(e2e, "09-*.ipynb")
-    try:
-        area = _area(page, "explorer = widgets.surface_explorer(")
-        v = _live_or_fallback(page, area, t, "explorer view")
-        handle = area.locator(".noUi-handle[role=slider]").first
+def test_09_explorer_under_load(e2e, opened):
+    nb, page, mon, t = opened["09"]
+    area = _area(page, "explorer = widgets.surface_explorer(")
+    v = _live_or_fallback(page, area, t, "explorer view")
+    handle = area.locator(".noUi-handle[role=slider]").first
 
-        def step():
-            handle.focus()
-            handle.press("ArrowRight")
+    def step():
+        handle.focus()
+        handle.press("ArrowRight")
 
-        t["explorer_step_s"] = _changes(page, area, v, f"{nb} explorer", step)
-    finally:
-        t["background_runs"] = load.runs()
-        e2e.close_page(page)
+    t["explorer_step_s"] = _changes(page, area, v, f"{nb} explorer", step)

@@ -353,6 +353,7 @@ class Driver:
         for old in self.outdir.glob("*.png"):
             old.unlink()
         self.n = 0
+        self.settled = None  # the fingerprint the last settle() ended on
 
     # ---- state
     def state(self):
@@ -399,7 +400,8 @@ class Driver:
                 return None
             return fp if time.monotonic() - since >= QUIET_S else None
 
-        return self.wait(quiet, f"a settled figure ({what})")
+        self.settled = self.wait(quiet, f"a settled figure ({what})")
+        return self.settled
 
     def shot(self, step: str):
         self.n += 1
@@ -462,7 +464,13 @@ class Driver:
         if step.optional and self.box.locator(step.target).count() == 0:
             self.t[step.name] = f"skipped: no {step.target} in {self.case.box}"
             return None
-        before = self.settle(f"before {step.name}")
+        # the previous step (or Run All) ended on a settled figure; if it is still the one shown,
+        # with the kernel idle, it has been quiet since (screenshot, checks): no second QUIET_S
+        now = self.fingerprint()
+        if now is not None and now == self.settled and self.mon.idle:
+            before = now
+        else:
+            before = self.settle(f"before {step.name}")
         shown = self.snapshot(step)
         camera = self.camera(step) if step.expect == "camera" else None
         sent = self.mon.sent
