@@ -144,3 +144,24 @@ def test_the_requirements_do_not_repeat_pyproject():
     assert not repeated, (
         f"requirements.txt repeats {sorted(repeated)} from pyproject.toml"
     )
+
+
+def test_the_first_live_view_imports_no_grammar_compiler():
+    """A kernel's first live view imports plotly's renderers, hence nbformat and jsonschema's format
+    checkers. jsonschema 4.24+ takes rfc3987-syntax along, which compiles some 35 grammars on import:
+    the first explorer of notebooks 13 and 14 took 12 s and 8 s instead of 1 s. requirements.txt keeps
+    jsonschema below 4.24; this fails if an upgrade brings the slow import back."""
+    import subprocess
+
+    probe = (
+        "import sys, plotly.io._renderers, nblib.widgets.views; "
+        "print(sorted(m for m in ('rfc3987_syntax', 'lark') if m in sys.modules))"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "[]", (
+        f"the live views' imports load {done.stdout.strip()} (jsonschema >= 4.24 with "
+        f"rfc3987-syntax installed): pin jsonschema<4.24 as requirements.txt does"
+    )
