@@ -52,16 +52,17 @@ if os.environ.get("CI") == "true":
 # the order of the collection (--no-loadscope-reorder; xdist's default hands out the files with the
 # most tests first, which left the browser modules, few tests each but minutes long, for the end,
 # where they ran beside each other and the load test). Longest first, then the rest as collected:
-# seconds of each slow file alone on the quiet 2-core machine (`pytest FILE`, 2026-12-20).
+# seconds of each slow file alone on the quiet 2-core machine (`pytest FILE`, 2026-12-20; the
+# course's in a clean-clone `make test`).
 SLOW_FILES = {
     "tests/browser/test_widgets_e2e.py": 240,
-    "tests/notebooks/test_exercises.py": 220,
+    "tests/notebooks/test_exercises.py": 172,
     "tests/browser/test_load_e2e.py": 130,
     "tests/browser/test_geometry_e2e.py": 100,
-    "tests/browser/test_book_e2e.py": 90,
-    "tests/notebooks/test_course.py": 77,
+    "tests/browser/test_book_e2e.py": 85,
+    "tests/notebooks/test_course.py": 52,
     "tests/browser/test_coast_e2e.py": 40,
-    "tests/browser/test_fallback_e2e.py": 35,
+    "tests/browser/test_fallback_e2e.py": 41,
     "notebooks/06-de-boor-and-knot-insertion.ipynb": 18,
     "notebooks/13-real-data-the-salish-sea.ipynb": 18,
     "notebooks/14-neutrosophic-nurbs.ipynb": 13,
