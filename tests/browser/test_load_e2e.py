@@ -214,27 +214,23 @@ def _changes(page, area, before, what, act):
     pytest.fail(f"{what}: a control step did not reach the live view in {BLANK_S:.0f}s")
 
 
-def test_07_sweep_under_load(e2e, opened):
-    nb, page, mon, t = opened["07"]
-    area = _area(page, "LiveBox(")
-    v = _live_or_fallback(page, area, t, "sweep view")
+@pytest.mark.parametrize(
+    "key, marker, what",
+    [
+        ("07", "LiveBox(", "sweep"),
+        ("09", "explorer = widgets.surface_explorer(", "explorer"),
+    ],
+    ids=["07-sweep", "09-explorer"],
+)
+def test_live_view_under_load(e2e, opened, key, marker, what):
+    """The view shows the kernel's data (or its fallback, whose retry brings it back); a step reaches it."""
+    nb, page, mon, t = opened[key]
+    area = _area(page, marker)
+    v = _live_or_fallback(page, area, t, f"{what} view")
     handle = area.locator(".noUi-handle[role=slider]").first
 
     def step():
         handle.focus()
         handle.press("ArrowRight")
 
-    t["sweep_step_s"] = _changes(page, area, v, f"{nb} sweep", step)
-
-
-def test_09_explorer_under_load(e2e, opened):
-    nb, page, mon, t = opened["09"]
-    area = _area(page, "explorer = widgets.surface_explorer(")
-    v = _live_or_fallback(page, area, t, "explorer view")
-    handle = area.locator(".noUi-handle[role=slider]").first
-
-    def step():
-        handle.focus()
-        handle.press("ArrowRight")
-
-    t["explorer_step_s"] = _changes(page, area, v, f"{nb} explorer", step)
+    t[f"{what}_step_s"] = _changes(page, area, v, f"{nb} {what}", step)
