@@ -47,7 +47,7 @@ import hashlib
 import json
 import os
 import secrets
-import shutil
+import stat
 import tempfile
 import warnings
 from collections.abc import Callable
@@ -345,10 +345,10 @@ def replace_dir(
         made = os.stat(
             tmp
         )  # this very folder (device, inode): removed on failure, nothing else
-        os.chmod(
-            tmp, 0o777 & ~_umask()
-        )  # mkdtemp's 0700 would hide a site from its web server
-        fill(tmp)
+        fill(
+            tmp
+        )  # into mkdtemp's private 0700 folder: no other user can put anything there meanwhile
+        os.chmod(tmp, 0o777 & ~_umask())  # 0700 would hide a site from its web server
         write_marker(tmp, tool)
         check_out(
             out, tool, option, root
@@ -362,10 +362,8 @@ def replace_dir(
         if old is not None and old.exists() and not out.exists():
             os.rename(old, out)  # put the earlier output back
             old = None
-        if tmp is not None and _same_folder(tmp, made):
-            # made by mkdtemp above under a fresh random name, filled only by fill: this run's own;
-            # rmtree does not follow links, so nothing outside it can go
-            shutil.rmtree(tmp, ignore_errors=True)
+        if tmp is not None:
+            _remove_made_folder(tmp, made)
         for folder in reversed(
             created
         ):  # the parents made above: removed only if still empty
@@ -389,10 +387,56 @@ def replace_dir(
     return out
 
 
-def _same_folder(path: Path, made: os.stat_result | None) -> bool:
-    """``path`` is still the real folder whose ``os.stat`` was ``made`` (not a link, not a swap)."""
+_NO_FOLLOW = os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW
+
+
+def _remove_made_folder(path: Path, made: os.stat_result | None) -> None:
+    """Remove the temporary folder a failed run made (``made``: its ``os.stat`` from mkdtemp).
+
+    The folder is opened without following a link and checked, on the open descriptor, to be that
+    very folder (device and inode); its contents are then removed through descriptors only, never
+    following a link, so a folder swapped in at ``path`` or reached through a link is never entered.
+    Only this run's user could write into it (mkdtemp's 0700, kept until the swap). ``path`` itself
+    goes last, and only while it is still that folder and empty.
+    """
     try:
-        now = os.lstat(path)
+        fd = os.open(path, _NO_FOLLOW)
     except OSError:
-        return False
-    return made is not None and (now.st_dev, now.st_ino) == (made.st_dev, made.st_ino)
+        return  # gone, or a link or file now: not ours to touch
+    try:
+        if not _same_folder(os.fstat(fd), made):
+            return
+        _empty(fd)
+    finally:
+        os.close(fd)
+    try:
+        if _same_folder(os.lstat(path), made):
+            os.rmdir(path)  # refuses a folder that holds anything
+    except OSError:
+        pass
+
+
+def _empty(fd: int) -> None:
+    """Remove everything in the open folder ``fd``: links and files unlinked, folders emptied first."""
+    for entry in list(os.scandir(fd)):
+        try:
+            if entry.is_dir(follow_symlinks=False):
+                sub = os.open(entry.name, _NO_FOLLOW, dir_fd=fd)
+                try:
+                    _empty(sub)
+                finally:
+                    os.close(sub)
+                os.rmdir(entry.name, dir_fd=fd)
+            else:
+                os.unlink(entry.name, dir_fd=fd)
+        except OSError:
+            pass  # what cannot go stays (and keeps its folder)
+
+
+def _same_folder(now: os.stat_result, made: os.stat_result | None) -> bool:
+    """``now`` (an ``fstat``/``lstat``) is the folder whose ``os.stat`` was ``made``, not a link or a swap."""
+    return (
+        made is not None
+        and stat.S_ISDIR(now.st_mode)
+        and (now.st_dev, now.st_ino) == (made.st_dev, made.st_ino)
+    )

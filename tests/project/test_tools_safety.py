@@ -683,3 +683,35 @@ def test_bench_interaction_writes_only_its_own_files(tmp_path, capsys):
     assert proc.returncode == 2 and "not written by" in proc.stderr, proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1 and proc.stdout == ""
     assert tree(tmp_path) == before
+
+
+def test_a_failed_build_never_follows_a_link_its_temporary_folder_holds(tmp_path):
+    """fill fails after putting, in its temporary folder, links to a user's folder and file (and a
+    sub-folder holding one): the cleanup unlinks the links and reaches nothing through them. While
+    fill runs the folder is mkdtemp's private 0700, so no other user can have put anything there."""
+    out = tmp_path / "site"
+    theirs = users_folder(tmp_path / "u")
+    before = tree(theirs)
+    modes = []
+
+    def fill(tmp):
+        modes.append(tmp.stat().st_mode & 0o777)
+        (tmp / "to-thesis").symlink_to(theirs, target_is_directory=True)
+        (tmp / "sub" / "deeper").mkdir(parents=True)
+        (tmp / "sub" / "deeper" / "to-main").symlink_to(theirs / "main.tex")
+        (tmp / "sub" / "made.txt").write_text("made by the build\n")
+        raise RuntimeError("the build failed")
+
+    with pytest.raises(RuntimeError):
+        outdir.replace_dir(out, "demo", fill)
+    assert modes == [0o700]
+    assert tree(theirs) == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "u"
+    ]  # the temporary folder went
+
+
+def test_a_successful_build_is_readable_by_others(tmp_path):
+    """The private 0700 of the build is lifted when the output goes in place (a web server reads it)."""
+    out = outdir.replace_dir(tmp_path / "site", "demo", lambda d: None)
+    assert out.stat().st_mode & 0o777 == 0o777 & ~outdir._umask()
