@@ -197,6 +197,13 @@ from nblib import (  # noqa: E402
 )
 
 FIELDS = ("x", "y", "truth", "indeterminacy", "falsity")
+OUTPUTS = (
+    "latest.md",
+    "latest.png",
+    "interaction.json",
+    "interaction.log",
+    "nbval.log",
+)
 STAGING = ""  # this run's private folder (main): every file is made there, then put in place as --out
 
 # --- allocator regime -----------------------------------------------------------------
@@ -1591,19 +1598,27 @@ def publish():
     """Put this run's files (made in the private folder STAGING) in place as ``--out``; return it.
 
     ``nblib._outdir.replace_dir``: ``--out`` is replaced only when new, empty or this tool's earlier
-    output, unchanged; STAGING is emptied afterwards (mkdtemp made it, mode 0700: only this run wrote
-    into it).
+    output, unchanged; then the files copied leave STAGING, and STAGING goes if nothing else is there.
     """
     import shutil
 
+    made = sorted(
+        os.listdir(STAGING)
+    )  # this run's files (the folder is private: mode 0700)
+
     def fill(tmp):
-        for name in sorted(os.listdir(STAGING)):
+        for name in made:
             shutil.copy2(os.path.join(STAGING, name), os.path.join(tmp, name))
 
     out = _outdir.replace_dir(ARGS.out, TOOL, fill)
-    for name in os.listdir(STAGING):
+    for name in (
+        made
+    ):  # the copies are in place: the run's own files go, and the folder if empty
         os.remove(os.path.join(STAGING, name))
-    os.rmdir(STAGING)
+    try:
+        os.rmdir(STAGING)
+    except OSError:
+        pass
     return out
 
 
